@@ -64,3 +64,70 @@ add_test(NAME FlexmechSweep.LocalMpiResumeAndFailures
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_flexmech_sweep.py
                  $<TARGET_FILE:flexmech_cli> ${PROJECT_SOURCE_DIR}/examples/scenes)
 set_tests_properties(FlexmechSweep.LocalMpiResumeAndFailures PROPERTIES LABELS "python;cli;mpi;no-sanitize" TIMEOUT 600)
+flexmech_add_simbody_test(test_PolylineDecorations)
+
+# run --visualize without a display, with a broken one, and on Xvfb.
+add_test(NAME FlexmechVisualize.FailsClearlyWithoutDisplayAndShowsFramesOnXvfb
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_flexmech_visualize.py
+                 $<TARGET_FILE:flexmech_cli> ${PROJECT_SOURCE_DIR}/examples/scenes)
+set_tests_properties(FlexmechVisualize.FailsClearlyWithoutDisplayAndShowsFramesOnXvfb
+                     PROPERTIES LABELS "python;cli;no-sanitize" TIMEOUT 600)
+
+# Stability at the extremes, reduced grid (issue 8; the full grid is
+# validation/stability/stability.py without --reduced): every point ends with a
+# bounded residual and no NaN, or with a clear failure and the documented exit code.
+add_test(NAME StabilityStudy.ReducedGridEndsInResultsOrClearFailures
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/stability/stability.py
+                 $<TARGET_FILE:flexmech_cli> ${PROJECT_SOURCE_DIR}/examples/scenes
+                 ${CMAKE_CURRENT_BINARY_DIR}/stability_reduced --reduced)
+set_tests_properties(StabilityStudy.ReducedGridEndsInResultsOrClearFailures
+                     PROPERTIES LABELS "study;no-sanitize" TIMEOUT 300)
+# Modes of the quick-return mechanism coupled to the geared rotor (CoupledModes.h).
+flexmech_add_simbody_test(test_CoupledModes flexmech_scene)
+target_compile_definitions(test_CoupledModes PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+
+# The parameter study's claim measures (RMS, amplitude at a frequency, residual
+# oscillation) on synthetic signals with known answers.
+add_test(NAME ParameterStudy.ClaimMetricsOnSyntheticSignals
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_parameter_study_metrics.py)
+set_tests_properties(ParameterStudy.ClaimMetricsOnSyntheticSignals PROPERTIES LABELS "python;no-sanitize" TIMEOUT 120)
+# The reference formulation reads the Simbody model's scene files (issue 6).
+flexmech_add_simbody_test(test_ReferenceScene flexmech_reference_scene)
+target_compile_definitions(test_ReferenceScene PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+if(FLEXMECH_BUILD_VALIDATION)
+  # Reduced refinement study: Simbody model against the reference (issue 6).
+  add_executable(test_ReferenceComparison test_ReferenceComparison.cpp)
+  target_link_libraries(test_ReferenceComparison PRIVATE flexmech_model_comparison GTest::gtest_main)
+  target_compile_options(test_ReferenceComparison PRIVATE -Wall -Wextra)
+  target_compile_definitions(test_ReferenceComparison PRIVATE
+    FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+  add_test(NAME ReferenceComparison.RefinementStudyReduced COMMAND test_ReferenceComparison)
+  set_tests_properties(ReferenceComparison.RefinementStudyReduced PROPERTIES LABELS "study;no-sanitize" TIMEOUT 300)
+endif()
+# Rod momentum balance against the reactions at A and at the joint.
+flexmech_add_simbody_test(test_MechanismReactions flexmech_scene)
+target_compile_definitions(test_MechanismReactions PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+# Reduced coupled convergence study (validation/mechanism_convergence.cpp): numerical, not
+# a memory check, so the sanitizer pass skips it.
+# One ctest entry (not gtest discovery) so that it carries both labels.
+add_executable(test_CoupledConvergence test_CoupledConvergence.cpp)
+target_link_libraries(test_CoupledConvergence PRIVATE flexmech_scene flexmech_validation_support GTest::gtest_main)
+target_compile_options(test_CoupledConvergence PRIVATE -Wall -Wextra)
+target_compile_definitions(test_CoupledConvergence PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+add_test(NAME CoupledConvergence.TipDeflectionConvergesWithElements COMMAND test_CoupledConvergence)
+set_tests_properties(CoupledConvergence.TipDeflectionConvergesWithElements PROPERTIES LABELS "study;no-sanitize" TIMEOUT 600)
+
+# The paper's parameter study (Figs. 7-16, ten claims), reduced: a 0.025 s window and
+# fewer points; fails when a run fails, a probe is NaN or a claim's verdict differs from
+# the one recorded in validation/parameter_study/claims.py. The full study:
+# /usr/bin/python3 validation/parameter_study/run_study.py --flexmech build/plugin/cli/flexmech
+# (here, not in validation/: CTest is enabled after that folder is read).
+if(FLEXMECH_BUILD_VALIDATION)
+  add_test(NAME ParameterStudy.ReducedClaimsKeepTheirVerdicts
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/parameter_study/run_study.py
+                   --reduced --check --fresh --jobs 2 --flexmech $<TARGET_FILE:flexmech_cli>
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/parameter_study_reduced/report
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/parameter_study_reduced/runs)
+  set_tests_properties(ParameterStudy.ReducedClaimsKeepTheirVerdicts PROPERTIES
+                       LABELS "study;no-sanitize" TIMEOUT 900 PROCESSORS 2)
+endif()

@@ -3,10 +3,12 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <functional>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "flexmech/element/NodeMass.h"
 #include "flexmech/element/ShapeFunctions.h"
 #include "flexmech/element/TimoshenkoElement.h"
 #include "flexmech_reference/Dual.h"
@@ -80,8 +82,11 @@ TEST(ReferenceFormulation, ShapeFunctionsMatchElementLayer) {
       }
 }
 
-TEST(ReferenceFormulation, RodElementMatricesMatchElementLayer) {
-  const ReferenceParameters p;
+// The reference's rod element matrices (from its Lagrangian) against the element layer's
+// at the current element length, both regions, three crank angles; `mass` gives the
+// element layer's mass matrix of the representation under test.
+static void expectRodElementMatricesMatch(const ReferenceParameters& p,
+                                          const std::function<flexmech::Matrix12(const flexmech::TimoshenkoElement&)>& mass) {
   const RodGeometry geo = rodGeometry(p);
   const auto props = rodProperties(p);
   for (double phi0 : {0.0, 1.1, 4.0})
@@ -92,11 +97,33 @@ TEST(ReferenceFormulation, RodElementMatricesMatchElementLayer) {
       double l, dl, r, dr;
       calcRodElementFrame(geo, e, kin, l, dl, r, dr);
       const flexmech::TimoshenkoElement el(l, props);
-      const Matrix Me = flexmech::selectElementDofs(el.calcConsistentMass(), flexmech::kPaperRodOrder);
+      const Matrix Me = flexmech::selectElementDofs(mass(el), flexmech::kPaperRodOrder);
       const Matrix Ke = flexmech::selectElementDofs(el.calcStiffness(), flexmech::kPaperRodOrder);
       EXPECT_LT(maxAbs(M - Me), 1e-13 * maxAbs(Me)) << "element " << e << " phi0 " << phi0;
       EXPECT_LT(maxAbs(K - Ke), 1e-11 * maxAbs(Ke)) << "element " << e << " phi0 " << phi0;
+      // The representations differ (so the comparison is not trivially passed).
+      const Matrix Mc = flexmech::selectElementDofs(el.calcConsistentMass(), flexmech::kPaperRodOrder);
+      if (p.rodMass != RodMass::Consistent) {
+        EXPECT_GT(maxAbs(M - Mc), 1e-3 * maxAbs(Mc));
+      }
     }
+}
+
+TEST(ReferenceFormulation, RodElementMatricesMatchElementLayer) {
+  expectRodElementMatricesMatch(ReferenceParameters(),
+                                [](const flexmech::TimoshenkoElement& el) { return el.calcConsistentMass(); });
+}
+
+TEST(ReferenceFormulation, RigidHalfElementRodMassMatchesElementLayer) {
+  // The optional rigid-half-element kinetic energy (RodMass::RigidHalfElements, for
+  // separating the mass representation in the comparison with the Simbody model) gives
+  // the element layer's node-body inertia (NodeMass.h, the Simbody rod's default) at the
+  // current element length; the stiffness stays the consistent one.
+  ReferenceParameters p;
+  p.rodMass = RodMass::RigidHalfElements;
+  expectRodElementMatricesMatch(p, [](const flexmech::TimoshenkoElement& el) {
+    return flexmech::calcElementMass(el, flexmech::MassRepresentation::RigidHalfElements);
+  });
 }
 
 TEST(ReferenceFormulation, ShaftGyroscopicTermsMatchElementLayer) {

@@ -129,7 +129,7 @@ TEST(SceneModel, UncoupledMechanismSceneMatchesTheCppBuild) {
   EXPECT_EQ(rows, 6);
 }
 
-TEST(SceneModel, CoupledSceneHoldsTheJointAndRejectsModalAnalysis) {
+TEST(SceneModel, CoupledSceneHoldsTheJointAndGivesCoupledModes) {
   const SceneModel scene(SceneDocument::load((kExamples / "paper_coupled.toml").string()));
   ASSERT_TRUE(scene.hasMechanism());
   RunSettings settings = scene.getRunSettings();
@@ -157,5 +157,13 @@ TEST(SceneModel, CoupledSceneHoldsTheJointAndRejectsModalAnalysis) {
   }
   // The driven shaft counter-rotates: the crank on station 11 turns at -100 rad/s.
   EXPECT_NEAR(lastAngle, -100 * 0.002, 2e-3);
+  // The rotor's own linearization (Campbell diagrams) does not take the joint; the
+  // coupled modes at a crank angle do (CoupledModes.h; the scene against the same
+  // system assembled in C++: test_CoupledModes).
   EXPECT_THROW(scene.getRotor(), SceneError);
+  int rod = 0, rotor = 0;
+  for (const flexmech::CoupledMode& m : scene.getMechanismModes().calcModes(0.3, scene.getNominalSpeed()))
+    if (m.dampedFrequency > 0) ++(m.location == flexmech::ModeLocation::Rod ? rod : rotor);
+  EXPECT_GE(rod, 6);
+  EXPECT_GE(rotor, 6);
 }

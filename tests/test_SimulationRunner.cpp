@@ -169,3 +169,36 @@ TEST(ProgressBar, FormatsTimeRateAndEta) {
   EXPECT_NE(line.find("t = 0.05 / 0.2 s"), std::string::npos) << line;
   EXPECT_NE(line.find("ETA 0:30"), std::string::npos) << line;
 }
+
+// run.cpu_limit (issue 8): a generous limit changes nothing, bit for bit (the
+// integrator only returns to the runner every kCpuCheckSteps steps); a run that
+// needs more CPU than its limit stops with a message naming the limit and the
+// time reached, keeping its rows.
+TEST(SimulationRunner, CpuLimitEndsLongRunsClearlyAndChangesNothingElse) {
+  for (const char* type : {"rk-merson", "cpodes", "rk4-fixed"}) {
+    SCOPED_TRACE(type);
+    Pendulum free, limited;
+    RunSettings s = settings(type, 1e-6, std::string(type) == "rk4-fixed" ? 1e-3 : 0);
+    std::ostringstream a, b;
+    const RunResult ra = runSimulation(free.system, free.state, free.probes(), s, a);
+    s.cpuLimit = 1000;
+    const RunResult rb = runSimulation(limited.system, limited.state, limited.probes(), s, b);
+    ASSERT_TRUE(ra.completed && rb.completed) << rb.failure;
+    EXPECT_EQ(a.str(), b.str());
+    EXPECT_EQ(ra.statistics.stepsTaken, rb.statistics.stepsTaken);
+  }
+  Pendulum p;
+  RunSettings s = settings("rk-merson", 1e-13);  // tiny steps: far more than 1 ms of CPU for 2 s
+  s.duration = 200;
+  s.outputInterval = 100;
+  s.cpuLimit = 1e-3;
+  std::ostringstream csv;
+  const RunResult r = runSimulation(p.system, p.state, p.probes(), s, csv);
+  EXPECT_FALSE(r.completed);
+  EXPECT_NE(r.failure.find("CPU limit of 0.001 s reached at t = "), std::string::npos) << r.failure;
+  EXPECT_LT(r.endTime, 100);
+  EXPECT_EQ(r.rowsWritten, 1);  // the start row
+  EXPECT_LT(r.cpuSeconds, 1.0);
+  s.cpuLimit = -1;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+}

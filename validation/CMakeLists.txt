@@ -27,3 +27,33 @@ if(FLEXMECH_BUILD_VALIDATION)
   target_link_libraries(bench_node_mobilizers PRIVATE flexmech)
 endif()
 add_subdirectory(reference)
+if(FLEXMECH_BUILD_VALIDATION)
+  # Tip v of the quick-return rod for 2..16 elements, uncoupled and coupled
+  # (validation/reports/mechanism_convergence/).
+  find_package(nlohmann_json 3 REQUIRED)
+  add_executable(mechanism_convergence mechanism_convergence.cpp)
+  target_link_libraries(mechanism_convergence PRIVATE flexmech_validation_support flexmech_scene
+                        nlohmann_json::nlohmann_json)
+  target_compile_options(mechanism_convergence PRIVATE -Wall -Wextra)
+  # Coupled modes against the rod alone and the rotor alone (validation/reports/coupled_modes/).
+  add_executable(coupled_modes coupled_modes.cpp)
+  target_link_libraries(coupled_modes PRIVATE flexmech_scene nlohmann_json::nlohmann_json)
+  target_compile_options(coupled_modes PRIVATE -Wall -Wextra)
+endif()
+if(FLEXMECH_BUILD_VALIDATION)
+  # Simbody model against the reference formulation (compare_models, issue 6).
+  add_subdirectory(compare)
+endif()
+# Issue 8: speed/accuracy trade and stability at the extremes
+# (validation/work_precision/, validation/stability/, reports under validation/reports/).
+if(FLEXMECH_BUILD_VALIDATION)
+  # Highest retained natural frequency of the rod and shaft meshes (element layer only).
+  add_executable(stiff_modes work_precision/stiff_modes.cpp)
+  target_link_libraries(stiff_modes PRIVATE flexmech)
+  target_compile_options(stiff_modes PRIVATE -Wall -Wextra)
+endif()
+if(FLEXMECH_BUILD_VALIDATION AND benchmark_FOUND)
+  # Cost of one evaluation and one step against element count (fit: work_precision/fit_bench.py).
+  add_executable(bench_step bench/bench_step.cpp)
+  target_link_libraries(bench_step PRIVATE flexmech benchmark::benchmark)
+endif()

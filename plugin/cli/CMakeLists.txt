@@ -3,7 +3,14 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(MPI COMPONENTS CXX QUIET)
-add_executable(flexmech_cli flexmech_main.cpp Commands.cpp Sweep.cpp)
+add_executable(flexmech_cli flexmech_main.cpp Commands.cpp Sweep.cpp Visualize.cpp)
+# run --visualize: where Debian's libsimbody-dev put Simbody's visualizer program.
+find_program(FLEXMECH_SIMBODY_VISUALIZER NAMES simbody-visualizer simbody-visualizer_d
+             PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/simbody/libexec /usr/libexec/simbody NO_DEFAULT_PATH)
+if(FLEXMECH_SIMBODY_VISUALIZER)
+  get_filename_component(visualizer_dir "${FLEXMECH_SIMBODY_VISUALIZER}" DIRECTORY)
+  target_compile_definitions(flexmech_cli PRIVATE FLEXMECH_SIMBODY_VISUALIZER_DIR="${visualizer_dir}")
+endif()
 set_target_properties(flexmech_cli PROPERTIES OUTPUT_NAME flexmech)
 target_link_libraries(flexmech_cli PRIVATE flexmech_scene CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(flexmech_cli PRIVATE -Wall -Wextra)

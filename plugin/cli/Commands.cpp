@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "flexmech/Version.h"
+#include "Visualize.h"
 #include "flexmech/run/VtkSeriesWriter.h"
 #include "flexmech/scene/SceneModel.h"
 #include "flexmech/simbody/Campbell.h"
@@ -82,20 +83,32 @@ int runCommand(const Common& c) {
 
 RunResult runScene(const Common& c, const SceneDocument& doc, const std::string& outDir) {
   const SceneModel model(doc);
+  // The visualizer first: if it cannot be shown, nothing is run or written.
+  std::unique_ptr<RunVisualizer> viz;
+  if (c.visualize) viz = std::make_unique<RunVisualizer>(model.getSystem(), model.getPolylines(), c.magnification);
   fs::create_directories(outDir);
   const fs::path csvPath = fs::path(outDir) / "run.csv";
   std::ofstream csv(csvPath);
   std::unique_ptr<VtkSeriesWriter> vtk;
-  std::function<void(const SimTK::State&)> observer;
   if (c.vtk) {
     vtk = std::make_unique<VtkSeriesWriter>((fs::path(outDir) / "vtk").string());
     for (auto& line : model.getPolylines()) vtk->addPolyline(std::move(line));
-    observer = [&vtk](const SimTK::State& s) { vtk->writeFrame(s); };
   }
+  std::function<void(const SimTK::State&)> observer;
+  if (vtk || viz)
+    observer = [&vtk, &viz](const SimTK::State& s) {
+      if (vtk) vtk->writeFrame(s);
+      if (viz) viz->report(s);
+    };
   const RunResult r = runSimulation(model.getSystem(), model.getInitialState(), model.getProbes(),
                                                         model.getRunSettings(), csv, observer);
   if (vtk) vtk->writeIndex();
   nlohmann::json record = baseRecord("run", c, doc);
+  if (viz)
+    record["visualizer"] = {{"frames_shown", viz->getNumFramesShown()},
+                            {"window_lost", viz->isLost()},
+                            {"magnification", c.magnification},
+                            {"program", viz->getExecutable().directory + viz->getExecutable().name}};
   const auto& s = r.statistics;
   const auto& integ = model.getRunSettings().integrator;
   record["status"] = r.completed ? "completed" : "failed";
@@ -124,25 +137,61 @@ RunResult runScene(const Common& c, const SceneDocument& doc, const std::string&
 // --vary path=v1,v2,...: the values are TOML values separated by commas (no
 // arrays). Several --vary make a grid; points run in parallel on --jobs threads
 // (independent Simbody systems; results equal the same points run one by one).
-int modesCommand(const Common& c, double speed, int count) {
+int modesCommand(const Common& c, double speed, int count, double crankAngleDeg) {
   const SceneDocument doc = loadScene(c);
   const SceneModel model(doc);
-  const double omega = std::isnan(speed) ? model.getNominalSpeed() : speed;
-  const auto modes = model.getRotor().calcModes(omega);
+  const bool mechanism = model.hasMechanism();
+  if (!mechanism && !std::isnan(crankAngleDeg))
+    throw SceneError(c.scene, 0, "--crank-angle", "the scene has no [mechanism]: no crank to place");
+  // A mechanism: the coupled (or uncoupled) modes at the crank angle (CoupledModes.h);
+  // the speed is the rotor's reference speed, or the crank's for an uncoupled scene.
+  const double crankAngle = std::isnan(crankAngleDeg) ? 0.0 : crankAngleDeg * M_PI / 180;
+  const double nominal = mechanism && model.getMechanism().getCrank().isDriven()
+                             ? model.getMechanism().getOptions().crankSpeed
+                             : model.getNominalSpeed();
+  const double omega = std::isnan(speed) ? nominal : speed;
+  std::vector<CoupledMode> modes;
+  if (mechanism) {
+    modes = model.getMechanismModes().calcModes(crankAngle, omega);
+  } else {
+    for (const ComplexMode& m : model.getRotor().calcModes(omega)) {
+      CoupledMode cm;
+      static_cast<ComplexMode&>(cm) = m;
+      modes.push_back(cm);
+    }
+  }
   fs::create_directories(c.outDir);
   std::ofstream csv(fs::path(c.outDir) / "modes.csv");
   csv.precision(10);
-  csv << "mode,damped_frequency_rad_s,damped_frequency_hz,damping_ratio,whirl\n";
-  std::printf("modes at %.6g rad/s\n  #   frequency [Hz]   damping ratio   whirl\n", omega);
+  csv << "mode,damped_frequency_rad_s,damped_frequency_hz,damping_ratio,whirl"
+      << (mechanism ? ",location,rod_energy_share" : "") << "\n";
+  if (mechanism)
+    std::printf("modes at %.6g rad/s, crank angle %.6g deg\n  #   frequency [Hz]   damping ratio   whirl     "
+                "location  rod energy\n",
+                omega, crankAngle * 180 / M_PI);
+  else
+    std::printf("modes at %.6g rad/s\n  #   frequency [Hz]   damping ratio   whirl\n", omega);
   for (int k = 0; k < count && k < static_cast<int>(modes.size()); ++k) {
     const auto& m = modes[k];
     csv << k + 1 << ',' << m.dampedFrequency << ',' << m.dampedFrequency / (2 * M_PI) << ',' << m.dampingRatio << ','
-        << toString(m.whirl) << '\n';
-    std::printf("%3d %16.4f %15.5f   %s\n", k + 1, m.dampedFrequency / (2 * M_PI), m.dampingRatio,
-                toString(m.whirl));
+        << toString(m.whirl);
+    if (mechanism) csv << ',' << toString(m.location) << ',' << m.rodEnergyShare;
+    csv << '\n';
+    std::printf("%3d %16.4f %15.5f   %-9s", k + 1, m.dampedFrequency / (2 * M_PI), m.dampingRatio, toString(m.whirl));
+    if (mechanism) std::printf(" %-8s  %10.4f", toString(m.location), m.rodEnergyShare);
+    std::printf("\n");
   }
   nlohmann::json record = baseRecord("modes", c, doc);
   record["speed_rad_s"] = omega;
+  if (mechanism) {
+    const ConstrainedLinearizationOptions& o = model.getMechanismModes().getLinearizationOptions();
+    record["crank_angle_deg"] = std::isnan(crankAngleDeg) ? 0.0 : crankAngleDeg;
+    record["linearization"] = {{"q_step", o.qStep},
+                               {"relative_u_step", o.relativeUStep},
+                               {"operating_loads", o.operatingLoads},
+                               {"assumptions", "undeformed configuration at the crank angle with nominal spin; "
+                                               "time-varying geometry frozen (CoupledModes.h)"}};
+  }
   writeJson(fs::path(c.outDir) / "modes_record.json", record);
   return 0;
 }

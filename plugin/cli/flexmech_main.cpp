@@ -1,7 +1,7 @@
 // The flexmech command: run scenes without writing C++.
 //
-//   flexmech run SCENE [--set path=value]... [-o DIR] [--vtk]
-//   flexmech modes SCENE [--speed RAD_S] [--count N] [-o DIR]
+//   flexmech run SCENE [--set path=value]... [-o DIR] [--vtk] [--visualize [--magnify F]]
+//   flexmech modes SCENE [--speed RAD_S] [--crank-angle DEG] [--count N] [-o DIR]
 //   flexmech campbell SCENE --speeds A:B:N [--count N] [--orders 1,28] [-o DIR]
 //   flexmech sweep SCENE --vary path=v1,v2,... [--vary ...] [--jobs N] [--resume] [-o DIR]
 //   mpirun -np 4 flexmech sweep ...      (the same sweep across MPI ranks)
@@ -11,7 +11,8 @@
 //
 // Exit codes: 0 success; 1 a run (or a sweep point) failed part way, its rows
 // kept and its record marked failed; 2 bad input (scene or command line),
-// nothing run; 3 an unexpected internal error.
+// nothing run; 3 an unexpected internal error; 4 --visualize could not show the
+// model (no display, no visualizer program, no answer from it), nothing run.
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <cmath>
@@ -21,6 +22,7 @@
 
 #include "Commands.h"
 #include "Sweep.h"
+#include "Visualize.h"
 #include "flexmech/Version.h"
 #ifdef FLEXMECH_WITH_MPI
 #include "MpiWorkQueue.h"
@@ -53,12 +55,19 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "time response: CSV of probes and a JSON record");
   addCommon(run);
   run->add_flag("--vtk", common.vtk, "also write the deformed shafts as a VTK time series (OUTDIR/vtk/frame.pvd)");
+  run->add_flag("--visualize", common.visualize, "show the model in Simbody's visualizer (needs a display)");
+  run->add_option("--magnify", common.magnification, "--visualize: factor on the shafts' and rod's deflections")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   CLI::App* modes = app.add_subcommand("modes", "damped natural frequencies, damping ratios and whirl");
   addCommon(modes);
   double speed = std::nan("");
   int count = 10;
   modes->add_option("--speed", speed, "spin speed [rad/s] (default: the drive's)");
   modes->add_option("--count", count, "number of modes")->check(CLI::PositiveNumber);
+  double crankAngle = std::nan("");
+  modes->add_option("--crank-angle", crankAngle,
+                    "scenes with a mechanism: crank angle phi0 [deg] of the operating point (default 0)");
   CLI::App* campbell = app.add_subcommand("campbell", "Campbell diagram and critical speeds");
   addCommon(campbell);
   std::string speeds, orders = "1";
@@ -83,7 +92,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) return runCommand(common);
-    if (*modes) return modesCommand(common, speed, count);
+    if (*modes) return modesCommand(common, speed, count, crankAngle);
     if (*campbell) return campbellCommand(common, speeds, campbellCount, orders);
     if (*sweep) {
 #ifdef FLEXMECH_WITH_MPI
@@ -95,6 +104,9 @@ int main(int argc, char** argv) {
       LocalWorkQueue queue;
       return sweepCommand(common, sweepOptions, queue);
     }
+  } catch (const VisualizerUnavailable& e) {
+    std::cerr << "flexmech run: " << e.what() << "\n";
+    return kExitNoVisualizer;
   } catch (const SceneError& e) {
     std::cerr << "flexmech: " << e.what() << "\n";
     return kExitBadInput;

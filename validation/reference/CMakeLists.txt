@@ -6,6 +6,12 @@ target_include_directories(flexmech_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(flexmech_reference PUBLIC flexmech Eigen3::Eigen)
 target_compile_options(flexmech_reference PRIVATE -Wall -Wextra)
 
+# Scene files mapped onto the reference's parameters: the scene library reads the
+# TOML (no Simbody part is built); the physics stays in flexmech_reference.
+add_library(flexmech_reference_scene STATIC src/ReferenceScene.cpp)
+target_link_libraries(flexmech_reference_scene PUBLIC flexmech_reference flexmech_scene)
+target_compile_options(flexmech_reference_scene PRIVATE -Wall -Wextra)
+
 if(FLEXMECH_BUILD_VALIDATION)
   find_package(nlohmann_json 3 REQUIRED)
   add_executable(reference_run reference_run.cpp)

@@ -18,31 +18,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "flexmech_reference/ParametersJson.h"
 #include "flexmech_reference/ReferenceModel.h"
 
 using namespace flexmech_reference;
 
 namespace {
-
-nlohmann::json parametersJson(const ReferenceParameters& p) {
-  return {{"shaftE", p.shaftE}, {"shaftG", p.shaftG}, {"shaftDensity", p.shaftDensity},
-          {"shaftRadius", p.shaftRadius}, {"shaftShearFactor", p.shaftShearFactor},
-          {"bearingK", p.bearingK}, {"bearingC", p.bearingC}, {"gearMass", p.gearMass},
-          {"gearIp", p.gearIp}, {"gearId", p.gearId}, {"teeth", {p.teeth1, p.teeth2}},
-          {"baseRadii", {p.baseRadius1, p.baseRadius2}}, {"meshK", p.meshK}, {"meshC", p.meshC},
-          {"pressureAngle", p.pressureAngle}, {"transmissionError", p.transmissionError},
-          {"speed", p.speed},
-          {"drive", p.drive == DriveModel::PrescribedSpeed ? "prescribed speed at station 1" : "free"},
-          {"rodLength", p.rodLength}, {"lg", p.lg}, {"lc", p.lc}, {"rodE", p.rodE}, {"rodG", p.rodG},
-          {"rodShearFactor", p.rodShearFactor}, {"rodI", p.rodI}, {"rodRhoA", p.rodRhoA},
-          {"rodSide", p.rodSide}, {"crankMass", p.crankMass},
-          {"regionA_n", p.regionA}, {"regionB_m", p.regionB},
-          {"angleLaw", p.angleLaw == RodAngleLaw::ExactLawOfSines ? "exact law of sines" : "printed Eq. (28)"},
-          {"keepRdot", p.keepRdot}, {"initialCrankAngle", p.initialCrankAngle},
-          {"coupled", p.coupled},
-          {"uncoupledCrankSpeed", std::isfinite(p.uncoupledCrankSpeed) ? nlohmann::json(p.uncoupledCrankSpeed)
-                                                                        : nlohmann::json("driven-shaft nominal")}};
-}
 
 nlohmann::json runScene(ReferenceParameters p, bool coupled, double duration, double step,
                         int every, const std::filesystem::path& out) {
@@ -90,7 +71,7 @@ nlohmann::json runScene(ReferenceParameters p, bool coupled, double duration, do
               "max |energy residual| %.3e J; CPU %.2f s (%.1f s per simulated s)\n",
               name.c_str(), std::abs(peakV), peakVt, peakVpin, peakW, peakU, peakGamma, peakBeta, maxResidual,
               cpu, cpu / duration);
-  return {{"scene", name}, {"parameters", parametersJson(p)}, {"crank_speed", model.getCrankSpeed()}, {"duration", duration}, {"step", step},
+  return {{"scene", name}, {"parameters", calcParametersJson(p)}, {"crank_speed", model.getCrankSpeed()}, {"duration", duration}, {"step", step},
           {"output_every", every}, {"independent_coordinates", model.getNumIndependent()},
           {"cpu_seconds", cpu}, {"wall_seconds", wall}, {"cpu_seconds_per_simulated_second", cpu / duration},
           {"peak_tip_v", peakV}, {"peak_tip_v_time", peakVt}, {"peak_abs_tip_w", peakW},

@@ -79,8 +79,6 @@ LateralPairs lateralPairs(const SystemMatrices& s) {
   return {};
 }
 
-namespace {
-
 // A mode whirls if a meaningful share of its kinetic energy (diagonal mass
 // weighting) is in the lateral pairs; torsional or axial modes whose lateral
 // components are rounding noise are labelled None.
@@ -96,8 +94,6 @@ Whirl classifyWhirl(const Eigen::VectorXcd& shape, const LateralPairs& pairs, co
   if (amplitude == 0 || lateralEnergy <= 1e-6 * energy || std::abs(sense) <= 1e-6 * amplitude) return Whirl::None;
   return sense < 0 ? Whirl::Forward : Whirl::Backward;
 }
-
-}  // namespace
 
 std::vector<ComplexMode> calcStateSpaceModes(const Matrix& M, const Matrix& C, const Matrix& K,
                                              const LateralPairs& pairs) {

@@ -6,4 +6,6 @@ target_sources(flexmech PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/FlexibleRod.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/SlidingJoint.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/QuickReturnMechanism.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/ConstrainedLinearization.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/CoupledModes.cpp
 )

@@ -116,6 +116,9 @@ void RunSettings::validate() const {
   if (!(outputInterval > 0) || !std::isfinite(outputInterval) || outputInterval > duration)
     throw std::invalid_argument("run: output interval must be positive and at most the duration (got " +
                                 std::to_string(outputInterval) + " s)");
+  if (!(cpuLimit >= 0) || !std::isfinite(cpuLimit))
+    throw std::invalid_argument("run: cpu_limit must be zero (none) or positive (got " + std::to_string(cpuLimit) +
+                                " s)");
   integrator.validate();
 }
 
@@ -153,6 +156,13 @@ RunResult runSimulation(const SimTK::MultibodySystem& system, const SimTK::State
     } else {
       integ = makeIntegrator(system, settings.integrator);
       stepper = std::make_unique<SimTK::TimeStepper>(system, *integ);
+      if (settings.cpuLimit > 0) {
+        // Return to us every kCpuCheckSteps steps so the CPU limit can be checked;
+        // the TimeStepper then also returns at the start of the interval, which
+        // the loop below steps on from.
+        integ->setInternalStepLimit(kCpuCheckSteps);
+        stepper->setReportAllSignificantStates(true);
+      }
       stepper->initialize(s);
     }
   } catch (const std::exception& e) {
@@ -161,21 +171,31 @@ RunResult runSimulation(const SimTK::MultibodySystem& system, const SimTK::State
   }
 
   const SimTK::State* current = integ ? &integ->getState() : &s;
+  auto overCpuLimit = [&] {
+    if (settings.cpuLimit <= 0 || threadCpuSeconds() - cpu0 <= settings.cpuLimit) return false;
+    std::ostringstream out;
+    out << "CPU limit of " << settings.cpuLimit << " s reached " << at(current->getTime()) << " after "
+        << (integ ? integ->getNumStepsTaken() : result.statistics.stepsTaken)
+        << " steps (run.cpu_limit; the step the integrator needs may be far below the output interval)";
+    result.failure = out.str();
+    return true;
+  };
   for (long k = 0; k <= outputs; ++k) {
     const double target = k == outputs ? tEnd : t0 + k * settings.outputInterval;
     try {
       if (k > 0) {
         if (integ) {
-          stepper->stepTo(target);
-          if (integ->isSimulationOver() && integ->getTime() < target * (1 - 1e-12)) {
+          do stepper->stepTo(target);
+          while (settings.cpuLimit > 0 && integ->getTime() < target && !integ->isSimulationOver() && !overCpuLimit());
+          if (result.failure.empty() && integ->isSimulationOver() && integ->getTime() < target * (1 - 1e-12)) {
             result.failure = "integrator ended " + at(integ->getTime()) + ": " +
                              SimTK::Integrator::getTerminationReasonString(integ->getTerminationReason());
           }
         } else {
           const double span = target - s.getTime();
           const long n = std::max(1L, static_cast<long>(std::ceil(span / settings.integrator.fixedStep - 1e-9)));
-          for (long i = 0; i < n; ++i) stepRk4(system, s, span / n, settings.integrator.constraintTolerance,
-                                               result.statistics);
+          for (long i = 0; i < n && !(i % kCpuCheckSteps == 0 && overCpuLimit()); ++i)
+            stepRk4(system, s, span / n, settings.integrator.constraintTolerance, result.statistics);
         }
       }
       if (result.failure.empty()) {

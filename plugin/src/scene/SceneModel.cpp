@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "flexmech/element/BeamProperties.h"
+#include "flexmech/scene/SceneMaterials.h"
 
 namespace flexmech::scene {
 namespace {
@@ -32,6 +33,8 @@ auto withContext(const SceneTable& table, const std::string& key, F&& f) -> decl
     throw table.makeError(key, e.what());
   }
 }
+
+}  // namespace
 
 Material readMaterial(const SceneTable& t, const std::string& name) {
   t.requireOnly({"E", "G", "nu", "density"});
@@ -78,6 +81,8 @@ std::map<std::string, Material> readMaterials(const SceneTable& root) {
   return materials;
 }
 
+namespace {
+
 std::string namesOf(const std::map<std::string, Material>& m) {
   std::string out;
   for (const auto& [k, v] : m) out += (out.empty() ? "'" : ", '") + k + "'";
@@ -109,6 +114,9 @@ int SceneModel::findNode(const SceneTable& t, int shaft, const std::string& key)
 }
 
 SceneModel::SceneModel(const SceneDocument& document) : matter_(system_), forces_(system_) {
+  // Pictures (run --visualize) draw the shafts and the rod through their nodes
+  // (PolylineDecorations); Simbody's default frame on every node body hides them.
+  matter_.setShowDefaultGeometry(false);
   const SceneTable root = document.getRoot();
   root.requireOnly({"scene", "materials", "sections", "shafts", "disks", "bearing", "bearings", "gear_pairs",
                     "drive", "mechanism", "integrator", "run", "probes"});
@@ -141,8 +149,9 @@ SceneModel::SceneModel(const SceneDocument& document) : matter_(system_), forces
     throw integrator.makeError("fixed_step", "missing: type 'rk4-fixed' needs a positive fixed_step [s]");
   withContext(integrator, "type", [&] { integ.validate(); });
   const SceneTable run = root.getTable("run");
-  run.requireOnly({"duration", "output_interval"});
+  run.requireOnly({"duration", "output_interval", "cpu_limit"});
   run_.duration = run.getPositive("duration");
+  run_.cpuLimit = run.getNonNegative("cpu_limit", 0);
   run_.outputInterval = run.getPositive("output_interval");
   if (run_.outputInterval > run_.duration)
     throw run.makeError("output_interval", "must not exceed the duration (" + format(run_.duration) + " s)");
@@ -160,6 +169,9 @@ SceneModel::SceneModel(const SceneDocument& document) : matter_(system_), forces
   if (mechanism_) {
     mechanism_->initialize(initial_);
     system_.realize(initial_, SimTK::Stage::Velocity);
+    mechanismModes_ = mechanism_->getCrank().isDriven()
+                          ? std::make_unique<CoupledModalAnalysis>(system_, *mechanism_)
+                          : std::make_unique<CoupledModalAnalysis>(*rotor_, *mechanism_);
   }
   buildProbes(root);
 }
@@ -394,9 +406,15 @@ const RotorModel& SceneModel::getRotor() const {
   if (!rotor_) throw SceneError(file_, 0, "shafts", "the scene has no shafts: no rotor to analyse");
   if (mechanism_)
     throw SceneError(file_, 0, "mechanism",
-                     "modal analysis of a rotor with the mechanism attached is not available yet; "
-                     "remove [mechanism] to analyse the rotor alone");
+                     "the rotor carries the mechanism: 'modes --crank-angle' gives the coupled modes at a crank "
+                     "angle; Campbell diagrams of the coupled system are not available (remove [mechanism] to "
+                     "analyse the rotor alone)");
   return *rotor_;
+}
+
+const CoupledModalAnalysis& SceneModel::getMechanismModes() const {
+  if (!mechanismModes_) throw SceneError(file_, 0, "mechanism", "the scene has no [mechanism]");
+  return *mechanismModes_;
 }
 
 void SceneModel::buildMechanism(const SceneTable& root) {
@@ -482,7 +500,8 @@ std::vector<VtkSeriesWriter::Polyline> SceneModel::getPolylines() const {
     lines.push_back(std::move(line));
     const Crank& crank = mechanism_->getCrank();
     lines.push_back({"crank", {{crank.getBody(), SimTK::Vec3(0)},
-                               {crank.getBody(), SimTK::Vec3(mechanism_->getOptions().crankLength, 0, 0)}}});
+                               {crank.getBody(), SimTK::Vec3(mechanism_->getOptions().crankLength, 0, 0)}},
+                     /*deformable=*/false});
   }
   return lines;
 }

@@ -102,6 +102,7 @@ RodGeometry rodGeometry(const ReferenceParameters& p) {
   g.EA = bp.EA; g.EI = bp.EIz; g.kGA = bp.kGAy; g.rhoA = bp.rhoA; g.rhoI = bp.rhoIz;
   g.exact = p.angleLaw == RodAngleLaw::ExactLawOfSines;
   g.keepRdot = p.keepRdot;
+  g.rigidHalfMass = p.rodMass == RodMass::RigidHalfElements;
   return g;
 }
 

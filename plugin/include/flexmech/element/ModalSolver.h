@@ -67,6 +67,10 @@ struct ComplexMode {
 using LateralPairs = std::vector<std::pair<int, int>>;
 LateralPairs lateralPairs(const SystemMatrices& system);
 
+/// Whirl of a mode shape (rule above): shape on any coordinates, pairs of
+/// (V, W) indices into it, massDiagonal the weights of the energy test.
+Whirl classifyWhirl(const Eigen::VectorXcd& shape, const LateralPairs& pairs, const Eigen::VectorXd& massDiagonal);
+
 /// Modes sorted by damped frequency, one per conjugate pair (real roots last,
 /// by magnitude). Throws std::runtime_error as calcUndampedModes does.
 std::vector<ComplexMode> calcStateSpaceModes(const Matrix& M, const Matrix& C, const Matrix& K,

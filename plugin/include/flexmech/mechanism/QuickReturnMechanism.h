@@ -35,6 +35,7 @@ Probes
 
 #include "SimTKsimbody.h"
 #include "flexmech/element/ModalSolver.h"
+#include "flexmech/mechanism/ConstrainedLinearization.h"
 #include "flexmech/mechanism/Crank.h"
 #include "flexmech/mechanism/FlexibleRod.h"
 #include "flexmech/mechanism/QuickReturnGeometry.h"
@@ -112,17 +113,5 @@ class QuickReturnMechanism {
   SlidingJoint joint_;
   PowerMeter driveMeter_, dampingMeter_;
 };
-
-/// Linearization of a constrained Simbody model about a state (requires qdot = u for
-/// every mobilizer): M from SimbodyMatterSubsystem::calcM, K by central differences
-/// of calcResidualForceIgnoringConstraints (applied forces re-evaluated), and the
-/// constraints eliminated by projecting onto the null space N of G (calcG):
-/// Mr = N^T M N, Kr = N^T K N (K symmetrized). Exact when the constraint
-/// multipliers vanish at the state (an unloaded equilibrium).
-struct ConstrainedLinearization {
-  Eigen::MatrixXd M, K, G, N, Mr, Kr;
-};
-ConstrainedLinearization linearizeConstrained(const SimTK::MultibodySystem& system, const SimTK::State& state,
-                                              double step = 1e-7);
 
 }  // namespace flexmech

@@ -10,7 +10,13 @@ a failure, never a silent NaN, when:
     satisfied, a force element reports bad input): the message names the
     time and Simbody's reason;
   - a probe is NaN or infinite: the message names the column and the time;
-  - the integrator ends for any reason before the end time.
+  - the integrator ends for any reason before the end time;
+  - the run's thread CPU time passes RunSettings::cpuLimit (if set): the
+    message names the limit, the time reached and the steps taken, so a run
+    that would take hours (extreme stiffness, an impossible tolerance) ends
+    clearly instead of hanging. The limit is checked every kCpuCheckSteps
+    internal steps (Integrator::setInternalStepLimit; the step sequence and
+    the results are the same as without a limit).
 */
 #include <functional>
 #include <iosfwd>
@@ -36,8 +42,12 @@ struct RunSettings {
   double outputInterval = 0;  ///< [s], > 0
   IntegratorSettings integrator;
   bool showProgress = true;   ///< the bar still draws only on a terminal
+  double cpuLimit = 0;        ///< [s] of thread CPU; 0 = no limit (scene key run.cpu_limit)
   void validate() const;
 };
+
+/// How many internal steps run between two checks of RunSettings::cpuLimit.
+constexpr int kCpuCheckSteps = 50;
 
 struct IntegratorStatistics {
   long stepsAttempted = 0, stepsTaken = 0, errorTestFailures = 0, convergenceTestFailures = 0;

@@ -13,15 +13,13 @@ so a viewer can magnify deflections with a Warp By Vector filter.
 #include <vector>
 
 #include "SimTKsimbody.h"
+#include "flexmech/run/BodyPolyline.h"
 
 namespace flexmech {
 
 class VtkSeriesWriter {
  public:
-  struct Polyline {
-    std::string name;
-    std::vector<std::pair<SimTK::MobilizedBody, SimTK::Vec3>> points;  ///< body and p_BP
-  };
+  using Polyline = BodyPolyline;
 
   /// Files go to `directory` (created), named `stem`_NNNNN.vtp and `stem`.pvd.
   VtkSeriesWriter(std::string directory, std::string stem = "frame");

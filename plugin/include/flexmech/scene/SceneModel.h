@@ -34,7 +34,8 @@ says _deg). Keys not listed are errors.
                    type), torque [N m] (constant-torque)
     [integrator]   type, accuracy, constraint_tolerance, fixed_step,
                    max_step, order_limit (IntegratorSettings.h)
-    [run]          duration, output_interval
+    [run]          duration, output_interval, cpu_limit [s of CPU; 0 =
+                   none: the run then fails with a message naming the limit]
     [mechanism]    the quick-return mechanism (QuickReturnMechanism.h):
                    pivot_distance l_g [m] (A at l_g along +Z from the crank
                    centre O), geometry = "law-of-sines" | "printed-eq28",
@@ -71,6 +72,7 @@ with an uncoupled mechanism needs no shafts.
 #include "flexmech/simbody/FlexibleShaft.h"
 #include "flexmech/simbody/GearMesh.h"
 #include "flexmech/simbody/RotorModel.h"
+#include "flexmech/mechanism/CoupledModes.h"
 #include "flexmech/mechanism/QuickReturnMechanism.h"
 
 namespace flexmech::scene {
@@ -89,9 +91,13 @@ class SceneModel {
   /// Undeformed, spinning at the nominal speeds, realized to Stage::Velocity.
   const SimTK::State& getInitialState() const { return initial_; }
   /// The rotor for modal analysis and Campbell diagrams. Throws SceneError if the
-  /// scene has no shafts, or a mechanism (whose constraints the rotor's
-  /// linearization does not handle yet).
+  /// scene has no shafts, or a mechanism (use getMechanismModes: the rotor's own
+  /// linearization does not handle the joint's constraints).
   const RotorModel& getRotor() const;
+  /// Modes of a scene with a mechanism at a given crank angle (CoupledModes.h):
+  /// coupled to the rotor, or the uncoupled mechanism alone. Throws SceneError if
+  /// the scene has no mechanism.
+  const CoupledModalAnalysis& getMechanismModes() const;
   bool hasMechanism() const { return mechanism_ != nullptr; }
   const QuickReturnMechanism& getMechanism() const { return *mechanism_; }
   double getNominalSpeed() const { return speed_; }
@@ -132,6 +138,7 @@ class SceneModel {
   std::vector<Probe> probes_;
   std::unique_ptr<RotorModel> rotor_;
   std::unique_ptr<QuickReturnMechanism> mechanism_;
+  std::unique_ptr<CoupledModalAnalysis> mechanismModes_;
   std::string file_;
   SimTK::State initial_;
 };

@@ -88,6 +88,9 @@ class RotorModel {
   void setDrive(const Drive& drive, double speedRatio = 1.0);
   int getNumShafts() const { return static_cast<int>(shafts_.size()); }
   const FlexibleShaft& getShaft(int i) const { return shafts_.at(i).shaft; }
+  /// Omega_s / Omega of shaft i.
+  double getSpeedRatio(int i) const { return shafts_.at(i).ratio; }
+  const SimTK::MultibodySystem& getSystem() const { return system_; }
 
   /// The reference state at speed Omega (realized to Stage::Velocity).
   SimTK::State calcSteadySpinState(double speed) const;

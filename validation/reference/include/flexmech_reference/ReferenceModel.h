@@ -38,6 +38,10 @@ using Matrix = Eigen::MatrixXd;
 
 enum class RodAngleLaw { ExactLawOfSines, PrintedEq28 };
 enum class DriveModel { PrescribedSpeed, Free };
+/// Rod kinetic energy: the paper's consistent interpolation (Eqs. (19)-(22)), or the
+/// rigid halves of each element (the Simbody rod's default node inertia, NodeMass.h),
+/// for separating the mass representation from the other differences between the models.
+enum class RodMass { Consistent, RigidHalfElements };
 
 struct ReferenceParameters {
   // --- shafts (NOTES.md data) ---
@@ -71,6 +75,7 @@ struct ReferenceParameters {
   int regionB = 2;                ///< m: elements from the joint to B (region 1)
   RodAngleLaw angleLaw = RodAngleLaw::ExactLawOfSines;
   bool keepRdot = true;           ///< keep the rdot_i terms of Eq. (21) (the paper's)
+  RodMass rodMass = RodMass::Consistent;  ///< the paper's consistent mass by default
   double initialCrankAngle = 0;   ///< phi0 at t = 0 [rad]
   // --- scene ---
   bool coupled = true;            ///< false: uncoupled (all deflections at O zero)

@@ -34,6 +34,9 @@ struct RodGeometry {
   double EA = 0, EI = 0, kGA = 0, rhoA = 0, rhoI = 0;
   bool exact = true;          ///< law of sines (true) or printed Eq. (28)
   bool keepRdot = true;       ///< keep rdot_i of Eq. (21)
+  /// Kinetic energy of the rod elements from the rigid halves of each element
+  /// (RodMass::RigidHalfElements) instead of the consistent interpolation.
+  bool rigidHalfMass = false;
 };
 
 flexmech::BeamProperties rodProperties(const ReferenceParameters& p);
@@ -43,6 +46,12 @@ constexpr double kRodGp[4] = {0.0694318442029737, 0.3300094782075719, 0.66999052
                               0.9305681557970263};
 constexpr double kRodGw[4] = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
                               0.1739274225687269};
+/// Two-point Gauss-Legendre on each half [0, 1/2], [1/2, 1] of an element (points 0, 1 on
+/// the half next to node 1, points 2, 3 next to node 2; weight 1/4 each): exact for the
+/// rigid-half-element kinetic energy, whose integrand is quadratic on each half.
+constexpr double kRodHalfGp[4] = {0.25 - 0.25 / 1.7320508075688772, 0.25 + 0.25 / 1.7320508075688772,
+                                  0.75 - 0.25 / 1.7320508075688772, 0.75 + 0.25 / 1.7320508075688772};
+constexpr double kRodHalfGw = 0.25;
 
 template <class S>
 struct RodKinematics {
@@ -141,6 +150,26 @@ RodFields<R> interpolateRod(const BendingShapeT<SF>& b, double a, const SF& l, c
   return f;
 }
 
+/// Rigid-half-element fields (the node-body inertia of NodeMass.h,
+/// MassRepresentation::RigidHalfElements, written as a velocity field): the half
+/// [0, l/2] moves rigidly with node 1, [l/2, l] with node 2, in the small-angle form
+/// of the rod frame, with d = x - x_node:
+///   u = u_k, v = v_k + gamma_k d, w = w_k - beta_k d, beta = beta_k, gamma = gamma_k.
+/// Only the kinetic energy uses it; the strain energy keeps the shape functions.
+template <class SF, class S, class R = decltype(std::declval<SF>() * std::declval<S>())>
+RodFields<R> interpolateRodRigidHalf(double a, const SF& l, const S* q) {
+  const int k = a < 0.5 ? 0 : 5;
+  const SF d = (a < 0.5 ? a : a - 1.0) * l;
+  RodFields<R> f;
+  f.u = R(q[k]);
+  f.v = q[k + 1] + d * q[k + 4];
+  f.w = q[k + 2] - d * q[k + 3];
+  f.beta = R(q[k + 3]);
+  f.gamma = R(q[k + 4]);
+  f.du = f.dv = f.dw = f.dbeta = f.dgamma = R(0.0);  // not used (kinetic energy only)
+  return f;
+}
+
 /// Rod element e: kinetic energy Eq. (22) as 7 squared velocity components per Gauss
 /// point (vel scaled by sqrt(l) so that the weights are constants):
 ///   i_r:  sqrt(l) (rdot_i + udot - v phidot)
@@ -152,7 +181,9 @@ struct RodElementTerms {
   RodGeometry geo;
   int element = 0;
   static constexpr int kTerms = 28;
-  double weight(int c) const { return (c % 7 < 3 ? geo.rhoA : geo.rhoI) * kRodGw[c / 7]; }
+  double weight(int c) const {
+    return (c % 7 < 3 ? geo.rhoA : geo.rhoI) * (geo.rigidHalfMass ? kRodHalfGw : kRodGw[c / 7]);
+  }
 
   /// x of type SX (the results' type S in pass A), rates s of type SS (double in pass A).
   template <class SX, class SS, class S>
@@ -188,15 +219,15 @@ struct RodElementTerms {
       const double a = kRodGp[g];
       const BendingShapeT<SF> b = calcBendingShapeT(a, l, phiShear);
       const RodFields<SX> f = interpolateRod(b, a, l, x);
-      const auto fd = interpolateRod(b, a, l, s);
       S* v = vel + 7 * g;
-      v[0] = sl * (rdot + fd.u - f.v * phidot);
-      v[1] = sl * (fd.v + phidot * ((r + a * l) + f.u));
-      v[2] = sl * fd.w;
-      v[3] = sl * fd.beta;
-      v[4] = sl * fd.gamma;
-      v[5] = sl * (phidot * f.beta);
-      v[6] = sl * (phidot * f.gamma);
+      if (geo.rigidHalfMass) {
+        const double ah = kRodHalfGp[g];
+        const RodFields<SX> fh = interpolateRodRigidHalf(ah, l, x);
+        const auto fdh = interpolateRodRigidHalf(ah, l, s);
+        setVelocityTerms(v, sl, rdot, phidot, r + ah * l, fh, fdh);
+      } else {
+        setVelocityTerms(v, sl, rdot, phidot, r + a * l, f, interpolateRod(b, a, l, s));
+      }
       if constexpr (std::is_same_v<SX, S>) {
         if (U) {
           const SX sy = f.dv - f.gamma, sz = f.dw + f.beta;
@@ -209,6 +240,19 @@ struct RodElementTerms {
     if constexpr (std::is_same_v<SX, S>) {
       if (U) *U = 0.5 * energy;
     }
+  }
+
+  /// The 7 velocity components at a point at distance rx from A (fields f, rates fd).
+  template <class S, class SF, class FX, class FS>
+  static void setVelocityTerms(S* v, const SF& sl, const S& rdot, const S& phidot, const SF& rx,
+                               const FX& f, const FS& fd) {
+    v[0] = sl * (rdot + fd.u - f.v * phidot);
+    v[1] = sl * (fd.v + phidot * (rx + f.u));
+    v[2] = sl * fd.w;
+    v[3] = sl * fd.beta;
+    v[4] = sl * fd.gamma;
+    v[5] = sl * (phidot * f.beta);
+    v[6] = sl * (phidot * f.gamma);
   }
 };
 

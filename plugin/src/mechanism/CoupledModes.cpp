@@ -1,0 +1,173 @@
+#include "flexmech/mechanism/CoupledModes.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace flexmech {
+
+const char* toString(ModeLocation l) { return l == ModeLocation::Rod ? "rod" : "rotor"; }
+
+CoupledModalAnalysis::CoupledModalAnalysis(const RotorModel& rotor, const QuickReturnMechanism& mechanism)
+    : system_(rotor.getSystem()), rotor_(&rotor), mechanism_(mechanism) {
+  if (mechanism.getCrank().isDriven())
+    throw std::invalid_argument("CoupledModalAnalysis: the crank is driven, not welded to the rotor "
+                                "(use the constructor without a rotor)");
+}
+
+CoupledModalAnalysis::CoupledModalAnalysis(const SimTK::MultibodySystem& system, const QuickReturnMechanism& mechanism)
+    : system_(system), mechanism_(mechanism) {
+  if (!mechanism.getCrank().isDriven())
+    throw std::invalid_argument("CoupledModalAnalysis: the crank is welded to a body; pass the RotorModel "
+                                "that holds it");
+}
+
+void CoupledModalAnalysis::findCoordinates() const {
+  if (found_) return;
+  if (!system_.systemTopologyHasBeenRealized()) system_.realizeTopology();
+  const SimTK::State& s = system_.getDefaultState();
+  const FlexibleRod& rod = mechanism_.getRod();
+  rod_.clear();
+  for (int i = 0; i < rod.getNumNodes(); ++i) {
+    const SimTK::MobilizedBody& b = rod.getNodeBody(i);
+    for (int k = 0; k < b.getNumU(s); ++k) rod_.push_back(int(b.getFirstUIndex(s)) + k);
+  }
+  whirlPairs_.clear();
+  signs_.clear();
+  if (rotor_) {
+    const SimTK::SimbodyMatterSubsystem& matter = system_.getMatterSubsystem();
+    auto uIndex = [&](const MobilityRef& m) {
+      return int(matter.getMobilizedBody(m.body).getFirstUIndex(s)) + m.mobility;
+    };
+    for (int i = 0; i < rotor_->getNumShafts(); ++i) {
+      const FlexibleShaft& shaft = rotor_->getShaft(i);
+      for (int n = 0; n < shaft.getNumNodes(); ++n) {
+        if (!shaft.carries(n, Uy) || !shaft.carries(n, Uz)) continue;
+        const MobilityRef v = shaft.getMobility(n, Uy), w = shaft.getMobility(n, Uz);
+        signs_.emplace_back(uIndex(v), v.sign);
+        signs_.emplace_back(uIndex(w), w.sign);
+        if (rotor_->getSpeedRatio(i) < 0) whirlPairs_.emplace_back(uIndex(w), uIndex(v));
+        else whirlPairs_.emplace_back(uIndex(v), uIndex(w));
+      }
+    }
+  }
+  found_ = true;
+}
+
+const std::vector<int>& CoupledModalAnalysis::getRodMobilities() const {
+  findCoordinates();
+  return rod_;
+}
+
+SimTK::State CoupledModalAnalysis::calcOperatingPoint(double phi0, double speed) const {
+  if (!std::isfinite(phi0) || !std::isfinite(speed)) {
+    std::ostringstream o;
+    o << "CoupledModalAnalysis: the crank angle and the speed must be finite (got " << phi0 << " rad, " << speed
+      << " rad/s)";
+    throw std::invalid_argument(o.str());
+  }
+  findCoordinates();
+  const Crank& crank = mechanism_.getCrank();
+  const FlexibleRod& rod = mechanism_.getRod();
+  SimTK::State s;
+  if (rotor_) {
+    s = rotor_->calcSteadySpinState(speed);
+    // Spin angles ratio_s * Theta keep the mesh undeflected; the crank angle is
+    // affine in Theta (slope +-ratio of the crank's shaft), found from two trials.
+    auto crankAngleAt = [&](double theta) {
+      for (int i = 0; i < rotor_->getNumShafts(); ++i) {
+        const FlexibleShaft& shaft = rotor_->getShaft(i);
+        for (int n = 0; n < shaft.getNumNodes(); ++n)
+          if (shaft.carries(n, Rx)) shaft.setNodeDisplacement(s, n, Rx, rotor_->getSpeedRatio(i) * theta);
+      }
+      system_.realize(s, SimTK::Stage::Position);
+      return mechanism_.calcCrankAngle(s);
+    };
+    const double a0 = crankAngleAt(0), a1 = crankAngleAt(0.1);
+    const double slope = std::remainder(a1 - a0, 2 * M_PI) / 0.1;
+    if (!(std::abs(slope) > 1e-6))
+      throw std::invalid_argument("CoupledModalAnalysis: the crank does not turn with the rotor's spin (is it "
+                                  "welded to a node that carries the spin?)");
+    const double a = crankAngleAt(std::remainder(phi0 - a0, 2 * M_PI) / slope);
+    if (std::abs(std::remainder(a - phi0, 2 * M_PI)) > 1e-9)
+      throw std::logic_error("CoupledModalAnalysis: could not set the crank angle");
+  } else {
+    s = system_.getDefaultState();
+    crank.setAngle(s, phi0);
+    crank.setSpeed(s, speed);
+    system_.realize(s, SimTK::Stage::Position);
+  }
+  for (int i = 1; i < rod.getNumNodes(); ++i)
+    for (int dof : {Ux, Uy, Uz, Rx, Ry, Rz}) {
+      if (!rod.getNodeLink(i).carries(dof)) continue;
+      rod.setNodeDisplacement(s, i, dof, 0);
+      rod.setNodeVelocity(s, i, dof, 0);
+    }
+  // Rod on the line A -> J: the angle from the pin's zero position to J - A about
+  // the pin axis z, and the rate z . (d x ddot) / |d|^2 (d projected normal to z).
+  const SimTK::MobilizedBody& root = rod.getRootBody();
+  rod.setRootAngle(s, 0);
+  system_.realize(s, SimTK::Stage::Position);
+  const SimTK::Vec3 x0 = root.getBodyRotation(s).x(), z = root.getBodyRotation(s).z();
+  const SimTK::Vec3 A = root.getBodyOriginLocation(s);
+  SimTK::Vec3 d = crank.getBody().findStationLocationInGround(s, crank.getPinStation()) - A;
+  d -= (~d * z) * z;
+  rod.setRootAngle(s, std::atan2(~(x0 % d) * z, ~x0 * d));
+  rod.setRootRate(s, 0);
+  system_.realize(s, SimTK::Stage::Velocity);
+  const SimTK::Vec3 dDot = crank.getBody().findStationVelocityInGround(s, crank.getPinStation());
+  rod.setRootRate(s, ~(d % dDot) * z / d.normSqr());
+  system_.realize(s, SimTK::Stage::Velocity);
+  double worst = 0;
+  for (int i = 0; i < s.getNQErr(); ++i) worst = std::max(worst, std::abs(s.getQErr()[i]));
+  for (int i = 0; i < s.getNUErr(); ++i) worst = std::max(worst, std::abs(s.getUErr()[i]) / std::max(1.0, std::abs(speed)));
+  if (worst > 1e-9) {
+    std::ostringstream o;
+    o << "CoupledModalAnalysis: the operating point violates the constraints by " << worst;
+    throw std::logic_error(o.str());
+  }
+  return s;
+}
+
+ConstrainedLinearization CoupledModalAnalysis::linearize(double phi0, double speed) const {
+  return linearizeConstrained(system_, calcOperatingPoint(phi0, speed), options_);
+}
+
+std::vector<CoupledMode> CoupledModalAnalysis::calcModes(double phi0, double speed) const {
+  return calcModes(linearize(phi0, speed));
+}
+
+std::vector<CoupledMode> CoupledModalAnalysis::calcModes(const ConstrainedLinearization& L) const {
+  findCoordinates();
+  if (L.M.rows() == 0 || L.N.rows() != L.M.rows())
+    throw std::invalid_argument("CoupledModalAnalysis::calcModes: not a linearization of this system");
+  const Eigen::VectorXd massDiagonal = L.M.diagonal().cwiseAbs();
+  std::vector<bool> isRod(L.M.rows(), false);
+  for (int i : rod_) isRod.at(i) = true;
+  std::vector<CoupledMode> out;
+  for (const ComplexMode& m : calcStateSpaceModes(L.Mr, L.Cr, L.Kr)) {
+    CoupledMode c;
+    static_cast<ComplexMode&>(c) = m;
+    Eigen::VectorXcd x = L.N * m.shape;
+    Eigen::Index imax = 0;
+    x.cwiseAbs().maxCoeff(&imax);
+    if (std::abs(x(imax)) > 0) x /= x(imax);
+    const Eigen::VectorXcd Mx = L.M * x;
+    double rodEnergy = 0, energy = 0;
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+      const double e = (std::conj(x(i)) * Mx(i)).real();
+      energy += e;
+      if (isRod[i]) rodEnergy += e;
+    }
+    c.rodEnergyShare = energy > 0 ? std::clamp(rodEnergy / energy, 0.0, 1.0) : 0.0;
+    c.location = c.rodEnergyShare > 0.5 ? ModeLocation::Rod : ModeLocation::Rotor;
+    Eigen::VectorXcd physical = x;
+    for (const auto& [i, sign] : signs_) physical(i) *= sign;
+    c.whirl = m.dampedFrequency > 0 ? classifyWhirl(physical, whirlPairs_, massDiagonal) : Whirl::None;
+    c.coordinates = x;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace flexmech

@@ -1,0 +1,98 @@
+// Google Benchmark (issue 8): the cost of one dynamics evaluation and of one
+// integrator step against element count, for the paper's rod and shaft as
+// Simbody node bodies. validation/work_precision/fit_bench.py fits the growth
+// exponent p of cost ~ n^p (Simbody's order-n articulated-body dynamics: p ~ 1).
+//
+//   Eval   one realize(Stage::Acceleration) after a change of q (everything from
+//          Stage::Position on is recomputed: the integrator's unit of work)
+//   Step   one RK-Merson step at a fixed step 1e-7 s (Integrator::setFixedStepSize;
+//          small enough to be stable for 64 elements; error control off, so one
+//          step is 5 evaluations plus the bookkeeping), including the
+//          interpolation-free return of stepTo
+//
+//   Rod    the paper's rod (RodDescription::paper(n): 1 m, 5 coordinates per
+//          node, FunctionBased mobilizers) on a Pin to Ground, swinging at 100 rad/s
+//   Shaft  a steel shaft, 0.284 m, r = 18.5 mm, Paper5 nodes (FunctionBased),
+//          bearings 1e6 N/m at both ends, spinning at 100 rad/s
+//
+// usage: bench_step [--benchmark_format=json --benchmark_out=FILE]
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "flexmech/mechanism/FlexibleRod.h"
+#include "flexmech/simbody/Bearing.h"
+#include "flexmech/simbody/FlexibleShaft.h"
+
+namespace {
+
+struct Model {
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  std::unique_ptr<flexmech::FlexibleRod> rod;
+  std::unique_ptr<flexmech::FlexibleShaft> shaft;
+  SimTK::State state;
+};
+
+std::unique_ptr<Model> makeRod(int n) {
+  auto m = std::make_unique<Model>();
+  m->rod = std::make_unique<flexmech::FlexibleRod>(m->matter, m->forces, flexmech::RodDescription::paper(n),
+                                                   m->matter.Ground(), SimTK::Transform());
+  m->state = m->system.realizeTopology();
+  m->rod->setRootRate(m->state, 100);
+  m->rod->setNodeDisplacement(m->state, n, flexmech::Uy, 1e-4);
+  m->system.realize(m->state, SimTK::Stage::Velocity);
+  return m;
+}
+
+std::unique_ptr<Model> makeShaft(int n) {
+  auto m = std::make_unique<Model>();
+  const auto props = flexmech::BeamProperties::from(flexmech::Material::fromModuli(207e9, 79.5e9, 7800),
+                                                    flexmech::CrossSection::solidCircle(0.0185, 0.3));
+  m->shaft = std::make_unique<flexmech::FlexibleShaft>(m->matter, m->forces,
+                                                       flexmech::ShaftDescription::uniform(0.284, n, props));
+  flexmech::Bearing::isotropic(m->forces, *m->shaft, 0, 1e6, 0);
+  flexmech::Bearing::isotropic(m->forces, *m->shaft, n, 1e6, 0);
+  m->state = m->system.realizeTopology();
+  m->shaft->setSpinRate(m->state, 100);
+  m->shaft->setNodeDisplacement(m->state, n / 2, flexmech::Uy, 1e-5);
+  m->system.realize(m->state, SimTK::Stage::Velocity);
+  return m;
+}
+
+void eval(benchmark::State& bs, Model& m) {
+  SimTK::State s = m.state;
+  for (auto _ : bs) {
+    s.updQ()[0] += 1e-15;  // invalidates Position and every later stage
+    m.system.realize(s, SimTK::Stage::Acceleration);
+    benchmark::DoNotOptimize(s.getUDot()[0]);
+  }
+  bs.counters["nu"] = s.getNU();
+}
+
+void step(benchmark::State& bs, Model& m) {
+  SimTK::RungeKuttaMersonIntegrator integ(m.system);
+  integ.setFixedStepSize(1e-7);
+  integ.setAccuracy(1e-6);
+  integ.initialize(m.state);
+  for (auto _ : bs) {
+    integ.stepTo(integ.getTime() + 1e-7);
+    benchmark::DoNotOptimize(integ.getState().getQ()[0]);
+  }
+  bs.counters["nu"] = m.state.getNU();
+}
+
+void BM_RodEval(benchmark::State& bs) { eval(bs, *makeRod(static_cast<int>(bs.range(0)))); }
+void BM_RodStep(benchmark::State& bs) { step(bs, *makeRod(static_cast<int>(bs.range(0)))); }
+void BM_ShaftEval(benchmark::State& bs) { eval(bs, *makeShaft(static_cast<int>(bs.range(0)))); }
+void BM_ShaftStep(benchmark::State& bs) { step(bs, *makeShaft(static_cast<int>(bs.range(0)))); }
+
+}  // namespace
+
+BENCHMARK(BM_RodEval)->RangeMultiplier(2)->Range(2, 64)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RodStep)->RangeMultiplier(2)->Range(2, 64)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ShaftEval)->RangeMultiplier(2)->Range(2, 64)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ShaftStep)->RangeMultiplier(2)->Range(2, 64)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();

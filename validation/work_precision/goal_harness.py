@@ -1,0 +1,101 @@
+#!/usr/bin/python3
+"""The speed goal of issue 8, measured side by side in one run: the paper's coupled
+scene, 0.2 s simulated, tip v within 1e-3 of its peak value, in no more CPU time
+than simulated time, and at least 20x faster than the hand-rolled RK4 of the
+paper's own formulation (validation/reference, program reference_run) at the
+same error.
+
+Each formulation's error is measured against its own converged solution over
+the full 0.2 s (the two formulations differ by discretisation, about 0.3 % in the
+peak, validation/reference/README.md, so neither is the other's reference):
+  Simbody:      rk-merson at accuracy REF_ACCURACY, same mesh (6 rod elements);
+  hand-rolled:  RK4 at h = RK4_REF_STEP.
+e = max_t |v - v_ref| / max_t |v_ref| over the 1e-4 s output rows (tip v in the
+paper's rod frame). Then, for each side, the cheapest run with e <= 1e-3 is
+taken, and the script prints CPU(Simbody) / 0.2 s and CPU(RK4) / CPU(Simbody).
+
+usage: goal_harness.py FLEXMECH REFERENCE_RUN SCENE_DIR WORKDIR REPORTDIR
+       [--candidates 'label|override;override' ...]  (default: the list below)
+"""
+import json
+import math
+import os
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import work_precision as wp  # noqa: E402
+
+DURATION = 0.2
+TARGET = 1e-3
+REF_ACCURACY = 1e-9
+RK4_REF_STEP = 2.5e-6
+RK4_STEPS = [7e-6, 6e-6, 5e-6]
+CANDIDATES = [
+    ("rk-merson 1e-6 (scene default)", ['integrator.type="rk-merson"', "integrator.accuracy=1e-6"]),
+    ("rk-merson 1e-4", ['integrator.type="rk-merson"', "integrator.accuracy=1e-4"]),
+    ("rk-merson 1e-3", ['integrator.type="rk-merson"', "integrator.accuracy=1e-3"]),
+    ("rk3 1e-3", ['integrator.type="rk3"', "integrator.accuracy=1e-3"]),
+    ("cpodes-2 1e-3", ['integrator.type="cpodes"', "integrator.order_limit=2", "integrator.accuracy=1e-3"]),
+    # stiffness-bound steps (h omega_max ~ 3 for rk-merson): fixed steps just inside the limit, no rejections
+    ("rk-merson fixed 1.2e-5", ['integrator.type="rk-merson"', "integrator.fixed_step=1.2e-5"]),
+    ("rk4-fixed (runner) 1e-5", ['integrator.type="rk4-fixed"', "integrator.fixed_step=1e-5"]),
+]
+
+
+def main(argv):
+    args = [a for a in argv[1:] if not a.startswith("--")]
+    flexmech, reference_run, scene_dir, work, report = args[:5]
+    os.makedirs(report, exist_ok=True)
+    wp.CPU_LIMIT = 600.0
+    scene = os.path.join(scene_dir, "paper_coupled.toml")
+    t0 = time.time()
+    ref = wp.run_flexmech(flexmech, scene, os.path.join(work, "goal_simbody_ref"),
+                          [f"integrator.accuracy={REF_ACCURACY}"], DURATION)
+    rows = []
+    for label, ov in CANDIDATES:
+        r = wp.run_flexmech(flexmech, scene, os.path.join(work, "goal_" + label.replace(" ", "_").replace("(", "")
+                                                          .replace(")", "")), ov, DURATION)
+        e = wp.rel_error(r, ref, DURATION)
+        rows.append({"side": "Simbody", "label": label, "cpu": r["cpu"], "steps": r["steps"], "e": e,
+                     "status": r["status"]})
+        print(f"Simbody   {label:32s} cpu {r['cpu']:7.2f} s  steps {r['steps']:7d}  e {e:.3g}", flush=True)
+    rk4ref = wp.run_reference(reference_run, "coupled", os.path.join(work, "goal_rk4_ref"), RK4_REF_STEP, DURATION)
+    for h in RK4_STEPS:
+        r = wp.run_reference(reference_run, "coupled", os.path.join(work, f"goal_rk4_{h:g}"), h, DURATION)
+        e = wp.rel_error(r, rk4ref, DURATION)
+        rows.append({"side": "hand-rolled RK4", "label": f"RK4 h = {h:g} s", "cpu": r["cpu"], "steps": r["steps"],
+                     "e": e, "status": "completed" if math.isfinite(e) else "unstable"})
+        print(f"RK4       h = {h:<28g} cpu {r['cpu']:7.2f} s  steps {r['steps']:7d}  e {e:.3g}", flush=True)
+
+    def best(side):
+        ok = [r for r in rows if r["side"] == side and math.isfinite(r["e"]) and r["e"] <= TARGET]
+        return min(ok, key=lambda r: r["cpu"]) if ok else None
+
+    s, k = best("Simbody"), best("hand-rolled RK4")
+    peak = max(abs(v) for v in ref["v"])
+    result = {"duration_s": DURATION, "target_error": TARGET, "simbody_reference": {"accuracy": REF_ACCURACY,
+              "cpu_s": ref["cpu"], "peak_tip_v_m": peak}, "rk4_reference": {"step_s": RK4_REF_STEP, "cpu_s": rk4ref["cpu"],
+              "peak_tip_v_m": max(abs(v) for v in rk4ref["v"])}, "runs": rows, "best_simbody": s, "best_rk4": k,
+              "wall_s": time.time() - t0}
+    lines = ["# Speed goal: coupled scene, 0.2 s, tip v within 1e-3 of its peak (goal_harness.py)", "",
+             f"Simbody reference: rk-merson accuracy {REF_ACCURACY:g}, {ref['cpu']:.1f} s CPU, peak tip v {peak:.6g} m. "
+             f"Hand-rolled RK4 reference: h = {RK4_REF_STEP:g} s, {rk4ref['cpu']:.1f} s CPU, peak "
+             f"{result['rk4_reference']['peak_tip_v_m']:.6g} m.", "",
+             "| side | run | CPU [s] | steps | e = max abs(v - v_ref) / max abs(v_ref) |", "|---|---|---|---|---|"]
+    lines += [f"| {r['side']} | {r['label']} | {r['cpu']:.2f} | {r['steps']} | {wp.fmt(r['e'])} |" for r in rows]
+    if s and k:
+        result["cpu_over_simulated"] = s["cpu"] / DURATION
+        result["speedup_vs_rk4"] = k["cpu"] / s["cpu"]
+        lines += ["", f"Cheapest Simbody run within {TARGET:g}: {s['label']}, {s['cpu']:.2f} s CPU = "
+                      f"{s['cpu'] / DURATION:.1f} x simulated time (goal: <= 1).",
+                  f"Cheapest hand-rolled RK4 within {TARGET:g}: {k['label']}, {k['cpu']:.2f} s CPU.",
+                  f"Ratio CPU(RK4) / CPU(Simbody) = {k['cpu'] / s['cpu']:.2f} (goal: >= 20)."]
+    print("\n".join(lines[-3:]))
+    json.dump(result, open(os.path.join(report, "goal.json"), "w"), indent=1, default=str)
+    open(os.path.join(report, "goal.md"), "w").write("\n".join(lines) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

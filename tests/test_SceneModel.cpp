@@ -167,3 +167,41 @@ TEST(SceneModel, CoupledSceneHoldsTheJointAndGivesCoupledModes) {
   EXPECT_GE(rod, 6);
   EXPECT_GE(rotor, 6);
 }
+
+TEST(SceneModel, RigidShaftSceneReproducesTheUncoupledMechanism) {
+  // The coordinate choice "laterally rigid shafts" (torsion only, no bearings): the
+  // crank centre cannot move, so tip v must follow the uncoupled mechanism (crank at
+  // constant speed) up to the drive train's torsional wind-up. Over 0.02 s that is
+  // 0.8 % of the peak (measured); the coupled scene with flexible shafts differs by
+  // 100 % of its peak, so the check separates the two.
+  auto tipV = [](const SceneModel& scene) {
+    RunSettings settings = scene.getRunSettings();
+    settings.duration = 0.02;
+    settings.outputInterval = 1e-4;
+    settings.showProgress = false;
+    const QuickReturnMechanism* m = &scene.getMechanism();
+    std::ostringstream csv;
+    const RunResult r = runSimulation(
+        scene.getSystem(), scene.getInitialState(),
+        {{"v", [m](const SimTK::State& s) { return m->calcTipDeflection(s).v; }}}, settings, csv);
+    EXPECT_TRUE(r.completed) << r.failure;
+    std::vector<double> v;
+    std::istringstream rows(csv.str());
+    std::string line;
+    std::getline(rows, line);  // header
+    while (std::getline(rows, line)) v.push_back(std::stod(line.substr(line.find(',') + 1)));
+    return v;
+  };
+  const SceneModel rigid(SceneDocument::load((kExamples / "paper_coupled_rigid_shafts.toml").string()));
+  const SceneModel uncoupled(SceneDocument::load((kExamples / "paper_uncoupled.toml").string()));
+  const std::vector<double> a = tipV(rigid), b = tipV(uncoupled);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(a.size(), 201u);
+  double peak = 0, difference = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    peak = std::max(peak, std::abs(b[i]));
+    difference = std::max(difference, std::abs(a[i] - b[i]));
+  }
+  EXPECT_GT(peak, 1e-4);
+  EXPECT_LT(difference, 0.02 * peak);
+}

@@ -20,7 +20,14 @@
 //          torsion), bearings k at 0 and 0.254 m, each element split into `split`
 //          equal elements
 //
-// usage: stiff_modes OUT.csv
+// With a second file, the opt-in approximation the issue asks about is measured
+// before it is offered: the shafts' and the rod's rotary (diametral) inertia
+// rho*I scaled by s, its omega_max and how far it moves the lowest eight
+// frequencies (the approximation's own error).
+//
+// usage: stiff_modes OUT.csv [SCALING.csv]
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -31,28 +38,49 @@ using namespace flexmech;
 
 namespace {
 
-double highest(const BeamModel& model) {
+UndampedModes modesOf(const BeamModel& model) {
   const SystemMatrices s = model.assemble(kDefaultNodeMass);
-  const UndampedModes m = calcUndampedModes(s.M, s.K);
+  return calcUndampedModes(s.M, s.K);
+}
+double highest(const BeamModel& model) {
+  const UndampedModes m = modesOf(model);
   return m.omega(m.omega.size() - 1);
 }
+// Largest relative shift of the lowest `count` frequencies of `scaled` from `exact`.
+double lowestShift(const BeamModel& exact, const BeamModel& scaled, int count) {
+  const UndampedModes a = modesOf(exact), b = modesOf(scaled);
+  double shift = 0;
+  for (int i = 0; i < count; ++i) shift = std::max(shift, std::abs(b.omega(i) / a.omega(i) - 1));
+  return shift;
+}
 
-BeamModel paperRod(int n) {
+BeamModel paperRod(int n, double rotaryScale = 1, bool axial = true) {
   const double d = 0.05, A = d * d, I = 0.5208e-6;
   const Material al = Material::fromModuli(70e9, 80e9, 7.15 / A, "rod");
   const BeamProperties p =
       BeamProperties::from(al, CrossSection::general(A, I, I, 0.1406 * d * d * d * d, 0.886, "rod"));
-  BeamModel rod = BeamModel::uniform(1.0, n, p);
-  rod.setCarriedDofs({Ux, Uy, Uz, Ry, Rz});
-  rod.fix(0, {Ux, Uy, Uz, Ry});
+
+  BeamProperties scaled = p;
+  scaled.rhoIy *= rotaryScale;
+  scaled.rhoIz *= rotaryScale;
+  BeamModel rod = BeamModel::uniform(1.0, n, scaled);
+  if (axial) {
+    rod.setCarriedDofs({Ux, Uy, Uz, Ry, Rz});
+    rod.fix(0, {Ux, Uy, Uz, Ry});
+  } else {  // an inextensible rod: u dropped
+    rod.setCarriedDofs({Uy, Uz, Ry, Rz});
+    rod.fix(0, {Uy, Uz, Ry});
+  }
   return rod;
 }
 
-BeamModel paperShaft(int split, double kb) {
+BeamModel paperShaft(int split, double kb, double rotaryScale = 1) {
   const Material steel = Material::fromModuli(207e9, 79.5e9, 7800, "steel");
   CrossSection cs = CrossSection::solidCircle(0.0185);
   cs.setShearFactor(0.886);
-  const BeamProperties p = BeamProperties::from(steel, cs);
+  BeamProperties p = BeamProperties::from(steel, cs);
+  p.rhoIy *= rotaryScale;
+  p.rhoIz *= rotaryScale;
   const std::vector<double> coarse{0.0, 0.0635, 0.127, 0.1905, 0.254, 0.284};
   std::vector<double> stations{0.0};
   for (size_t i = 1; i < coarse.size(); ++i)
@@ -69,8 +97,8 @@ BeamModel paperShaft(int split, double kb) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: stiff_modes OUT.csv\n";
+  if (argc != 2 && argc != 3) {
+    std::cerr << "usage: stiff_modes OUT.csv [SCALING.csv]\n";
     return 2;
   }
   std::ofstream out(argv[1]);
@@ -87,6 +115,23 @@ int main(int argc, char** argv) {
       out << "shaft," << 5 * split << ',' << 0.03 / split << ',' << kb << ',' << w << ',' << 2.83 / w << '\n';
       std::printf("shaft  %3d elements kb %.0e omega_max %.4g rad/s  RK4 h < %.3g s\n", 5 * split, kb, w, 2.83 / w);
     }
+  }
+  if (argc == 3) {
+    std::ofstream sc(argv[2]);
+    sc.precision(6);
+    sc << "part,rotary_inertia_scale,axial_u,omega_max_rad_s,lowest8_max_relative_shift\n";
+    for (double s : {1.0, 4.0, 16.0, 64.0}) {
+      const double w = highest(paperShaft(1, 1e6, s)), e = lowestShift(paperShaft(1, 1e6), paperShaft(1, 1e6, s), 8);
+      sc << "shaft," << s << ",," << w << ',' << e << '\n';
+      std::printf("shaft  rotary inertia x%-3g omega_max %.4g rad/s  lowest 8 moved by up to %.3g\n", s, w, e);
+    }
+    for (bool axial : {true, false})
+      for (double s : {1.0, 16.0}) {
+        const double w = highest(paperRod(6, s, axial)), e = lowestShift(paperRod(6, 1, axial), paperRod(6, s, axial), 8);
+        sc << "rod6," << s << ',' << (axial ? "carried" : "dropped") << ',' << w << ',' << e << '\n';
+        std::printf("rod 6  rotary inertia x%-3g u %s omega_max %.4g rad/s  lowest 8 moved by up to %.3g\n", s,
+                    axial ? "carried" : "dropped", w, e);
+      }
   }
   return 0;
 }

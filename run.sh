@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(cmake make g++ libsimbody-dev libeigen3-dev libgtest-dev libbenchmark-dev libtoml11-dev libcli11-dev libopenmpi-dev openmpi-bin
-          nlohmann-json3-dev python3 python3-matplotlib xvfb xauth)
+          nlohmann-json3-dev python3 python3-numpy python3-matplotlib python3-pil xvfb xauth)
 JOBS=$(nproc 2>/dev/null || echo 2)
 
 install_missing() {

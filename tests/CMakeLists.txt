@@ -45,7 +45,7 @@ flexmech_add_test(test_SimulationRunner)
 flexmech_add_test(test_QuickReturnGeometry)
 flexmech_add_test(test_RodCenterline)
 flexmech_add_simbody_test(test_FlexibleRod)
-flexmech_add_simbody_test(test_SlidingJoint)
+flexmech_add_simbody_test(test_SlidingJoint flexmech_validation_support)
 flexmech_add_test(test_ReferenceFormulation flexmech_reference)
 flexmech_add_test(test_SceneModel flexmech_scene)
 target_compile_definitions(test_SceneModel PRIVATE
@@ -57,7 +57,7 @@ add_test(NAME FlexmechCli.ExitCodesRecordsAndReruns
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_flexmech_cli.py
                  $<TARGET_FILE:flexmech_cli> ${PROJECT_SOURCE_DIR}/examples/scenes)
 set_tests_properties(FlexmechCli.ExitCodesRecordsAndReruns PROPERTIES LABELS "python;cli" TIMEOUT 600)
-flexmech_add_simbody_test(test_QuickReturnMechanism flexmech_analytic)
+flexmech_add_simbody_test(test_QuickReturnMechanism flexmech_analytic flexmech_validation_support)
 
 # Sweeps on local cores and under mpirun (2 ranks), resume and failed points.
 add_test(NAME FlexmechSweep.LocalMpiResumeAndFailures
@@ -105,7 +105,7 @@ if(FLEXMECH_BUILD_VALIDATION)
   set_tests_properties(ReferenceComparison.RefinementStudyReduced PROPERTIES LABELS "study;no-sanitize" TIMEOUT 300)
 endif()
 # Rod momentum balance against the reactions at A and at the joint.
-flexmech_add_simbody_test(test_MechanismReactions flexmech_scene)
+flexmech_add_simbody_test(test_MechanismReactions flexmech_scene flexmech_validation_support)
 target_compile_definitions(test_MechanismReactions PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 # Reduced coupled convergence study (validation/mechanism_convergence.cpp): numerical, not
 # a memory check, so the sanitizer pass skips it.

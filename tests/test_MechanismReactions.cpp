@@ -15,6 +15,7 @@
 
 #include "flexmech/mechanism/QuickReturnMechanism.h"
 #include "flexmech/scene/SceneModel.h"
+#include "support/MechanismRig.h"
 
 namespace fm = flexmech;
 
@@ -36,26 +37,12 @@ SimTK::Vec3 rodMomentumRate(const fm::FlexibleRod& rod, const SimTK::State& s) {
   return p;
 }
 
-// Integrates from `initial` (RK-Merson) and calls f at `samples` equal intervals up to
-// tEnd with the state realized to Stage::Acceleration.
-void forEachSample(const SimTK::MultibodySystem& system, const SimTK::State& initial, double accuracy, double tEnd,
-                   int samples, const std::function<void(const SimTK::State&)>& f) {
-  SimTK::RungeKuttaMersonIntegrator integ(system);
-  integ.setAccuracy(accuracy);
-  integ.setConstraintTolerance(1e-9);
-  SimTK::TimeStepper ts(system, integ);
-  ts.initialize(initial);
-  for (int k = 1; k <= samples; ++k) {
-    ts.stepTo(tEnd * k / samples);
-    system.realize(integ.getState(), SimTK::Stage::Acceleration);
-    f(integ.getState());
-  }
-}
+using flexmech::validation::integrateWithSamples;
 
 Balance checkBalance(const SimTK::MultibodySystem& system, const SimTK::State& initial,
                      const fm::QuickReturnMechanism& mech, double tEnd, int samples) {
   Balance b;
-  forEachSample(system, initial, 1e-7, tEnd, samples, [&](const SimTK::State& s) {
+  integrateWithSamples(system, initial, 1e-7, tEnd, samples, [&](const SimTK::State& s) {
     const SimTK::Vec3 FA = mech.calcPivotForceOnRod(s), FJ = mech.calcJointForceOnRod(s);
     const SimTK::Vec3 ma = rodMomentumRate(mech.getRod(), s);
     b.worstError = std::max(b.worstError, (ma - FA - FJ).norm());
@@ -74,19 +61,7 @@ void expectBalance(const char* name, const Balance& b, double minForce) {
   EXPECT_LT(b.worstError, 1e-8 * b.peakForce);
 }
 
-// The uncoupled mechanism (driven crank), started on the rigid kinematics.
-struct Uncoupled {
-  SimTK::MultibodySystem system;
-  SimTK::SimbodyMatterSubsystem matter{system};
-  SimTK::GeneralForceSubsystem forces{system};
-  std::unique_ptr<fm::QuickReturnMechanism> mech;
-  SimTK::State initial;
-  explicit Uncoupled(const fm::QuickReturnOptions& o) {
-    mech = std::make_unique<fm::QuickReturnMechanism>(matter, forces, o);
-    initial = system.realizeTopology();
-    mech->initialize(initial);
-  }
-};
+using Uncoupled = flexmech::validation::UncoupledMechanismRig;
 
 }  // namespace
 
@@ -96,7 +71,7 @@ TEST(MechanismReactions, RodMomentumBalanceUncoupled) {
   o.crankLength = 0.1 * o.pivotDistance;
   o.rod = fm::RodDescription::paper(4);
   const Uncoupled u(o);
-  expectBalance("uncoupled", checkBalance(u.system, u.initial, *u.mech, 0.25 * 2 * M_PI / o.crankSpeed, 20), 10.0);
+  expectBalance("uncoupled", checkBalance(u.system, u.state, *u.mech, 0.25 * 2 * M_PI / o.crankSpeed, 20), 10.0);
 }
 
 TEST(MechanismReactions, RodMomentumBalanceCoupledScene) {
@@ -126,7 +101,7 @@ TEST(MechanismReactions, PinForceMatchesRigidRodDynamics) {
   // share of I_A theta''), each with its own gain.
   double dot[2] = {0, 0}, predicted2[2] = {0, 0}, residual2[2] = {0, 0}, peak[2] = {0, 0};
   const int samples = 200;
-  forEachSample(u.system, u.initial, 1e-6, M_PI / w, samples, [&](const SimTK::State& s) {
+  integrateWithSamples(u.system, u.state, 1e-6, M_PI / w, samples, [&](const SimTK::State& s) {
     const fm::QuickReturnKinematics q = u.mech->getGeometry().calc(u.mech->calcCrankAngle(s));
     const double th = q.angle, thDot = q.dAngle * w, thDDot = q.ddAngle * w * w;
     const SimTK::Vec3 xF(0, std::sin(th), -std::cos(th)), yF(0, std::cos(th), std::sin(th));

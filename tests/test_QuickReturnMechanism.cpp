@@ -14,39 +14,14 @@
 #include "flexmech/element/ModalSolver.h"
 #include "flexmech/mechanism/QuickReturnMechanism.h"
 #include "flexmech_analytic/ExactBeam.h"
+#include "support/MechanismRig.h"
 
 namespace fm = flexmech;
 namespace an = flexmech::analytic;
 
 namespace {
 
-struct Scene {
-  SimTK::MultibodySystem system;
-  SimTK::SimbodyMatterSubsystem matter{system};
-  SimTK::GeneralForceSubsystem forces{system};
-  std::unique_ptr<fm::QuickReturnMechanism> mech;
-  SimTK::State state;
-  explicit Scene(const fm::QuickReturnOptions& o) {
-    mech = std::make_unique<fm::QuickReturnMechanism>(matter, forces, o);
-    state = system.realizeTopology();
-    mech->initialize(state);
-    system.realize(state, SimTK::Stage::Acceleration);
-  }
-  // Integrates to tEnd, calling report at `samples` equal intervals.
-  void run(double tEnd, int samples, double accuracy, const std::function<void(const SimTK::State&)>& report) {
-    SimTK::RungeKuttaMersonIntegrator integ(system);
-    integ.setAccuracy(accuracy);
-    integ.setConstraintTolerance(1e-9);
-    SimTK::TimeStepper ts(system, integ);
-    ts.initialize(state);
-    for (int k = 1; k <= samples; ++k) {
-      ts.stepTo(tEnd * k / samples);
-      system.realize(integ.getState(), SimTK::Stage::Acceleration);
-      report(integ.getState());
-    }
-    state = integ.getState();
-  }
-};
+using Scene = flexmech::validation::UncoupledMechanismRig;
 
 fm::RodDescription scaledPaperRod(int elements, double stiffnessScale) {
   fm::RodDescription d = fm::RodDescription::paper(elements);

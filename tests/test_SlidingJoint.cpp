@@ -12,23 +12,15 @@
 
 #include "flexmech/element/BeamModel.h"
 #include "flexmech/mechanism/QuickReturnMechanism.h"
+#include "support/MechanismRig.h"
 
 namespace fm = flexmech;
 
 namespace {
 
-struct Scene {
-  SimTK::MultibodySystem system;
-  SimTK::SimbodyMatterSubsystem matter{system};
-  SimTK::GeneralForceSubsystem forces{system};
-  std::unique_ptr<fm::QuickReturnMechanism> mech;
-  SimTK::State state;
-  explicit Scene(const fm::QuickReturnOptions& o) {
-    mech = std::make_unique<fm::QuickReturnMechanism>(matter, forces, o);
-    state = system.realizeTopology();
-    mech->initialize(state);
-    system.realize(state, SimTK::Stage::Position);
-  }
+// The rig realized to Position only, as these tests need.
+struct Scene : flexmech::validation::UncoupledMechanismRig {
+  explicit Scene(const fm::QuickReturnOptions& o) : UncoupledMechanismRig(o, SimTK::Stage::Position) {}
 };
 
 fm::QuickReturnOptions longCrank(int elements, double smoothing, double crankRatio = 0.1) {

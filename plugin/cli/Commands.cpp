@@ -134,9 +134,6 @@ RunResult runScene(const Common& c, const SceneDocument& doc, const std::string&
   return r;
 }
 
-// --vary path=v1,v2,...: the values are TOML values separated by commas (no
-// arrays). Several --vary make a grid; points run in parallel on --jobs threads
-// (independent Simbody systems; results equal the same points run one by one).
 int modesCommand(const Common& c, double speed, int count, double crankAngleDeg) {
   const SceneDocument doc = loadScene(c);
   const SceneModel model(doc);

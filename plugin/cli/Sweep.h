@@ -26,6 +26,9 @@ class WorkQueue {
   virtual void waitForAll() {}
 };
 
+/// --vary path=v1,v2,...: the values are TOML values separated by commas (no
+/// arrays). Several --vary make a grid; points run in parallel on --jobs threads
+/// (independent Simbody systems; results equal the same points run one by one).
 /// Runs the sweep; every process calls it with its queue. Rank 0 writes
 /// OUTDIR/summary.csv from the point records once all are done.
 int sweepCommand(const Common& c, const SweepOptions& options, WorkQueue& queue);

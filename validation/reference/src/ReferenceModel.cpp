@@ -527,6 +527,20 @@ Sample makeSample(const ReferenceModel& model, double t, const Vector& q, const 
   model.calcRigidKinematics(smp.crankAngle, smp.jointPosition, smp.rodAngle);
   return smp;
 }
+
+// One classical RK4 step of Eq. (49) from t; with `energy`, also the drive's and the
+// non-conservative forces' work (wd, wnc) by the same quadrature.
+void stepRk4(const ReferenceModel& model, double t, double h, bool energy, Vector& q, Vector& qd, double& wd,
+             double& wnc) {
+  const Rhs k1 = evalRhs(model, t, q, qd, energy);
+  const Rhs k2 = evalRhs(model, t + h / 2, q + h / 2 * k1.qd, qd + h / 2 * k1.qdd, energy);
+  const Rhs k3 = evalRhs(model, t + h / 2, q + h / 2 * k2.qd, qd + h / 2 * k2.qdd, energy);
+  const Rhs k4 = evalRhs(model, t + h, q + h * k3.qd, qd + h * k3.qdd, energy);
+  q += h / 6 * (k1.qd + 2 * k2.qd + 2 * k3.qd + k4.qd);
+  qd += h / 6 * (k1.qdd + 2 * k2.qdd + 2 * k3.qdd + k4.qdd);
+  wd += h / 6 * (k1.pDrive + 2 * k2.pDrive + 2 * k3.pDrive + k4.pDrive);
+  wnc += h / 6 * (k1.pNc + 2 * k2.pNc + 2 * k3.pNc + k4.pNc);
+}
 }  // namespace
 
 void simulate(const ReferenceModel& model, double duration, double h, int every,
@@ -538,14 +552,7 @@ void simulate(const ReferenceModel& model, double duration, double h, int every,
   const bool energy = static_cast<bool>(observer);
   if (observer) observer(makeSample(model, t, q, qd, wd, wnc));
   for (long k = 1; k <= steps; ++k) {
-    const Rhs k1 = evalRhs(model, t, q, qd, energy);
-    const Rhs k2 = evalRhs(model, t + h / 2, q + h / 2 * k1.qd, qd + h / 2 * k1.qdd, energy);
-    const Rhs k3 = evalRhs(model, t + h / 2, q + h / 2 * k2.qd, qd + h / 2 * k2.qdd, energy);
-    const Rhs k4 = evalRhs(model, t + h, q + h * k3.qd, qd + h * k3.qdd, energy);
-    q += h / 6 * (k1.qd + 2 * k2.qd + 2 * k3.qd + k4.qd);
-    qd += h / 6 * (k1.qdd + 2 * k2.qdd + 2 * k3.qdd + k4.qdd);
-    wd += h / 6 * (k1.pDrive + 2 * k2.pDrive + 2 * k3.pDrive + k4.pDrive);
-    wnc += h / 6 * (k1.pNc + 2 * k2.pNc + 2 * k3.pNc + k4.pNc);
+    stepRk4(model, t, h, energy, q, qd, wd, wnc);
     t = k * h;
     if (observer && (k % every == 0 || k == steps)) observer(makeSample(model, t, q, qd, wd, wnc));
   }
@@ -554,15 +561,10 @@ void simulate(const ReferenceModel& model, double duration, double h, int every,
 Vector simulateFinalState(const ReferenceModel& model, double duration, double h) {
   const int n = model.getNumIndependent();
   Vector q = Vector::Zero(n), qd = Vector::Zero(n);
-  double t = 0;
+  double wd = 0, wnc = 0, t = 0;
   const long steps = std::lround(duration / h);
   for (long k = 1; k <= steps; ++k) {
-    const Rhs k1 = evalRhs(model, t, q, qd, false);
-    const Rhs k2 = evalRhs(model, t + h / 2, q + h / 2 * k1.qd, qd + h / 2 * k1.qdd, false);
-    const Rhs k3 = evalRhs(model, t + h / 2, q + h / 2 * k2.qd, qd + h / 2 * k2.qdd, false);
-    const Rhs k4 = evalRhs(model, t + h, q + h * k3.qd, qd + h * k3.qdd, false);
-    q += h / 6 * (k1.qd + 2 * k2.qd + 2 * k3.qd + k4.qd);
-    qd += h / 6 * (k1.qdd + 2 * k2.qdd + 2 * k3.qdd + k4.qdd);
+    stepRk4(model, t, h, false, q, qd, wd, wnc);
     t = k * h;
   }
   Vector X(2 * n);

@@ -21,6 +21,7 @@ flexmech_add_test(test_ShapeFunctions)
 flexmech_add_test(test_TimoshenkoElement)
 flexmech_add_test(test_NodeMass flexmech_validation_support)
 flexmech_add_test(test_ModalSolver flexmech_analytic flexmech_validation_support)
+flexmech_add_test(test_ModalBasis flexmech_validation_support)
 flexmech_add_test(test_BeamModel flexmech_validation_support)
 flexmech_add_test(test_ExactBeam flexmech_analytic)
 

@@ -6,6 +6,7 @@ The element layer in one include: pure Eigen, no Simbody. */
 #include "flexmech/element/CrossSection.h"
 #include "flexmech/element/Dofs.h"
 #include "flexmech/element/Material.h"
+#include "flexmech/element/ModalBasis.h"
 #include "flexmech/element/ModalSolver.h"
 #include "flexmech/element/NodeMass.h"
 #include "flexmech/element/RigidDisk.h"

@@ -14,6 +14,8 @@ add_library(flexmech
   src/element/NodeMass.cpp
   src/element/BeamModel.cpp
   src/element/ModalSolver.cpp
+  src/element/ModalBasis.cpp
+  src/simbody/ModalCarriers.cpp
   src/simbody/ShaftElasticForce.cpp
   src/simbody/FlexibleShaft.cpp
   src/simbody/Bearing.cpp

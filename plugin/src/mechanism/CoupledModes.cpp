@@ -28,8 +28,7 @@ void CoupledModalAnalysis::findCoordinates() const {
   const SimTK::State& s = system_.getDefaultState();
   const FlexibleRod& rod = mechanism_.getRod();
   rod_.clear();
-  for (int i = 0; i < rod.getNumNodes(); ++i) {
-    const SimTK::MobilizedBody& b = rod.getNodeBody(i);
+  for (const SimTK::MobilizedBody& b : rod.getBodies()) {
     for (int k = 0; k < b.getNumU(s); ++k) rod_.push_back(int(b.getFirstUIndex(s)) + k);
   }
   whirlPairs_.clear();
@@ -97,12 +96,7 @@ SimTK::State CoupledModalAnalysis::calcOperatingPoint(double phi0, double speed)
     crank.setSpeed(s, speed);
     system_.realize(s, SimTK::Stage::Position);
   }
-  for (int i = 1; i < rod.getNumNodes(); ++i)
-    for (int dof : {Ux, Uy, Uz, Rx, Ry, Rz}) {
-      if (!rod.getNodeLink(i).carries(dof)) continue;
-      rod.setNodeDisplacement(s, i, dof, 0);
-      rod.setNodeVelocity(s, i, dof, 0);
-    }
+  rod.setUndeformed(s);
   // Rod on the line A -> J: the angle from the pin's zero position to J - A about
   // the pin axis z, and the rate z . (d x ddot) / |d|^2 (d projected normal to z).
   const SimTK::MobilizedBody& root = rod.getRootBody();

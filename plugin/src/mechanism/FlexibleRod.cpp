@@ -8,6 +8,7 @@
 
 #include "flexmech/element/CrossSection.h"
 #include "flexmech/element/Material.h"
+#include "flexmech/element/ModalSolver.h"
 #include "flexmech/element/TimoshenkoElement.h"
 
 namespace flexmech {
@@ -110,8 +111,16 @@ void RodDescription::validate() const {
     if (!(stations[i] > stations[i - 1]) || !std::isfinite(stations[i]))
       throw std::invalid_argument(w + ": stations must increase; station " + std::to_string(i) +
                                   " (" + num(stations[i]) + " m) is not beyond " + num(stations[i - 1]) + " m");
-  if (mass == MassRepresentation::Consistent)
-    throw std::invalid_argument(w + ": the consistent mass matrix cannot be held by node bodies");
+  if (mass == MassRepresentation::Consistent && representation == BeamRepresentation::Nodes)
+    throw std::invalid_argument(w + ": the consistent mass matrix cannot be held by node bodies (use the modal "
+                                "representation for a consistent-mass model)");
+  if (representation == BeamRepresentation::Modal) {
+    modal.validate(w);
+    if (torsion) throw std::invalid_argument(w + ": a modal rod carries no torsion (torsion = true needs node bodies)");
+    if (!(modalSupportStation >= 0 && modalSupportStation < stations.back()))
+      throw std::invalid_argument(w + ": the modal basis support station must lie on the rod (got " +
+                                  num(modalSupportStation) + " m)");
+  }
   if (!(stiffnessDamping >= 0) || !std::isfinite(stiffnessDamping))
     throw std::invalid_argument(w + ": stiffness damping must be >= 0 (got " + num(stiffnessDamping) + ")");
 }
@@ -121,12 +130,30 @@ BeamModel RodDescription::toBeamModel() const {
   return BeamModel(stations, elements);
 }
 
-FlexibleRod::FlexibleRod(SimTK::SimbodyMatterSubsystem&, SimTK::GeneralForceSubsystem& forces,
-                         const RodDescription& d, const SimTK::MobilizedBody& parentIn,
+FlexibleRod::FlexibleRod(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+                         const RodDescription& d, const SimTK::MobilizedBody& parent,
                          const SimTK::Transform& X_PA, RodRoot root)
     : description_(d), root_(root) {
   description_.validate();
+  if (isModal())
+    buildModal(matter, forces, parent, X_PA);
+  else
+    buildNodes(forces, parent, X_PA);
+}
+
+namespace {
+SimTK::MobilizedBody makeRoot(SimTK::MobilizedBody& parent, const SimTK::Transform& X_PA,
+                              const SimTK::MassProperties& mass, RodRoot root) {
+  if (root == RodRoot::Pin) return SimTK::MobilizedBody::Pin(parent, X_PA, SimTK::Body::Rigid(mass), SimTK::Transform());
+  return SimTK::MobilizedBody::Weld(parent, X_PA, SimTK::Body::Rigid(mass), SimTK::Transform());
+}
+}  // namespace
+
+void FlexibleRod::buildNodes(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& parentIn,
+                             const SimTK::Transform& X_PA) {
   SimTK::MobilizedBody parent = parentIn;
+  nodeStations_ = description_.stations;
+  nodeElements_ = description_.elements;
   const int n = getNumNodes();
   inertias_.assign(static_cast<size_t>(n), NodeInertia());
   for (int e = 0; e + 1 < n; ++e) {
@@ -144,12 +171,7 @@ FlexibleRod::FlexibleRod(SimTK::SimbodyMatterSubsystem&, SimTK::GeneralForceSubs
                                   "representation with rotary inertia");
   }
   NodeLink rootLink;
-  if (root == RodRoot::Pin)
-    rootLink.body = SimTK::MobilizedBody::Pin(parent, X_PA, SimTK::Body::Rigid(toMassProperties(inertias_[0])),
-                                              SimTK::Transform());
-  else
-    rootLink.body = SimTK::MobilizedBody::Weld(parent, X_PA, SimTK::Body::Rigid(toMassProperties(inertias_[0])),
-                                               SimTK::Transform());
+  rootLink.body = makeRoot(parent, X_PA, toMassProperties(inertias_[0]), root_);
   links_.push_back(rootLink);
   SimTK::MobilizedBody rootBody = rootLink.body;
   const SimTK::Transform X_BM(R_FM());
@@ -172,6 +194,144 @@ FlexibleRod::FlexibleRod(SimTK::SimbodyMatterSubsystem&, SimTK::GeneralForceSubs
   auto* impl = new RodElasticImpl(links_, stiffness_, description_.stiffnessDamping);
   elasticImpl_ = impl;
   elastic_ = SimTK::Force::Custom(forces, impl);
+}
+
+void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+                             const SimTK::MobilizedBody& parentIn, const SimTK::Transform& X_PA) {
+  SimTK::MobilizedBody parent = parentIn;
+  const std::string where = "rod '" + description_.name + "'";
+  const ModalOptions& o = description_.modal;
+  const double support = description_.modalSupportStation > 0 ? description_.modalSupportStation
+                                                              : 0.5 * description_.getLength();
+  const BasisMesh mesh = makeBasisMesh(description_.stations, description_.elements, o.basisElements, {support});
+  nodeStations_ = mesh.stations;
+  nodeElements_ = mesh.elements;
+  const int sup = mesh.findNode(support);
+
+  // In plane: hinged at A (the rigid rotation r) and, for the basis, supported at l_g.
+  BeamModel hinged = mesh.toBeamModel();
+  hinged.setCarriedDofs({Uy, Rz});
+  hinged.fix(0, Uy);
+  BeamModel chord = hinged;
+  chord.fix(sup, Uy);
+  // Out of plane: clamped at A.
+  BeamModel clamped = mesh.toBeamModel();
+  clamped.setCarriedDofs({Uz, Ry});
+  clamped.fix(0, {Uz, Ry});
+  SystemMatrices inPlane = chord.assemble(MassRepresentation::Consistent);
+  SystemMatrices outOfPlane = clamped.assemble(MassRepresentation::Consistent);
+  inPlane.C = description_.stiffnessDamping * inPlane.K;
+  outOfPlane.C = description_.stiffnessDamping * outOfPlane.K;
+
+  const std::vector<int> counts = selectModeCounts(
+      {calcUndampedModes(inPlane.M, inPlane.K).omega, calcUndampedModes(outOfPlane.M, outOfPlane.K).omega}, o, where);
+  ModalBasisOptions ip, op;
+  ip.numModes = counts[0];
+  op.numModes = counts[1];
+  if (o.staticCorrections) op.staticCorrections = {{sup, Uz}, {sup, Ry}};
+
+  // Rocker: the rod's inertia about A less what the in-plane carriers hold.
+  const SystemMatrices h = hinged.assemble(MassRepresentation::Consistent);
+  Eigen::VectorXd r(h.M.rows());
+  for (Eigen::Index i = 0; i < r.size(); ++i)
+    r(i) = h.coordinates[i].dof == Uy ? mesh.stations[h.coordinates[i].node] : 1.0;
+  const double J_A = r.dot(h.M * r);
+  double rodMass = 0;
+  for (size_t e = 0; e < mesh.elements.size(); ++e) rodMass += mesh.elements[e].rhoA * (mesh.stations[e + 1] - mesh.stations[e]);
+
+  std::vector<double> L;
+  double Jcarriers = 0;
+  ModalBasis inPlaneBasis;
+  if (ip.numModes > 0) {
+    inPlaneBasis = ModalBasis(inPlane, ip);
+    const ModalBasis& basis = inPlaneBasis;
+    for (int k = 0; k < basis.getNumCoordinates(); ++k) {
+      Eigen::VectorXd phi = Eigen::VectorXd::Zero(r.size());
+      for (Eigen::Index i = 0; i < r.size(); ++i) {
+        const int j = inPlane.indexOf(h.coordinates[i].node, h.coordinates[i].dof);
+        if (j >= 0) phi(i) = basis.getShapes()(j, k);
+      }
+      L.push_back(r.dot(h.M * phi));
+      Jcarriers += L.back() * L.back();
+    }
+  }
+  const double Jrocker = J_A - Jcarriers;
+  if (!(Jrocker > 1e-9 * J_A))
+    throw std::logic_error(where + ": the modal carriers hold all of the rod's inertia about A (Bessel's "
+                           "inequality violated: " + num(J_A) + " kg m^2 against " + num(Jcarriers) + ")");
+  NodeLink rootLink;
+  rootLink.body = makeRoot(parent, X_PA,
+                           SimTK::MassProperties(rodMass, SimTK::Vec3(0), SimTK::Inertia(1e-6 * Jrocker, Jrocker, Jrocker)),
+                           root_);
+  SimTK::MobilizedBody rocker = rootLink.body;
+
+  blocks_.reserve(2);
+  const SimTK::Rotation alongY(SimTK::Pi / 2, SimTK::ZAxis), alongZ(-SimTK::Pi / 2, SimTK::YAxis);
+  std::vector<const ModalCarriers*> forceBlocks;
+  if (ip.numModes > 0) {
+    blocks_.emplace_back(matter, std::move(inPlaneBasis), rocker,
+                         [&](int k) { return SimTK::Transform(alongY, SimTK::Vec3(L[k], 0, 0)); });
+  }
+  const int inPlaneBlock = ip.numModes > 0 ? 0 : -1;
+  int outOfPlaneBlock = -1;
+  if (op.numModes > 0 || !op.staticCorrections.empty()) {
+    outOfPlaneBlock = static_cast<int>(blocks_.size());
+    blocks_.emplace_back(matter, ModalBasis(outOfPlane, op), rocker, [&](int) { return SimTK::Transform(alongZ); });
+  }
+  for (const ModalCarriers& b : blocks_) forceBlocks.push_back(&b);
+
+  for (int i = 0; i < getNumNodes(); ++i) {
+    NodeLink link;
+    link.body = rocker;
+    if (inPlaneBlock >= 0)
+      for (int dof : {Uy, Rz}) link.modal[dof] = blocks_[inPlaneBlock].calcTerms(i, dof);
+    if (outOfPlaneBlock >= 0)
+      for (int dof : {Uz, Ry}) link.modal[dof] = blocks_[outOfPlaneBlock].calcTerms(i, dof);
+    links_.push_back(std::move(link));
+  }
+  links_[0].body = rocker;
+  modalForce_ = ModalElasticForce(forces, forceBlocks, std::vector<bool>(forceBlocks.size(), false),
+                                  SimTK::MobilizedBody(), 0);
+}
+
+const SimTK::MobilizedBody& FlexibleRod::getNodeBody(int node) const {
+  if (isModal())
+    throw std::invalid_argument("rod '" + description_.name + "': a modal rod has no node bodies (its bodies are "
+                                "the rocker and the modal carriers; see getBodies)");
+  return links_.at(node).body;
+}
+
+const NodeInertia& FlexibleRod::getNodeInertia(int node) const {
+  if (isModal()) throw std::invalid_argument("rod '" + description_.name + "': a modal rod has no node inertia");
+  return inertias_.at(node);
+}
+
+std::vector<SimTK::MobilizedBody> FlexibleRod::getBodies() const {
+  std::vector<SimTK::MobilizedBody> bodies;
+  if (!isModal()) {
+    for (const NodeLink& l : links_) bodies.push_back(l.body);
+    return bodies;
+  }
+  bodies.push_back(links_[0].body);
+  for (const ModalCarriers& b : blocks_)
+    for (int k = 0; k < b.getNumCoordinates(); ++k) bodies.push_back(b.getCarrier(k));
+  return bodies;
+}
+
+void FlexibleRod::setUndeformed(SimTK::State& s) const {
+  if (isModal()) {
+    for (const ModalCarriers& b : blocks_) {
+      b.setQ(s, Eigen::VectorXd::Zero(b.getNumCoordinates()));
+      b.setU(s, Eigen::VectorXd::Zero(b.getNumCoordinates()));
+    }
+    return;
+  }
+  for (int i = 1; i < getNumNodes(); ++i)
+    for (int dof : kAll) {
+      if (!links_[i].carries(dof)) continue;
+      setNodeDisplacement(s, i, dof, 0);
+      setNodeVelocity(s, i, dof, 0);
+    }
 }
 
 double FlexibleRod::getRootAngle(const SimTK::State& s) const {
@@ -199,16 +359,18 @@ double FlexibleRod::getNodeVelocity(const SimTK::State& s, int node, int dof) co
 }
 void FlexibleRod::setNodeDisplacement(SimTK::State& s, int node, int dof, double v) const {
   const NodeLink& l = links_.at(node);
-  if (!l.carries(dof))
+  if (!l.isSingleCoordinate(dof))
     throw std::invalid_argument("rod '" + description_.name + "': node " + std::to_string(node) +
-                                " does not carry " + dofName(dof));
+                                " does not carry " + dofName(dof) + " as a coordinate of its own" +
+                                (isModal() ? " (a modal rod's deflection is set through its modal blocks)" : ""));
   l.body.setOneQ(s, SimTK::MobilizerQIndex(l.mobility[dof]), l.sign[dof] * v);
 }
 void FlexibleRod::setNodeVelocity(SimTK::State& s, int node, int dof, double v) const {
   const NodeLink& l = links_.at(node);
-  if (!l.carries(dof))
+  if (!l.isSingleCoordinate(dof))
     throw std::invalid_argument("rod '" + description_.name + "': node " + std::to_string(node) +
-                                " does not carry " + dofName(dof));
+                                " does not carry " + dofName(dof) + " as a coordinate of its own" +
+                                (isModal() ? " (a modal rod's deflection is set through its modal blocks)" : ""));
   l.body.setOneU(s, SimTK::MobilizerUIndex(l.mobility[dof]), l.sign[dof] * v);
 }
 
@@ -220,9 +382,11 @@ Eigen::MatrixXd FlexibleRod::getNodeDisplacements(const SimTK::State& s) const {
 }
 
 double FlexibleRod::calcPotentialEnergy(const SimTK::State& s) const {
+  if (isModal()) return modalForce_.calcPotentialEnergy(s);
   return dynamic_cast<const RodElasticImpl&>(*elasticImpl_).calcPotentialEnergy(s);
 }
 double FlexibleRod::calcDissipatedPower(const SimTK::State& s) const {
+  if (isModal()) return modalForce_.calcDissipatedPower(s);
   return dynamic_cast<const RodElasticImpl&>(*elasticImpl_).dissipatedPower(s);
 }
 

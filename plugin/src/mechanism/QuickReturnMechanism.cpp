@@ -110,6 +110,9 @@ void QuickReturnMechanism::build(SimTK::SimbodyMatterSubsystem& matter, SimTK::G
                                 std::to_string(options_.pivotDistance + options_.crankLength) +
                                 " m is not below the rod length " + std::to_string(L) + " m");
   const SimTK::Transform X_GA = X_GO_ * SimTK::Transform(R_ORod(), SimTK::Vec3(0, 0, options_.pivotDistance));
+  // A modal rod's in-plane basis is supported where the joint sits on average.
+  if (options_.rod.representation == BeamRepresentation::Modal && options_.rod.modalSupportStation == 0)
+    options_.rod.modalSupportStation = options_.pivotDistance;
   rod_ = std::make_shared<FlexibleRod>(matter, forces, options_.rod, matter.Ground(), X_GA, RodRoot::Pin);
   joint_ = SlidingJoint(matter, *rod_, crank_.getBody(), crank_.getPinStation(), crank_.getAxis(),
                         options_.rotationalCondition, options_.smoothing);
@@ -132,12 +135,7 @@ void QuickReturnMechanism::initialize(SimTK::State& s) const {
   const QuickReturnKinematics k = geometry_.calc(p0);
   rod_->setRootAngle(s, k.angle);
   rod_->setRootRate(s, k.dAngle * options_.crankSpeed);
-  for (int i = 1; i < rod_->getNumNodes(); ++i)
-    for (int dof : {Ux, Uy, Uz, Rx, Ry, Rz}) {
-      if (!rod_->getNodeLink(i).carries(dof)) continue;
-      rod_->setNodeDisplacement(s, i, dof, 0);
-      rod_->setNodeVelocity(s, i, dof, 0);
-    }
+  rod_->setUndeformed(s);
   driveMeter_.setEnergy(s, 0);
   dampingMeter_.setEnergy(s, 0);
 }
@@ -179,13 +177,16 @@ double QuickReturnMechanism::calcResidual(const SimTK::State& s) const {
 }
 
 SimTK::Vec3 QuickReturnMechanism::calcPivotForceOnRod(const SimTK::State& s) const {
+  if (rod_->isModal())
+    throw std::invalid_argument("QuickReturnMechanism: the pivot reaction of a modal rod is not available (its "
+                                "rocker holds the rod's mass at A; FlexibleRod.h)");
   return rod_->getRootBody().findMobilizerReactionOnBodyAtMInGround(s)[1];
 }
 
 MechanismEnergy QuickReturnMechanism::calcEnergy(const SimTK::State& s) const {
   MechanismEnergy e;
   e.kinetic = kineticEnergy(crank_.getBody(), s);
-  for (int i = 0; i < rod_->getNumNodes(); ++i) e.kinetic += kineticEnergy(rod_->getNodeBody(i), s);
+  for (const SimTK::MobilizedBody& b : rod_->getBodies()) e.kinetic += kineticEnergy(b, s);
   e.elastic = rod_->calcPotentialEnergy(s);
   e.driveWork = driveMeter_.getEnergy(s);
   e.dissipated = dampingMeter_.getEnergy(s);

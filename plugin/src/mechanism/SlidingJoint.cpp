@@ -1,7 +1,10 @@
 #include "flexmech/mechanism/SlidingJoint.h"
 
 #include <cmath>
+#include <array>
 #include <limits>
+#include <map>
+#include <sstream>
 #include <stdexcept>
 
 namespace flexmech {
@@ -15,26 +18,55 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
   Impl(SimTK::SimbodyMatterSubsystem& matter, const FlexibleRod& rod, const SimTK::MobilizedBody& pin,
        const SimTK::Vec3& p, const SimTK::Vec3& axis, bool rotational, double smoothing)
       : Implementation(matter, rotational ? 3 : 2, 0, 0),
-        centerline_(rod.getDescription().stations, rod.getDescription().elements, smoothing),
+        centerline_(rod.getNodeStations(), rod.getNodeElements(), smoothing),
         p_(p), axis_(axis.normalize()), rotational_(rotational), n_(rod.getNumNodes()) {
     root_ = addConstrainedBody(rod.getRootBody());
     pin_ = addConstrainedBody(pin);
-    mob_.resize(n_);
-    links_.resize(n_);
-    for (int i = 1; i < n_; ++i) {
-      mob_[i] = addConstrainedMobilizer(rod.getNodeBody(i));
-      links_[i] = rod.getNodeLink(i);
+    // Every coordinate a node dof reads (node mobilizers or modal carriers,
+    // NodeLink.h) is a constrained mobilizer, each added once.
+    std::map<int, SimTK::ConstrainedMobilizerIndex> added;
+    std::map<std::pair<int, int>, int> coordinateOf;
+    auto coordinate = [&](const SimTK::MobilizedBody& b, int q) {
+      const int index = b.getMobilizedBodyIndex();
+      auto it = added.find(index);
+      if (it == added.end()) it = added.emplace(index, addConstrainedMobilizer(b)).first;
+      auto c = coordinateOf.find({index, q});
+      if (c == coordinateOf.end()) {
+        c = coordinateOf.emplace(std::pair{index, q}, static_cast<int>(coordinates_.size())).first;
+        coordinates_.push_back({it->second, SimTK::MobilizerQIndex(q)});
+      }
+      return c->second;
+    };
+    terms_.resize(n_);
+    for (int i = 0; i < n_; ++i) {
+      const NodeLink& l = rod.getNodeLink(i);
+      for (int dof : kRodDofs) {
+        if (l.mobility[dof] >= 0) terms_[i][dof].push_back({coordinate(l.body, l.mobility[dof]), l.sign[dof]});
+        for (const ModalTerm& t : l.modal[dof]) terms_[i][dof].push_back({coordinate(t.carrier, 0), t.coefficient});
+      }
     }
   }
   Implementation* clone() const override { return new Impl(*this); }
 
   // ---- node values -------------------------------------------------------
+  // A node dof is a combination of the rod's coordinates (NodeLink.h): each
+  // coordinate is read from the State once, then combined.
+  struct Coordinate {
+    SimTK::ConstrainedMobilizerIndex mobilizer;
+    SimTK::MobilizerQIndex q;
+  };
+  struct Term {
+    int coordinate = 0;
+    double c = 0;
+  };
   template <class Get>
   Eigen::MatrixXd nodes(Get get) const {
+    Eigen::VectorXd x(coordinates_.size());
+    for (size_t j = 0; j < coordinates_.size(); ++j) x(j) = get(coordinates_[j].mobilizer, coordinates_[j].q);
     Eigen::MatrixXd q = Eigen::MatrixXd::Zero(n_, 6);
-    for (int i = 1; i < n_; ++i)
+    for (int i = 0; i < n_; ++i)
       for (int dof : kRodDofs)
-        q(i, dof) = links_[i].sign[dof] * get(mob_[i], SimTK::MobilizerQIndex(links_[i].mobility[dof]));
+        for (const Term& t : terms_[i][dof]) q(i, dof) += t.c * x(t.coordinate);
     return q;
   }
   Eigen::MatrixXd qFromState(const SimTK::State& s) const {
@@ -47,32 +79,24 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     return RodCenterline::value(smp.terms[field], q, order);
   }
   // Station s with s + u(s) = X (Newton; u is piecewise polynomial, 1 + u_s > 0).
-  // Memoized: Simbody evaluates the errors several times per stage with the same
-  // positions (to form G, G^T and the bias), so the last solve is reused when X
-  // and the node values are bitwise equal (the result is then identical).
+  // A solve that does not converge is an error, not a result.
   double solve(double X, const Eigen::MatrixXd& q, CenterlineSample& smp) const {
-    if (X == lastX_ && q.size() == lastQ_.size() && q == lastQ_) {
-      smp = lastSample_;
-      return lastS_;
-    }
     double s = X;
-    for (int it = 0; it < 30; ++it) {
+    for (int it = 0; it < 50; ++it) {
       smp = centerline_.sample(s);
       const double g = s + f(smp, F::U, q, 0) - X;
       const double step = -g / (1 + f(smp, F::U, q, 1));
       s += step;
-      if (std::abs(step) < 1e-16 * (1 + std::abs(s))) break;
+      if (std::abs(step) < 1e-15 * (1 + std::abs(s))) {
+        smp = centerline_.sample(s);
+        return s;
+      }
     }
-    smp = centerline_.sample(s);
-    lastX_ = X;
-    lastQ_ = q;
-    lastS_ = s;
-    lastSample_ = smp;
-    return s;
+    std::ostringstream o;
+    o << "sliding joint: the station where the pin meets the rod did not converge (pin at x = " << X
+      << " m in the rod frame, last station " << s << " m)";
+    throw std::runtime_error(o.str());
   }
-  mutable double lastX_ = std::numeric_limits<double>::quiet_NaN(), lastS_ = 0;
-  mutable Eigen::MatrixXd lastQ_;
-  mutable CenterlineSample lastSample_;
   struct Pos {
     SimTK::Rotation R;   // R_AF
     SimTK::Vec3 d;       // P - A, in A
@@ -92,9 +116,22 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     P.s = solve(P.X[0], P.q, P.smp);
     return P;
   }
-  Pos positionFromState(const SimTK::State& s) const {
-    return position(getBodyTransformFromState(s, root_), getBodyTransformFromState(s, pin_), qFromState(s));
+  // Everything the velocity, acceleration and force calls share at one
+  // configuration, computed once per Position stage in a lazy cache entry.
+  void realizeTopology(SimTK::State& s) const override {
+    positionCache_ = getMatterSubsystem().allocateLazyCacheEntry(s, SimTK::Stage::Position, new SimTK::Value<Pos>());
   }
+  const Pos& positionFromState(const SimTK::State& s) const {
+    const SimTK::SimbodyMatterSubsystem& matter = getMatterSubsystem();
+    if (!matter.isCacheValueRealized(s, positionCache_)) {
+      SimTK::Value<Pos>::updDowncast(matter.updCacheEntry(s, positionCache_)).upd() =
+          position(getBodyTransformFromState(s, root_), getBodyTransformFromState(s, pin_), qFromState(s));
+      matter.markCacheValueRealized(s, positionCache_);
+    }
+    return SimTK::Value<Pos>::downcast(matter.getCacheEntry(s, positionCache_)).get();
+  }
+  // Set once by realizeTopology: an index into every State's cache, not State data.
+  mutable SimTK::CacheEntryIndex positionCache_;
 
   // ---- errors ------------------------------------------------------------
   void calcPositionErrors(const SimTK::State& s, const SimTK::Array_<SimTK::Transform, SimTK::ConstrainedBodyIndex>& X_AB,
@@ -110,7 +147,7 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
   void calcPositionDotErrors(const SimTK::State& s, const SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>& V_AB,
                              const SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& cqd,
                              SimTK::Array_<SimTK::Real>& pverr) const override {
-    const Pos P = positionFromState(s);
+    const Pos& P = positionFromState(s);
     const SimTK::Vec3& wF = V_AB[root_][0];
     const SimTK::Vec3 dd = findStationVelocity(s, V_AB, pin_, p_) - V_AB[root_][1];
     const SimTK::Vec3 Xd = ~P.R * (dd - wF % P.d);
@@ -128,7 +165,7 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
   void calcPositionDotDotErrors(const SimTK::State& s, const SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>& A_AB,
                                 const SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& cqdd,
                                 SimTK::Array_<SimTK::Real>& paerr) const override {
-    const Pos P = positionFromState(s);
+    const Pos& P = positionFromState(s);
     const SimTK::SpatialVec& VF = getBodyVelocityFromState(s, root_);
     const SimTK::SpatialVec& VC = getBodyVelocityFromState(s, pin_);
     const SimTK::Vec3& wF = VF[0];
@@ -163,7 +200,7 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
   void addInPositionConstraintForces(const SimTK::State& s, const SimTK::Array_<SimTK::Real>& lambda,
                                      SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>& bodyForcesInA,
                                      SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& qForces) const override {
-    const Pos P = positionFromState(s);
+    const Pos& P = positionFromState(s);
     const double k = 1 / (1 + f(P.smp, F::U, P.q, 1));
     const int fields[3] = {F::V, F::W, F::Beta};
     const int m = rotational_ ? 3 : 2;
@@ -186,15 +223,16 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
       const double r = f(P.smp, fields[i], P.q, 1) * k;
       for (const CenterlineTerm& t : P.smp.terms[F::U]) coef(t.node, t.dof) -= lambda[i] * r * t.n;
     }
-    for (int i = 1; i < n_; ++i)
+    for (int i = 0; i < n_; ++i)
       for (int dof : kRodDofs)
         if (coef(i, dof) != 0)
-          addInOneQForce(s, mob_[i], SimTK::MobilizerQIndex(links_[i].mobility[dof]),
-                         links_[i].sign[dof] * coef(i, dof), qForces);
+          for (const Term& t : terms_[i][dof])
+            addInOneQForce(s, coordinates_[t.coordinate].mobilizer, coordinates_[t.coordinate].q, t.c * coef(i, dof),
+                           qForces);
   }
 
   SlidingJointState calcState(const SimTK::State& s) const {
-    const Pos P = positionFromState(s);
+    const Pos& P = positionFromState(s);
     SlidingJointState out;
     out.station = P.s;
     out.pinInRod = P.X;
@@ -216,8 +254,8 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
   bool rotational_;
   int n_;
   SimTK::ConstrainedBodyIndex root_, pin_;
-  std::vector<SimTK::ConstrainedMobilizerIndex> mob_;
-  std::vector<NodeLink> links_;
+  std::vector<Coordinate> coordinates_;
+  std::vector<std::array<std::vector<Term>, 6>> terms_;  // per node and dof
 };
 
 SlidingJoint::SlidingJoint(SimTK::SimbodyMatterSubsystem& matter, const FlexibleRod& rod,

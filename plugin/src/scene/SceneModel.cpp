@@ -27,6 +27,8 @@ auto withContext(const SceneTable& table, const std::string& key, F&& f) -> decl
     return f();
   } catch (const SceneError&) {
     throw;
+  } catch (const ModalOptionError&) {
+    throw;  // the caller knows the body's own table
   } catch (const std::invalid_argument& e) {
     throw table.makeError(key, e.what());
   } catch (const std::out_of_range& e) {
@@ -90,6 +92,29 @@ std::string namesOf(const std::map<std::string, Material>& m) {
 }
 
 }  // namespace
+
+// The scene key of a modal option that a body refused.
+std::string modalKey(const ModalOptionError& e) { return e.option == "cutoff" ? "cutoff_hz" : e.option; }
+
+void readRepresentation(const SceneTable& t, BeamRepresentation& representation, ModalOptions& modal) {
+  const bool isModal = t.getChoice("representation", {"nodes", "modal"}, "nodes") == "modal";
+  representation = isModal ? BeamRepresentation::Modal : BeamRepresentation::Nodes;
+  for (const char* key : {"modes", "cutoff_hz", "basis_elements", "static_corrections"})
+    if (!isModal && t.has(key)) throw t.makeError(key, "applies to representation = \"modal\" only");
+  if (!isModal) return;
+  if (t.has("modes") == t.has("cutoff_hz"))
+    throw t.makeError(t.has("modes") ? "cutoff_hz" : "modes",
+                      "a modal body needs exactly one of modes (how many) and cutoff_hz (up to which frequency)");
+  if (t.has("modes")) modal.modes = t.getInteger("modes", 1, 1);
+  if (t.has("cutoff_hz")) modal.cutoff = 2 * kPi * t.getPositive("cutoff_hz");
+  modal.basisElements = t.getInteger("basis_elements", 1, 40);
+  modal.staticCorrections = t.getBool("static_corrections", true);
+  try {
+    modal.validate("modal body");
+  } catch (const ModalOptionError& e) {
+    throw t.makeError(modalKey(e), e.what());
+  }
+}
 
 int SceneModel::findShaft(const SceneTable& t, const std::string& key) const {
   const std::string name = t.getString(key);
@@ -438,7 +463,8 @@ void SceneModel::buildMechanism(const SceneTable& root) {
     throw crank.makeError("length", "the crank (" + format(o.crankLength) + " m) must be shorter than the pivot "
                                     "distance l_g (" + format(o.pivotDistance) + " m)");
   const SceneTable rod = m->getTable("rod");
-  rod.requireOnly({"length", "material", "section", "elements", "mass", "torsion"});
+  rod.requireOnly({"length", "material", "section", "elements", "mass", "torsion", "representation", "modes",
+                   "cutoff_hz", "basis_elements", "static_corrections"});
   const double L = rod.getPositive("length");
   if (!(L > o.pivotDistance + o.crankLength))
     throw rod.makeError("length", "the rod (" + format(L) + " m) must reach past the joint's farthest station "
@@ -457,6 +483,7 @@ void SceneModel::buildMechanism(const SceneTable& root) {
   o.rod.mass = massRepresentationFromString(
       rod.getChoice("mass", {"rigid-half-elements", "row-sum", "hrz"}, toString(kDefaultNodeMass)));
   o.rod.torsion = rod.getBool("torsion", false);
+  readRepresentation(rod, o.rod.representation, o.rod.modal);
   if (coupled) {
     const int shaft = findShaft(crank, "shaft");
     const int node = findNode(crank, shaft, "station");
@@ -467,10 +494,14 @@ void SceneModel::buildMechanism(const SceneTable& root) {
     // at zero spin angle, so the crank angle is measured from +Y towards +Z.
     const SimTK::Rotation R_BC(SimTK::Mat33(0, 0, 1, 1, 0, 0, 0, 1, 0), true);
     const SimTK::Transform X_GO(SimTK::Vec3(shafts_[shaft].origin) + SimTK::Vec3(s.getStation(node), 0, 0));
-    mechanism_ = withContext(crank, "length", [&] {
-      return std::make_unique<QuickReturnMechanism>(matter_, forces_, s.getNodeBody(node),
-                                                    SimTK::Transform(R_BC, SimTK::Vec3(0)), o, X_GO);
-    });
+    try {
+      mechanism_ = withContext(crank, "length", [&] {
+        return std::make_unique<QuickReturnMechanism>(matter_, forces_, s.getNodeBody(node),
+                                                      SimTK::Transform(R_BC, SimTK::Vec3(0)), o, X_GO);
+      });
+    } catch (const ModalOptionError& e) {
+      throw rod.makeError(modalKey(e), e.what());
+    }
   } else {
     o.crankSpeed = crank.getNumber("speed");
     o.initialCrankAngle = crank.getNumber("angle_deg", 0) * kDeg;
@@ -480,9 +511,13 @@ void SceneModel::buildMechanism(const SceneTable& root) {
       if (v.size() != 3) throw crank.makeError("origin", "must be [x, y, z] (got " + std::to_string(v.size()) + " numbers)");
       origin = SimTK::Vec3(v[0], v[1], v[2]);
     }
-    mechanism_ = withContext(crank, "length", [&] {
-      return std::make_unique<QuickReturnMechanism>(matter_, forces_, o, SimTK::Transform(origin));
-    });
+    try {
+      mechanism_ = withContext(crank, "length", [&] {
+        return std::make_unique<QuickReturnMechanism>(matter_, forces_, o, SimTK::Transform(origin));
+      });
+    } catch (const ModalOptionError& e) {
+      throw rod.makeError(modalKey(e), e.what());
+    }
   }
 }
 

@@ -46,6 +46,37 @@ Elastic force: one Force::Custom over all elements, U = 1/2 sum_e q_e^T K_e q_e
 (TimoshenkoElement::calcStiffness, torsion rows unused), applied as mobility
 forces -dU/dq (conservative at any amplitude), plus optional stiffness-
 proportional damping f = -betaK K_e qdot_e (default 0; its power is reported).
+
+Modal representation (RodDescription::representation = Modal; BeamRepresentation.h)
+-----------------------------------------------------------------------------------
+The root body becomes a rocker that carries the rod's large rigid rotation about
+A, and the deflection relative to it is a few modal coordinates (ModalCarriers.h)
+of a fine consistent-mass model of basisElements elements (the "nodes" of a
+modal rod are that model's nodes, so every station of the description is one):
+
+  in plane   (v, gamma)  modes of the span hinged at A and supported at the
+                         mean pin station l_g (modalSupportStation): the chord
+                         gauge, F runs from A through the rod's point at l_g,
+                         and the rocker angle takes the joint's transverse
+                         motion. Carriers slide along F_y at x = L_k =
+                         r^T M phi_k (r: the rigid rotation about A), so the
+                         floating-frame coupling with the rocker is exact to
+                         first order; the rocker's inertia about A is
+                         J_A - sum L_k^2 (J_A = r^T M r).
+  out of plane (w, beta) modes of the rod clamped at A (w = beta = 0, the
+                         paper's hinge) plus, with static corrections, the
+                         residual static shapes of a unit force and moment at
+                         l_g, where the joint holds w and beta. Carriers slide
+                         along F_z at A: no coupling with the rocking.
+  neglected: axial deflection u (the first axial mode is 7.8e3 rad/s, and the
+             paper frame's tip u is a second-order frame term), torsion,
+             geometric stiffening, the rotary inertia's coupling with the
+             rocking beyond L_k, terms of second order in the deflection.
+
+The rocker holds the rod's mass at A (dynamics about the fixed pin need only its
+inertia about A); the pin's reaction force is therefore not the rod's and is
+refused (calcPivotForceOnRod). `modes` counts the lowest normal modes of the two
+planes together.
 */
 #include <string>
 #include <vector>
@@ -54,6 +85,8 @@ proportional damping f = -betaK K_e qdot_e (default 0; its power is reported).
 #include "flexmech/element/BeamModel.h"
 #include "flexmech/element/BeamProperties.h"
 #include "flexmech/element/NodeMass.h"
+#include "flexmech/simbody/BeamRepresentation.h"
+#include "flexmech/simbody/ModalCarriers.h"
 #include "flexmech/simbody/NodeLink.h"
 
 namespace flexmech {
@@ -65,6 +98,9 @@ struct RodDescription {
   MassRepresentation mass = kDefaultNodeMass;
   double stiffnessDamping = 0;           ///< betaK [s]: f = -betaK K qdot
   bool torsion = false;                  ///< carry the torsion angle (Bushing nodes)
+  BeamRepresentation representation = BeamRepresentation::Nodes;
+  ModalOptions modal;                    ///< Modal only
+  double modalSupportStation = 0;        ///< Modal: the in-plane basis support, l_g [m] (0: L/2)
 
   static RodDescription uniform(double length, int numElements, const BeamProperties& properties,
                                 std::string name = "rod");
@@ -89,14 +125,25 @@ class FlexibleRod {
               const SimTK::Transform& X_PA, RodRoot root = RodRoot::Pin);
 
   const RodDescription& getDescription() const { return description_; }
-  int getNumNodes() const { return description_.getNumNodes(); }
-  double getStation(int node) const { return description_.stations.at(node); }
-  /// The root body (node 0): its body frame is the rod frame F.
+  bool isModal() const { return description_.representation == BeamRepresentation::Modal; }
+  /// Nodes: the description's nodes, or a modal rod's basis-model nodes.
+  int getNumNodes() const { return static_cast<int>(nodeStations_.size()); }
+  double getStation(int node) const { return nodeStations_.at(node); }
+  const std::vector<double>& getNodeStations() const { return nodeStations_; }
+  const std::vector<BeamProperties>& getNodeElements() const { return nodeElements_; }
+  /// The root body (node 0, or a modal rod's rocker): its body frame is the rod frame F.
   const SimTK::MobilizedBody& getRootBody() const { return links_[0].body; }
-  const SimTK::MobilizedBody& getNodeBody(int node) const { return links_.at(node).body; }
+  /// Node body (node representation only; throws for a modal rod).
+  const SimTK::MobilizedBody& getNodeBody(int node) const;
+  /// Every body of the rod: node bodies, or the rocker and the carriers.
+  std::vector<SimTK::MobilizedBody> getBodies() const;
   const NodeLink& getNodeLink(int node) const { return links_.at(node); }
-  const NodeInertia& getNodeInertia(int node) const { return inertias_.at(node); }
+  const NodeInertia& getNodeInertia(int node) const;
   RodRoot getRoot() const { return root_; }
+  /// Modal rod: the blocks of modal coordinates (in plane, then out of plane).
+  const std::vector<ModalCarriers>& getModalBlocks() const { return blocks_; }
+  /// Zero deflection and deflection rate relative to F (either representation).
+  void setUndeformed(SimTK::State& state) const;
 
   /// Pin angle of the root (rad) and its rate; Pin root only.
   double getRootAngle(const SimTK::State& state) const;
@@ -105,7 +152,7 @@ class FlexibleRod {
   void setRootRate(SimTK::State& state, double rate) const;
 
   /// Node displacement / rate relative to F in Dofs.h numbering (0 for node 0
-  /// and for Rx, which is not carried).
+  /// and for Rx, which is not carried). Set: node representation only.
   double getNodeDisplacement(const SimTK::State& state, int node, int dof) const;
   double getNodeVelocity(const SimTK::State& state, int node, int dof) const;
   void setNodeDisplacement(SimTK::State& state, int node, int dof, double value) const;
@@ -120,13 +167,21 @@ class FlexibleRod {
   const std::vector<Matrix12>& getElementStiffness() const { return stiffness_; }
 
  private:
+  void buildNodes(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& parent,
+                  const SimTK::Transform& X_PA);
+  void buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+                  const SimTK::MobilizedBody& parent, const SimTK::Transform& X_PA);
   RodDescription description_;
   RodRoot root_;
+  std::vector<double> nodeStations_;
+  std::vector<BeamProperties> nodeElements_;
   std::vector<NodeLink> links_;
   std::vector<NodeInertia> inertias_;
   std::vector<Matrix12> stiffness_;
   SimTK::Force::Custom elastic_;
   const SimTK::Force::Custom::Implementation* elasticImpl_ = nullptr;  // owned by elastic_
+  std::vector<ModalCarriers> blocks_;
+  ModalElasticForce modalForce_;
 };
 
 }  // namespace flexmech

@@ -1,0 +1,105 @@
+#pragma once
+/** @file
+Modal coordinates in Simbody: each reduced coordinate of a ModalBasis
+(element/ModalBasis.h) becomes the q of a one-dof carrier body, and one
+Force::Custom holds them with the reduced stiffness.
+
+Why carriers. Simbody has no flexible body type, and MobilizedBody::Custom
+allows at most six mobilities, but a coordinate with unit modal mass is exactly
+a unit point mass on a MobilizedBody::Slider: its kinetic energy is 1/2 eta.^2,
+which is what an M-orthonormal basis gives (Phi^T M Phi = 1). Where the carrier
+sits decides how the mode couples with its parent's motion (ModalBasis is
+linear about the parent's frame):
+
+  carrier on Ground (a shaft's lateral and torsion modes, in the non-rotating
+  frame S): no coupling;
+  carrier on a rotating parent (the rod's rocker), sliding along the parent's
+  y axis at x = L_k: T = 1/2 [eta.^2 + 2 L_k theta. eta. + theta.^2 (L_k^2 + eta^2)],
+  which is the floating-frame kinetic energy of a planar bending mode with
+  L_k = r^T M phi_k (r the rigid rotation), provided the parent's own inertia
+  is reduced by sum L_k^2 (FlexibleRod.h).
+
+Equations (per block, eta = the carriers' q, Omega from an optional spin
+coordinate, e.g. a modal shaft's reference body):
+
+    eta.. + (C_r + Omega G_r) eta. + K_r eta = Phi^T f_applied
+
+    potential energy     U   = 1/2 eta^T K_r eta           [J]
+    dissipated power     P_d = eta.^T C_r eta.              [W]
+(G_r is skew, so the gyroscopic force does no work.) The time derivative of
+Omega in the gyroscopic term is neglected: the spin is taken as given by the
+reference body, whose own equation does not see the gyroscopic reaction (a
+second-order term in the deflection rates).
+*/
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "SimTKsimbody.h"
+#include "flexmech/element/ModalBasis.h"
+#include "flexmech/simbody/BeamRepresentation.h"
+#include "flexmech/simbody/NodeLink.h"
+
+namespace flexmech {
+
+class ModalCarriers {
+ public:
+  ModalCarriers() = default;
+  /// One unit-mass MobilizedBody::Slider per reduced coordinate, child of
+  /// `parent`; carrier k slides along the x axis of the frame X_PF(k) in the
+  /// parent.
+  ModalCarriers(SimTK::SimbodyMatterSubsystem& matter, ModalBasis basis, const SimTK::MobilizedBody& parent,
+                const std::function<SimTK::Transform(int)>& X_PF);
+
+  int getNumCoordinates() const { return static_cast<int>(carriers_.size()); }
+  const ModalBasis& getBasis() const { return basis_; }
+  const SimTK::MobilizedBody& getCarrier(int k) const { return carriers_.at(k); }
+  /// The nonzero terms of (basis node, dof): dof = sum_k c_k eta_k.
+  std::vector<ModalTerm> calcTerms(int basisNode, int dof) const;
+  Eigen::VectorXd getQ(const SimTK::State& state) const;
+  Eigen::VectorXd getU(const SimTK::State& state) const;
+  void setQ(SimTK::State& state, const Eigen::VectorXd& eta) const;
+  void setU(SimTK::State& state, const Eigen::VectorXd& etaDot) const;
+
+ private:
+  ModalBasis basis_;
+  std::vector<SimTK::MobilizedBody> carriers_;
+};
+
+/// A basis model's mesh over a beam's stations: basisElements elements with a
+/// node on every original station and on each of `extra`; each new element
+/// takes the properties of the original element that contains it.
+struct BasisMesh {
+  std::vector<double> stations;
+  std::vector<BeamProperties> elements;
+  std::vector<int> nodeOf;  ///< original node -> basis node
+  int findNode(double x) const;  ///< node at x (within 1e-9 m), -1 if none
+  BeamModel toBeamModel() const { return BeamModel(stations, elements); }
+};
+BasisMesh makeBasisMesh(const std::vector<double>& stations, const std::vector<BeamProperties>& elements,
+                        int basisElements, const std::vector<double>& extra = {});
+
+/// Elastic modes each block keeps: the lowest `modes` of all blocks together, or
+/// every one <= cutoff. elasticFrequencies: per block, ascending [rad/s]. Throws
+/// std::invalid_argument naming `where` when more modes are asked than exist or
+/// the cut-off lies below the first mode.
+std::vector<int> selectModeCounts(const std::vector<Eigen::VectorXd>& elasticFrequencies, const ModalOptions& options,
+                                  const std::string& where);
+
+/// K_r, C_r and G_r on one or more blocks of carriers (see the file comment).
+class ModalElasticForce : public SimTK::Force::Custom {
+ public:
+  ModalElasticForce() = default;
+  /// `spinBody`/`spinMobility`: the coordinate whose rate is Omega (invalid
+  /// body: no gyroscopic term). `gyroscopic[b]` says whether block b feels it.
+  ModalElasticForce(SimTK::GeneralForceSubsystem& forces, std::vector<const ModalCarriers*> blocks,
+                    std::vector<bool> gyroscopic, const SimTK::MobilizedBody& spinBody, int spinMobility);
+  double calcPotentialEnergy(const SimTK::State& state) const;
+  double calcDissipatedPower(const SimTK::State& state) const;
+
+ private:
+  class Impl;
+  const Impl& getImpl() const;
+};
+
+}  // namespace flexmech

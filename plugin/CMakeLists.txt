@@ -16,6 +16,8 @@ add_library(flexmech
   src/element/ModalSolver.cpp
   src/element/ModalBasis.cpp
   src/simbody/ModalCarriers.cpp
+  src/simbody/Unbalance.cpp
+  src/simbody/LinearCoordinateConstraint.cpp
   src/simbody/ShaftElasticForce.cpp
   src/simbody/FlexibleShaft.cpp
   src/simbody/Bearing.cpp

@@ -104,12 +104,12 @@ SimTK::State CoupledModalAnalysis::calcOperatingPoint(double phi0, double speed)
   system_.realize(s, SimTK::Stage::Position);
   const SimTK::Vec3 x0 = root.getBodyRotation(s).x(), z = root.getBodyRotation(s).z();
   const SimTK::Vec3 A = root.getBodyOriginLocation(s);
-  SimTK::Vec3 d = crank.getBody().findStationLocationInGround(s, crank.getPinStation()) - A;
+  SimTK::Vec3 d = mechanism_.getJoint().calcPinFrame(s) * crank.getPinStation() - A;
   d -= (~d * z) * z;
   rod.setRootAngle(s, std::atan2(~(x0 % d) * z, ~x0 * d));
   rod.setRootRate(s, 0);
   system_.realize(s, SimTK::Stage::Velocity);
-  const SimTK::Vec3 dDot = crank.getBody().findStationVelocityInGround(s, crank.getPinStation());
+  const SimTK::Vec3 dDot = mechanism_.getJoint().calcPinVelocity(s);
   rod.setRootRate(s, ~(d % dDot) * z / d.normSqr());
   system_.realize(s, SimTK::Stage::Velocity);
   double worst = 0;

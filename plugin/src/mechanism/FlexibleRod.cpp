@@ -223,8 +223,10 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
   inPlane.C = description_.stiffnessDamping * inPlane.K;
   outOfPlane.C = description_.stiffnessDamping * outOfPlane.K;
 
-  const std::vector<int> counts = selectModeCounts(
-      {calcUndampedModes(inPlane.M, inPlane.K).omega, calcUndampedModes(outOfPlane.M, outOfPlane.K).omega}, o, where);
+  const std::vector<Eigen::VectorXd> frequencies{calcUndampedModes(inPlane.M, inPlane.K).omega,
+                                                 calcUndampedModes(outOfPlane.M, outOfPlane.K).omega};
+  const std::vector<int> counts = selectModeCounts(frequencies, o, where);
+  const double residualLimit = calcStaticCorrectionLimit(frequencies, counts, o);
   ModalBasisOptions ip, op;
   ip.numModes = counts[0];
   op.numModes = counts[1];
@@ -276,7 +278,8 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
   int outOfPlaneBlock = -1;
   if (op.numModes > 0 || !op.staticCorrections.empty()) {
     outOfPlaneBlock = static_cast<int>(blocks_.size());
-    blocks_.emplace_back(matter, ModalBasis(outOfPlane, op), rocker, [&](int) { return SimTK::Transform(alongZ); });
+    blocks_.emplace_back(matter, ModalBasis(outOfPlane, op), rocker, [&](int) { return SimTK::Transform(alongZ); },
+                         residualLimit);
   }
   for (const ModalCarriers& b : blocks_) forceBlocks.push_back(&b);
 

@@ -65,6 +65,14 @@ Crank Crank::driven(SimTK::SimbodyMatterSubsystem&, const SimTK::MobilizedBody& 
   return c;
 }
 
+Crank Crank::onModalStation(double length, double mass) {
+  checkCrank(length, mass);
+  Crank c;
+  c.length_ = length;
+  c.mass_ = mass;
+  return c;
+}
+
 double Crank::getAngle(const SimTK::State& s) const {
   if (!driven_) throw std::logic_error("Crank::getAngle: the crank is welded (use its orientation)");
   return body_.getOneQ(s, SimTK::MobilizerQIndex(0));
@@ -103,7 +111,19 @@ QuickReturnMechanism::QuickReturnMechanism(SimTK::SimbodyMatterSubsystem& matter
   build(matter, forces);
 }
 
-void QuickReturnMechanism::build(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces) {
+QuickReturnMechanism::QuickReturnMechanism(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+                                           const FlexibleShaft& shaft, int node, const SimTK::Rotation& R_BC,
+                                           const QuickReturnOptions& o, const SimTK::Transform& X_GO)
+    : options_(o), geometry_(o.pivotDistance, o.crankLength, o.formula), X_GO_(X_GO) {
+  if (!shaft.isModal())
+    throw std::invalid_argument("QuickReturnMechanism: the station constructor is for a modal shaft; weld the crank "
+                                "to the node body of shaft '" + shaft.getName() + "' instead");
+  crank_ = Crank::onModalStation(o.crankLength, o.crankMass);
+  build(matter, forces, &shaft, node, R_BC);
+}
+
+void QuickReturnMechanism::build(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+                                 const FlexibleShaft* shaft, int node, const SimTK::Rotation& R_BC) {
   const double L = options_.rod.getLength();
   if (!(options_.pivotDistance + options_.crankLength < L))
     throw std::invalid_argument("QuickReturnMechanism: the joint must stay on the rod: l_g + l_c = " +
@@ -114,8 +134,10 @@ void QuickReturnMechanism::build(SimTK::SimbodyMatterSubsystem& matter, SimTK::G
   if (options_.rod.representation == BeamRepresentation::Modal && options_.rod.modalSupportStation == 0)
     options_.rod.modalSupportStation = options_.pivotDistance;
   rod_ = std::make_shared<FlexibleRod>(matter, forces, options_.rod, matter.Ground(), X_GA, RodRoot::Pin);
-  joint_ = SlidingJoint(matter, *rod_, crank_.getBody(), crank_.getPinStation(), crank_.getAxis(),
-                        options_.rotationalCondition, options_.smoothing);
+  joint_ = shaft ? SlidingJoint(matter, *rod_, *shaft, node, R_BC, crank_.getPinStation(), crank_.getAxis(),
+                                options_.rotationalCondition, options_.smoothing)
+                 : SlidingJoint(matter, *rod_, crank_.getBody(), crank_.getPinStation(), crank_.getAxis(),
+                                options_.rotationalCondition, options_.smoothing);
   const Crank crank = crank_;
   driveMeter_ = PowerMeter(forces, [crank](const SimTK::State& s) { return crank.calcDrivePower(s); });
   const std::shared_ptr<FlexibleRod> rod = rod_;
@@ -141,7 +163,8 @@ void QuickReturnMechanism::initialize(SimTK::State& s) const {
 }
 
 double QuickReturnMechanism::calcCrankAngle(const SimTK::State& s) const {
-  const SimTK::Vec3 x_O = ~X_GO_.R() * crank_.getBody().getBodyRotation(s).x();
+  const SimTK::Vec3 x_O =
+      ~X_GO_.R() * (crank_.hasBody() ? crank_.getBody().getBodyRotation(s).x() : joint_.calcPinFrame(s).R().x());
   return std::atan2(x_O[2], x_O[1]);
 }
 
@@ -185,7 +208,7 @@ SimTK::Vec3 QuickReturnMechanism::calcPivotForceOnRod(const SimTK::State& s) con
 
 MechanismEnergy QuickReturnMechanism::calcEnergy(const SimTK::State& s) const {
   MechanismEnergy e;
-  e.kinetic = kineticEnergy(crank_.getBody(), s);
+  e.kinetic = crank_.hasBody() ? kineticEnergy(crank_.getBody(), s) : 0.0;  // else counted with the shaft
   for (const SimTK::MobilizedBody& b : rod_->getBodies()) e.kinetic += kineticEnergy(b, s);
   e.elastic = rod_->calcPotentialEnergy(s);
   e.driveWork = driveMeter_.getEnergy(s);

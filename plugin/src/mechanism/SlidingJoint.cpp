@@ -1,5 +1,7 @@
 #include "flexmech/mechanism/SlidingJoint.h"
 
+#include "../simbody/ConstrainedQLayout.h"
+
 #include <cmath>
 #include <array>
 #include <limits>
@@ -15,13 +17,26 @@ using F = CenterlineSample;
 
 class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
  public:
-  Impl(SimTK::SimbodyMatterSubsystem& matter, const FlexibleRod& rod, const SimTK::MobilizedBody& pin,
-       const SimTK::Vec3& p, const SimTK::Vec3& axis, bool rotational, double smoothing)
+  // pin: a body; or, with station != nullptr, a modal shaft's node without a
+  // body (then `pin` is unused and X_BC places C in the node frame).
+  Impl(SimTK::SimbodyMatterSubsystem& matter, const FlexibleRod& rod, const SimTK::MobilizedBody* pin,
+       const FlexibleShaft* shaft, int node, const SimTK::Rotation& R_BC, const SimTK::Vec3& p,
+       const SimTK::Vec3& axis, bool rotational, double smoothing)
       : Implementation(matter, rotational ? 3 : 2, 0, 0),
         centerline_(rod.getNodeStations(), rod.getNodeElements(), smoothing),
         p_(p), axis_(axis.normalize()), rotational_(rotational), n_(rod.getNumNodes()) {
     root_ = addConstrainedBody(rod.getRootBody());
-    pin_ = addConstrainedBody(pin);
+    if (pin) {
+      pin_ = addConstrainedBody(*pin);
+    } else {
+      // Ground joins so that the ancestor frame A is Ground, where the station's
+      // motion is computed.
+      pin_ = addConstrainedBody(matter.Ground());
+      station_ = true;
+      X_GS_ = shaft->getX_PS();
+      x_ = shaft->getStation(node);
+      R_BC_ = R_BC;
+    }
     // Every coordinate a node dof reads (node mobilizers or modal carriers,
     // NodeLink.h) is a constrained mobilizer, each added once.
     std::map<int, SimTK::ConstrainedMobilizerIndex> added;
@@ -29,7 +44,10 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     auto coordinate = [&](const SimTK::MobilizedBody& b, int q) {
       const int index = b.getMobilizedBodyIndex();
       auto it = added.find(index);
-      if (it == added.end()) it = added.emplace(index, addConstrainedMobilizer(b)).first;
+      if (it == added.end()) {
+        it = added.emplace(index, addConstrainedMobilizer(b)).first;
+        layout_.add(b);
+      }
       auto c = coordinateOf.find({index, q});
       if (c == coordinateOf.end()) {
         c = coordinateOf.emplace(std::pair{index, q}, static_cast<int>(coordinates_.size())).first;
@@ -37,14 +55,15 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
       }
       return c->second;
     };
-    terms_.resize(n_);
-    for (int i = 0; i < n_; ++i) {
-      const NodeLink& l = rod.getNodeLink(i);
-      for (int dof : kRodDofs) {
-        if (l.mobility[dof] >= 0) terms_[i][dof].push_back({coordinate(l.body, l.mobility[dof]), l.sign[dof]});
-        for (const ModalTerm& t : l.modal[dof]) terms_[i][dof].push_back({coordinate(t.carrier, 0), t.coefficient});
+    auto mapLink = [&](const NodeLink& l, std::array<std::vector<Term>, 6>& out, std::initializer_list<int> dofs) {
+      for (int dof : dofs) {
+        if (l.mobility[dof] >= 0) out[dof].push_back({coordinate(l.body, l.mobility[dof]), l.sign[dof]});
+        for (const ModalTerm& t : l.modal[dof]) out[dof].push_back({coordinate(t.carrier, 0), t.coefficient});
       }
-    }
+    };
+    terms_.resize(n_);
+    for (int i = 0; i < n_; ++i) mapLink(rod.getNodeLink(i), terms_[i], {Ux, Uy, Uz, Ry, Rz});
+    if (station_) mapLink(shaft->getNodeLink(node), stationTerms_, {Uy, Uz, Rx, Ry, Rz});
   }
   Implementation* clone() const override { return new Impl(*this); }
 
@@ -68,6 +87,84 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
       for (int dof : kRodDofs)
         for (const Term& t : terms_[i][dof]) q(i, dof) += t.c * x(t.coordinate);
     return q;
+  }
+  // ---- the pin's frame C ------------------------------------------------
+  // For a pin on a modal shaft's station, C follows from the node's dofs
+  // d = (V, W, phi, B, Gamma) in the shaft frame S (fixed in Ground):
+  //   R_SB = Rz(Gamma) Ry(B) Rx(phi),  p_SB = (x, V, W)      (FlexibleShaft.h)
+  //   w    = Gamma. z + B. y' + phi. x'',   y' = Rz(Gamma) y,  x'' = R_SB x
+  //   alpha = Gamma.. z + B.. y' + B. Gamma. (z x y') + phi.. x'' + phi. (w12 x x''),
+  //           w12 = Gamma. z + B. y'
+  //   v = (0, V., W.),  a = (0, V.., W..)
+  // and a spatial force (torque T, force F at C's origin) does the work of the
+  // generalized forces Q_V = F.y, Q_W = F.z, Q_Gamma = T.z, Q_B = T.y', Q_phi = T.x''
+  // (in Ground), the transpose of the same Jacobian.
+  struct StationDofs {
+    double V = 0, W = 0, phi = 0, B = 0, Gamma = 0;
+  };
+  template <class Get>
+  StationDofs stationDofs(Get get) const {
+    auto value = [&](int dof) {
+      double v = 0;
+      for (const Term& t : stationTerms_[dof]) v += t.c * get(coordinates_[t.coordinate].mobilizer, coordinates_[t.coordinate].q);
+      return v;
+    };
+    return {value(Uy), value(Uz), value(Rx), value(Ry), value(Rz)};
+  }
+  StationDofs stationDofs(const SimTK::State& s, const SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& x) const {
+    const std::vector<int>& offset = layout_.getOffsets(getMatterSubsystem(), s);
+    return stationDofs([&](SimTK::ConstrainedMobilizerIndex m, SimTK::MobilizerQIndex k) {
+      return x[SimTK::ConstrainedQIndex(offset[m] + k)];
+    });
+  }
+  struct StationAxes {
+    SimTK::Rotation R_SB;
+    SimTK::Vec3 z, y1, x2;  // in S
+  };
+  static StationAxes axes(const StationDofs& d) {
+    StationAxes a;
+    const SimTK::Rotation Rz(d.Gamma, SimTK::ZAxis), Ry(d.B, SimTK::YAxis), Rx(d.phi, SimTK::XAxis);
+    a.R_SB = Rz * Ry * Rx;
+    a.z = SimTK::Vec3(0, 0, 1);
+    a.y1 = Rz * SimTK::Vec3(0, 1, 0);
+    a.x2 = a.R_SB * SimTK::Vec3(1, 0, 0);
+    return a;
+  }
+  SimTK::Transform stationTransform(const StationDofs& d) const {
+    return X_GS_ * SimTK::Transform(axes(d).R_SB, SimTK::Vec3(x_, d.V, d.W)) * SimTK::Transform(R_BC_);
+  }
+  // C's angular and linear velocity in Ground.
+  SimTK::SpatialVec stationVelocity(const StationDofs& d, const StationDofs& r) const {
+    const StationAxes a = axes(d);
+    const SimTK::Vec3 w = r.Gamma * a.z + r.B * a.y1 + r.phi * a.x2;
+    return {X_GS_.R() * w, X_GS_.R() * SimTK::Vec3(0, r.V, r.W)};
+  }
+  SimTK::SpatialVec stationAcceleration(const StationDofs& d, const StationDofs& r, const StationDofs& ra) const {
+    const StationAxes a = axes(d);
+    const SimTK::Vec3 w12 = r.Gamma * a.z + r.B * a.y1;
+    const SimTK::Vec3 al = ra.Gamma * a.z + ra.B * a.y1 + r.B * r.Gamma * (a.z % a.y1) + ra.phi * a.x2 +
+                           r.phi * (w12 % a.x2);
+    return {X_GS_.R() * al, X_GS_.R() * SimTK::Vec3(0, ra.V, ra.W)};
+  }
+  void addInStationGeneralizedForces(const StationDofs& d, const SimTK::Vec3& T, const SimTK::Vec3& Fo,
+                                     const std::vector<int>& offset,
+                                     SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& qForces) const {
+    const StationAxes a = axes(d);
+    const SimTK::Rotation& R = X_GS_.R();
+    const double Q[6] = {0, ~Fo * (R * SimTK::Vec3(0, 1, 0)), ~Fo * (R * a.z), ~T * (R * a.x2), ~T * (R * a.y1), ~T * (R * a.z)};
+    for (int dof : {Uy, Uz, Rx, Ry, Rz})
+      for (const Term& t : stationTerms_[dof]) {
+        const Coordinate& c = coordinates_[t.coordinate];
+        qForces[SimTK::ConstrainedQIndex(offset[c.mobilizer] + c.q)] += t.c * Q[dof];
+      }
+  }
+
+  // Node values from one of Simbody's constrained-q arrays (q, qdot, qdotdot).
+  Eigen::MatrixXd nodes(const SimTK::State& s, const SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& x) const {
+    const std::vector<int>& offset = layout_.getOffsets(getMatterSubsystem(), s);
+    return nodes([&](SimTK::ConstrainedMobilizerIndex m, SimTK::MobilizerQIndex k) {
+      return x[SimTK::ConstrainedQIndex(offset[m] + k)];
+    });
   }
   Eigen::MatrixXd qFromState(const SimTK::State& s) const {
     return nodes([&](SimTK::ConstrainedMobilizerIndex m, SimTK::MobilizerQIndex k) { return getOneQFromState(s, m, k); });
@@ -105,6 +202,8 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     Eigen::MatrixXd q;
     CenterlineSample smp;
     double s = 0;
+    SimTK::Transform X_AC;  // the pin's frame
+    StationDofs pin;        // its dofs, for a pin on a modal station
   };
   Pos position(const SimTK::Transform& X_AF, const SimTK::Transform& X_AC, Eigen::MatrixXd q) const {
     Pos P;
@@ -114,31 +213,71 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     P.z = X_AC.R() * axis_;
     P.q = std::move(q);
     P.s = solve(P.X[0], P.q, P.smp);
+    P.X_AC = X_AC;
     return P;
   }
   // Everything the velocity, acceleration and force calls share at one
   // configuration, computed once per Position stage in a lazy cache entry.
   void realizeTopology(SimTK::State& s) const override {
     positionCache_ = getMatterSubsystem().allocateLazyCacheEntry(s, SimTK::Stage::Position, new SimTK::Value<Pos>());
+    rateCache_ = getMatterSubsystem().allocateLazyCacheEntry(s, SimTK::Stage::Velocity, new SimTK::Value<Rates>());
+    layout_.allocate(getMatterSubsystem(), s);
+  }
+  // Rates of the rod's node dofs and of the pin (Velocity stage) and the pin's
+  // frame velocity in A.
+  struct Rates {
+    Eigen::MatrixXd qd;
+    SimTK::SpatialVec V_AC;
+    StationDofs pinRates;
+  };
+  const Rates& ratesFromCache(const SimTK::State& s) const {
+    const SimTK::SimbodyMatterSubsystem& matter = getMatterSubsystem();
+    if (!matter.isCacheValueRealized(s, rateCache_)) {
+      Rates& r = SimTK::Value<Rates>::updDowncast(matter.updCacheEntry(s, rateCache_)).upd();
+      r.qd = qdotFromState(s);
+      if (station_) {
+        const StationDofs rd = stationDofs([&](SimTK::ConstrainedMobilizerIndex m, SimTK::MobilizerQIndex k) {
+          return getOneQDotFromState(s, m, k);
+        });
+        r.V_AC = stationVelocity(positionFromState(s).pin, rd);
+        r.pinRates = rd;
+      } else {
+        r.V_AC = getBodyVelocityFromState(s, pin_);
+      }
+      matter.markCacheValueRealized(s, rateCache_);
+    }
+    return SimTK::Value<Rates>::downcast(matter.getCacheEntry(s, rateCache_)).get();
+  }
+  // Velocity of the pin point P in A, from C's spatial velocity.
+  SimTK::Vec3 pinPointVelocity(const Pos& P, const SimTK::SpatialVec& V_AC) const {
+    return V_AC[1] + V_AC[0] % (P.X_AC.R() * p_);
   }
   const Pos& positionFromState(const SimTK::State& s) const {
     const SimTK::SimbodyMatterSubsystem& matter = getMatterSubsystem();
     if (!matter.isCacheValueRealized(s, positionCache_)) {
-      SimTK::Value<Pos>::updDowncast(matter.updCacheEntry(s, positionCache_)).upd() =
-          position(getBodyTransformFromState(s, root_), getBodyTransformFromState(s, pin_), qFromState(s));
+      Pos& P = SimTK::Value<Pos>::updDowncast(matter.updCacheEntry(s, positionCache_)).upd();
+      if (station_) {
+        const StationDofs d = stationDofs([&](SimTK::ConstrainedMobilizerIndex m, SimTK::MobilizerQIndex k) {
+          return getOneQFromState(s, m, k);
+        });
+        P = position(getBodyTransformFromState(s, root_), stationTransform(d), qFromState(s));
+        P.pin = d;
+      } else {
+        P = position(getBodyTransformFromState(s, root_), getBodyTransformFromState(s, pin_), qFromState(s));
+      }
       matter.markCacheValueRealized(s, positionCache_);
     }
     return SimTK::Value<Pos>::downcast(matter.getCacheEntry(s, positionCache_)).get();
   }
-  // Set once by realizeTopology: an index into every State's cache, not State data.
-  mutable SimTK::CacheEntryIndex positionCache_;
+  // Set once by realizeTopology: indices into every State's cache, not State data.
+  mutable SimTK::CacheEntryIndex positionCache_, rateCache_;
+  mutable detail::ConstrainedQLayout layout_;
 
   // ---- errors ------------------------------------------------------------
   void calcPositionErrors(const SimTK::State& s, const SimTK::Array_<SimTK::Transform, SimTK::ConstrainedBodyIndex>& X_AB,
                           const SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& cq,
                           SimTK::Array_<SimTK::Real>& perr) const override {
-    const Pos P = position(X_AB[root_], X_AB[pin_],
-                           nodes([&](SimTK::ConstrainedMobilizerIndex m, SimTK::MobilizerQIndex k) { return getOneQ(s, cq, m, k); }));
+    const Pos P = position(X_AB[root_], station_ ? stationTransform(stationDofs(s, cq)) : X_AB[pin_], nodes(s, cq));
     perr[0] = f(P.smp, F::V, P.q, 0) - P.X[1];
     perr[1] = f(P.smp, F::W, P.q, 0) - P.X[2];
     if (rotational_) perr[2] = f(P.smp, F::Beta, P.q, 0) - (~P.R * P.z)[0];
@@ -149,15 +288,15 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
                              SimTK::Array_<SimTK::Real>& pverr) const override {
     const Pos& P = positionFromState(s);
     const SimTK::Vec3& wF = V_AB[root_][0];
-    const SimTK::Vec3 dd = findStationVelocity(s, V_AB, pin_, p_) - V_AB[root_][1];
+    const SimTK::SpatialVec V_AC = station_ ? stationVelocity(P.pin, stationDofs(s, cqd)) : V_AB[pin_];
+    const SimTK::Vec3 dd = pinPointVelocity(P, V_AC) - V_AB[root_][1];
     const SimTK::Vec3 Xd = ~P.R * (dd - wF % P.d);
-    const Eigen::MatrixXd qd =
-        nodes([&](SimTK::ConstrainedMobilizerIndex m, SimTK::MobilizerQIndex k) { return getOneQDot(s, cqd, m, k); });
+    const Eigen::MatrixXd qd = nodes(s, cqd);
     const double sd = (Xd[0] - f(P.smp, F::U, qd, 0)) / (1 + f(P.smp, F::U, P.q, 1));
     pverr[0] = f(P.smp, F::V, P.q, 1) * sd + f(P.smp, F::V, qd, 0) - Xd[1];
     pverr[1] = f(P.smp, F::W, P.q, 1) * sd + f(P.smp, F::W, qd, 0) - Xd[2];
     if (rotational_) {
-      const SimTK::Vec3 nd = ~P.R * ((V_AB[pin_][0] - wF) % P.z);
+      const SimTK::Vec3 nd = ~P.R * ((V_AC[0] - wF) % P.z);
       pverr[2] = f(P.smp, F::Beta, P.q, 1) * sd + f(P.smp, F::Beta, qd, 0) - nd[0];
     }
   }
@@ -167,16 +306,19 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
                                 SimTK::Array_<SimTK::Real>& paerr) const override {
     const Pos& P = positionFromState(s);
     const SimTK::SpatialVec& VF = getBodyVelocityFromState(s, root_);
-    const SimTK::SpatialVec& VC = getBodyVelocityFromState(s, pin_);
+    const Rates& rates = ratesFromCache(s);
+    const SimTK::SpatialVec& VC = rates.V_AC;
+    const SimTK::SpatialVec A_AC =
+        station_ ? stationAcceleration(P.pin, rates.pinRates, stationDofs(s, cqdd)) : A_AB[pin_];
     const SimTK::Vec3& wF = VF[0];
     const SimTK::Vec3& alF = A_AB[root_][0];
-    const SimTK::Vec3 dd = findStationVelocityFromState(s, pin_, p_) - VF[1];
-    const SimTK::Vec3 ddd = findStationAcceleration(s, A_AB, pin_, p_) - A_AB[root_][1];
+    const SimTK::Vec3 r = P.X_AC.R() * p_;
+    const SimTK::Vec3 dd = pinPointVelocity(P, VC) - VF[1];
+    const SimTK::Vec3 ddd = A_AC[1] + A_AC[0] % r + VC[0] % (VC[0] % r) - A_AB[root_][1];
     const SimTK::Vec3 Xd = ~P.R * (dd - wF % P.d);
     const SimTK::Vec3 Xdd = ~P.R * (ddd - alF % P.d - 2 * (wF % dd) + wF % (wF % P.d));
-    const Eigen::MatrixXd qd = qdotFromState(s);
-    const Eigen::MatrixXd qdd =
-        nodes([&](SimTK::ConstrainedMobilizerIndex m, SimTK::MobilizerQIndex k) { return getOneQDotDot(s, cqdd, m, k); });
+    const Eigen::MatrixXd& qd = rates.qd;
+    const Eigen::MatrixXd qdd = nodes(s, cqdd);
     const double us = f(P.smp, F::U, P.q, 1);
     const double sd = (Xd[0] - f(P.smp, F::U, qd, 0)) / (1 + us);
     const double sdd = (Xdd[0] - f(P.smp, F::U, qdd, 0) - f(P.smp, F::U, P.q, 2) * sd * sd -
@@ -189,7 +331,7 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     paerr[1] = second(F::W) - Xdd[2];
     if (rotational_) {
       const SimTK::Vec3& wC = VC[0];
-      const SimTK::Vec3& alC = A_AB[pin_][0];
+      const SimTK::Vec3& alC = A_AC[0];
       const SimTK::Vec3 zd = wC % P.z;
       const SimTK::Vec3 zdd = alC % P.z + wC % zd;
       const SimTK::Vec3 ndd = ~P.R * (zdd - alF % P.z - 2 * (wF % zd) + wF % (wF % P.z));
@@ -210,12 +352,16 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
       if (i < 2) c[i + 1] -= lambda[i];
     }
     const SimTK::Vec3 fA = P.R * c;
-    addInStationForce(s, pin_, p_, fA, bodyForcesInA);
+    const std::vector<int>& offset = layout_.getOffsets(getMatterSubsystem(), s);
     addInStationForce(s, root_, P.X, -fA, bodyForcesInA);
-    if (rotational_) {
-      const SimTK::Vec3 t = P.z % P.R.x();
-      addInBodyTorque(s, pin_, -lambda[2] * t, bodyForcesInA);
-      addInBodyTorque(s, root_, lambda[2] * t, bodyForcesInA);
+    const SimTK::Vec3 t = rotational_ ? SimTK::Vec3(P.z % P.R.x()) : SimTK::Vec3(0);
+    if (rotational_) addInBodyTorque(s, root_, lambda[2] * t, bodyForcesInA);
+    if (station_) {
+      const SimTK::Vec3 T = (P.X_AC.R() * p_) % fA - (rotational_ ? lambda[2] : 0.0) * t;
+      addInStationGeneralizedForces(P.pin, T, fA, offset, qForces);
+    } else {
+      addInStationForce(s, pin_, p_, fA, bodyForcesInA);
+      if (rotational_) addInBodyTorque(s, pin_, -lambda[2] * t, bodyForcesInA);
     }
     Eigen::MatrixXd coef = Eigen::MatrixXd::Zero(n_, 6);
     for (int i = 0; i < m; ++i) {
@@ -226,9 +372,10 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     for (int i = 0; i < n_; ++i)
       for (int dof : kRodDofs)
         if (coef(i, dof) != 0)
-          for (const Term& t : terms_[i][dof])
-            addInOneQForce(s, coordinates_[t.coordinate].mobilizer, coordinates_[t.coordinate].q, t.c * coef(i, dof),
-                           qForces);
+          for (const Term& t : terms_[i][dof]) {
+            const Coordinate& c = coordinates_[t.coordinate];
+            qForces[SimTK::ConstrainedQIndex(offset[c.mobilizer] + c.q)] += t.c * coef(i, dof);
+          }
   }
 
   SlidingJointState calcState(const SimTK::State& s) const {
@@ -241,9 +388,10 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     out.errors[2] = rotational_ ? f(P.smp, F::Beta, P.q, 0) - (~P.R * P.z)[0] : 0.0;
     if (s.getSystemStage() >= SimTK::Stage::Velocity) {
       const SimTK::SpatialVec& VF = getBodyVelocityFromState(s, root_);
-      const SimTK::Vec3 dd = findStationVelocityFromState(s, pin_, p_) - VF[1];
+      const Rates& rates = ratesFromCache(s);
+      const SimTK::Vec3 dd = pinPointVelocity(P, rates.V_AC) - VF[1];
       const SimTK::Vec3 Xd = ~P.R * (dd - VF[0] % P.d);
-      const Eigen::MatrixXd qd = qdotFromState(s);
+      const Eigen::MatrixXd& qd = rates.qd;
       out.stationRate = (Xd[0] - f(P.smp, F::U, qd, 0)) / (1 + f(P.smp, F::U, P.q, 1));
     }
     return out;
@@ -253,7 +401,12 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
   SimTK::Vec3 p_, axis_;
   bool rotational_;
   int n_;
-  SimTK::ConstrainedBodyIndex root_, pin_;
+  SimTK::ConstrainedBodyIndex root_, pin_;  // pin_ is Ground for a pin on a modal station
+  bool station_ = false;
+  SimTK::Transform X_GS_;
+  double x_ = 0;
+  SimTK::Rotation R_BC_;
+  std::array<std::vector<Term>, 6> stationTerms_;
   std::vector<Coordinate> coordinates_;
   std::vector<std::array<std::vector<Term>, 6>> terms_;  // per node and dof
 };
@@ -261,7 +414,20 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
 SlidingJoint::SlidingJoint(SimTK::SimbodyMatterSubsystem& matter, const FlexibleRod& rod,
                            const SimTK::MobilizedBody& pinBody, const SimTK::Vec3& pinStation,
                            const SimTK::Vec3& pinAxis, bool rotationalCondition, double smoothing)
-    : SimTK::Constraint::Custom(new Impl(matter, rod, pinBody, pinStation, pinAxis, rotationalCondition, smoothing)) {}
+    : SimTK::Constraint::Custom(new Impl(matter, rod, &pinBody, nullptr, 0, SimTK::Rotation(), pinStation, pinAxis,
+                                         rotationalCondition, smoothing)) {}
+
+SlidingJoint::SlidingJoint(SimTK::SimbodyMatterSubsystem& matter, const FlexibleRod& rod, const FlexibleShaft& shaft,
+                           int node, const SimTK::Rotation& R_BC, const SimTK::Vec3& pinStation,
+                           const SimTK::Vec3& pinAxis, bool rotationalCondition, double smoothing)
+    : SimTK::Constraint::Custom(new Impl(matter, rod, nullptr, &shaft, node, R_BC, pinStation, pinAxis,
+                                         rotationalCondition, smoothing)) {}
+
+SimTK::Transform SlidingJoint::calcPinFrame(const SimTK::State& s) const { return getImpl().positionFromState(s).X_AC; }
+SimTK::Vec3 SlidingJoint::calcPinVelocity(const SimTK::State& s) const {
+  const Impl& impl = getImpl();
+  return impl.pinPointVelocity(impl.positionFromState(s), impl.ratesFromCache(s).V_AC);
+}
 
 const SlidingJoint::Impl& SlidingJoint::getImpl() const {
   return dynamic_cast<const Impl&>(getImplementation());
@@ -275,7 +441,7 @@ SimTK::Vec3 SlidingJoint::calcForceOnRod(const SimTK::State& s) const {
   // (-G^T lambda moved across); the physical force on the pin body is minus its
   // entry, and the rod receives the opposite of that.
   const SimTK::Vector_<SimTK::SpatialVec> F = getConstrainedBodyForcesAsVector(s);
-  return F[getImpl().pin_][1];
+  return getImpl().station_ ? SimTK::Vec3(-F[getImpl().root_][1]) : F[getImpl().pin_][1];
 }
 
 }  // namespace flexmech

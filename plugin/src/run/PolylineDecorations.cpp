@@ -35,7 +35,8 @@ void PolylineDecorations::generateDecorations(const SimTK::State& state,
     SimTK::Vec3 previous;
     for (std::size_t k = 0; k < line.points.size(); ++k) {
       const auto& [body, p_BP] = line.points[k];
-      const SimTK::Vec3 p = calcDrawnPoint(state, body, p_BP, line.deformable);
+      const SimTK::Vec3 p = line.elastic ? body.findStationLocationInGround(state, line.calcPointInBody(state, k, magnification_))
+                                         : calcDrawnPoint(state, body, p_BP, line.deformable);
       geometry.push_back(SimTK::DecorativeSphere(0.004).setTransform(p).setColor(rgb));
       if (k > 0) geometry.push_back(SimTK::DecorativeLine(previous, p).setColor(rgb).setLineThickness(3));
       previous = p;

@@ -21,14 +21,16 @@ void VtkSeriesWriter::addPolyline(Polyline line) {
 void VtkSeriesWriter::setReference(const SimTK::State& state) {
   reference_.clear();
   for (const Polyline& l : lines_)
-    for (const auto& [body, p_BP] : l.points) reference_.push_back(body.findStationLocationInGround(state, p_BP));
+    for (std::size_t k = 0; k < l.points.size(); ++k)
+      reference_.push_back(l.points[k].first.findStationLocationInGround(state, l.calcPointInBody(state, k)));
 }
 
 void VtkSeriesWriter::writeFrame(const SimTK::State& state) {
   if (reference_.empty()) setReference(state);
   std::vector<SimTK::Vec3> p_GP;
   for (const Polyline& l : lines_)
-    for (const auto& [body, p_BP] : l.points) p_GP.push_back(body.findStationLocationInGround(state, p_BP));
+    for (std::size_t k = 0; k < l.points.size(); ++k)
+      p_GP.push_back(l.points[k].first.findStationLocationInGround(state, l.calcPointInBody(state, k)));
   char name[64];
   std::snprintf(name, sizeof name, "_%05d.vtp", getNumFrames());
   std::ofstream out(std::filesystem::path(directory_) / (stem_ + name));

@@ -91,15 +91,15 @@ std::string namesOf(const std::map<std::string, Material>& m) {
   return out.empty() ? "none defined" : out;
 }
 
-}  // namespace
-
 // The scene key of a modal option that a body refused.
-std::string modalKey(const ModalOptionError& e) { return e.option == "cutoff" ? "cutoff_hz" : e.option; }
+std::string modalKey(const ModalOptionError& e) {
+  return e.option == "cutoff" ? "cutoff_hz" : e.option == "static_correction" ? "static_correction_hz" : e.option;
+}
 
 void readRepresentation(const SceneTable& t, BeamRepresentation& representation, ModalOptions& modal) {
   const bool isModal = t.getChoice("representation", {"nodes", "modal"}, "nodes") == "modal";
   representation = isModal ? BeamRepresentation::Modal : BeamRepresentation::Nodes;
-  for (const char* key : {"modes", "cutoff_hz", "basis_elements", "static_corrections"})
+  for (const char* key : {"modes", "cutoff_hz", "basis_elements", "static_corrections", "static_correction_hz"})
     if (!isModal && t.has(key)) throw t.makeError(key, "applies to representation = \"modal\" only");
   if (!isModal) return;
   if (t.has("modes") == t.has("cutoff_hz"))
@@ -109,12 +109,15 @@ void readRepresentation(const SceneTable& t, BeamRepresentation& representation,
   if (t.has("cutoff_hz")) modal.cutoff = 2 * kPi * t.getPositive("cutoff_hz");
   modal.basisElements = t.getInteger("basis_elements", 1, 40);
   modal.staticCorrections = t.getBool("static_corrections", true);
+  if (t.has("static_correction_hz")) modal.staticCorrectionFrequency = 2 * kPi * t.getPositive("static_correction_hz");
   try {
     modal.validate("modal body");
   } catch (const ModalOptionError& e) {
     throw t.makeError(modalKey(e), e.what());
   }
 }
+
+}  // namespace
 
 int SceneModel::findShaft(const SceneTable& t, const std::string& key) const {
   const std::string name = t.getString(key);
@@ -214,7 +217,9 @@ void SceneModel::buildShafts(const SceneTable& root) {
   // Read every description first: the gear pairs decide where unplaced shafts go.
   std::vector<ShaftDescription> descriptions;
   for (const SceneTable& t : shafts) {
-    t.requireOnly({"name", "stations", "material", "section", "sections", "coordinates", "theory", "mass", "origin"});
+    t.requireOnly({"name", "stations", "material", "section", "sections", "coordinates", "theory", "mass", "origin",
+                   "representation", "modes", "cutoff_hz", "basis_elements", "static_corrections",
+                   "static_correction_hz"});
     ShaftEntry entry;
     entry.name = t.getString("name");
     for (const auto& e : shafts_)
@@ -258,6 +263,7 @@ void SceneModel::buildShafts(const SceneTable& root) {
                                           : NodeCoordinates::TorsionOnly;
     d.mass = massRepresentationFromString(
         t.getChoice("mass", {"rigid-half-elements", "row-sum", "hrz"}, toString(kDefaultNodeMass)));
+    readRepresentation(t, d.representation, d.modal);
     withContext(t, "stations", [&] { d.validate(); });
     if (t.has("origin")) {
       const std::vector<double> o = t.getNumbers("origin");
@@ -321,10 +327,62 @@ void SceneModel::buildShafts(const SceneTable& root) {
                                        format(distance) + " m along the centre line");
     }
   }
+  markModalInterfaces(root, descriptions);
   for (size_t i = 0; i < shafts_.size(); ++i) {
     if (!shafts_[i].placed) throw shafts[i].makeError("origin", "missing (the shaft is not placed by a gear pair)");
-    shafts_[i].shaft = std::make_unique<FlexibleShaft>(matter_, forces_, descriptions[i],
-                                                       SimTK::Transform(shafts_[i].origin));
+    try {
+      shafts_[i].shaft = withContext(shafts[i], "stations", [&] {
+        return std::make_unique<FlexibleShaft>(matter_, forces_, descriptions[i], SimTK::Transform(shafts_[i].origin));
+      });
+    } catch (const ModalOptionError& e) {
+      throw shafts[i].makeError(modalKey(e), e.what());
+    }
+  }
+}
+
+void SceneModel::markModalInterfaces(const SceneTable& root, std::vector<ShaftDescription>& descriptions) const {
+  // A modal shaft needs to know, before it is built, where forces will act on it
+  // (static corrections there), which node the drive prescribes (its torsion
+  // basis is held there) and where a body is welded (a station body). Entries
+  // that do not resolve are left to the builders below, which report them.
+  auto locate = [&](const SceneTable& t, std::vector<ShaftDescription>::iterator& shaft, int& node) {
+    if (!t.has("shaft") || !t.has("station")) return false;
+    const toml::value& name = t.getValue().as_table().at("shaft");
+    const toml::value& x = t.getValue().as_table().at("station");
+    if (!name.is_string() || !(x.is_floating() || x.is_integer())) return false;
+    const double station = x.is_floating() ? x.as_floating() : static_cast<double>(x.as_integer());
+    for (shaft = descriptions.begin(); shaft != descriptions.end(); ++shaft)
+      if (shaft->name == name.as_string().str) break;
+    if (shaft == descriptions.end()) return false;
+    for (node = 0; node < shaft->getNumNodes(); ++node)
+      if (std::abs(shaft->stations[node] - station) <= 1e-9 * (1 + std::abs(station))) return true;
+    return false;
+  };
+  std::vector<ShaftDescription>::iterator shaft;
+  int node = 0;
+  for (const SceneTable& b : root.getTableArray("bearings"))
+    if (locate(b, shaft, node)) shaft->modalInterfaceNodes.push_back(node);
+  for (const SceneTable& g : root.getTableArray("gear_pairs"))
+    for (const char* gear : {"gear1", "gear2"})
+      if (g.has(gear) && g.getValue().as_table().at(gear).is_table() && locate(g.getTable(gear), shaft, node))
+        shaft->modalInterfaceNodes.push_back(node);
+  if (const auto drive = root.findTable("drive"); drive && locate(*drive, shaft, node)) {
+    shaft->modalInterfaceNodes.push_back(node);
+    if (drive->getString("type", "") == "prescribed-speed") shaft->modalSpinNode = node;
+  }
+  // A crank on a modal shaft has no body: the joint's pin moves with the station
+  // (SlidingJoint.h), and the crank's inertia joins the shaft as a disk
+  // (polar m l_c^2/3 about the axis; diametral m l_c^2/6, the mean of its 0 and
+  // m l_c^2/3 about the two transverse axes: the crank's small departure from
+  // axisymmetry is neglected) plus its unbalance (buildMechanism).
+  if (const auto m = root.findTable("mechanism"); m && m->has("crank") && m->getValue().as_table().at("crank").is_table()) {
+    const SceneTable crank = m->getTable("crank");
+    if (locate(crank, shaft, node) && shaft->representation == BeamRepresentation::Modal) {
+      shaft->modalInterfaceNodes.push_back(node);
+      shaft->modalMomentNodes.push_back(node);
+      const double l = crank.getPositive("length"), mass = crank.getPositive("mass");
+      shaft->disks.push_back({node, RigidDisk{mass, mass * l * l / 3, mass * l * l / 6}});
+    }
   }
 }
 
@@ -464,7 +522,7 @@ void SceneModel::buildMechanism(const SceneTable& root) {
                                     "distance l_g (" + format(o.pivotDistance) + " m)");
   const SceneTable rod = m->getTable("rod");
   rod.requireOnly({"length", "material", "section", "elements", "mass", "torsion", "representation", "modes",
-                   "cutoff_hz", "basis_elements", "static_corrections"});
+                   "cutoff_hz", "basis_elements", "static_corrections", "static_correction_hz"});
   const double L = rod.getPositive("length");
   if (!(L > o.pivotDistance + o.crankLength))
     throw rod.makeError("length", "the rod (" + format(L) + " m) must reach past the joint's farthest station "
@@ -496,6 +554,10 @@ void SceneModel::buildMechanism(const SceneTable& root) {
     const SimTK::Transform X_GO(SimTK::Vec3(shafts_[shaft].origin) + SimTK::Vec3(s.getStation(node), 0, 0));
     try {
       mechanism_ = withContext(crank, "length", [&] {
+        if (s.isModal()) {
+          unbalances_.push_back(Unbalance(forces_, s, node, o.crankMass, o.crankLength / 2));
+          return std::make_unique<QuickReturnMechanism>(matter_, forces_, s, node, R_BC, o, X_GO);
+        }
         return std::make_unique<QuickReturnMechanism>(matter_, forces_, s.getNodeBody(node),
                                                       SimTK::Transform(R_BC, SimTK::Vec3(0)), o, X_GO);
       });
@@ -525,18 +587,40 @@ std::vector<VtkSeriesWriter::Polyline> SceneModel::getPolylines() const {
   std::vector<VtkSeriesWriter::Polyline> lines;
   for (const ShaftEntry& e : shafts_) {
     VtkSeriesWriter::Polyline line{e.name, {}};
-    for (int n = 0; n < e.shaft->getNumNodes(); ++n) line.points.emplace_back(e.shaft->getNodeBody(n), SimTK::Vec3(0));
+    const FlexibleShaft* shaft = e.shaft.get();
+    if (shaft->isModal()) {
+      // Points on the shaft axis in the non-rotating frame S (on Ground), moved by the node deflection.
+      for (int n = 0; n < shaft->getNumNodes(); ++n)
+        line.points.emplace_back(matter_.getGround(), shaft->getX_PS() * SimTK::Vec3(shaft->getStation(n), 0, 0));
+      line.elastic = [shaft](const SimTK::State& s, std::size_t k) {
+        const int n = static_cast<int>(k);
+        return SimTK::Vec3(shaft->getX_PS().R() *
+                           SimTK::Vec3(0, shaft->getNodeDisplacement(s, n, Uy), shaft->getNodeDisplacement(s, n, Uz)));
+      };
+    } else {
+      for (int n = 0; n < shaft->getNumNodes(); ++n) line.points.emplace_back(shaft->getNodeBody(n), SimTK::Vec3(0));
+    }
     lines.push_back(std::move(line));
   }
   if (mechanism_) {
-    const FlexibleRod& rod = mechanism_->getRod();
+    const FlexibleRod* rod = &mechanism_->getRod();
     VtkSeriesWriter::Polyline line{"rod", {}};
-    for (int n = 0; n < rod.getNumNodes(); ++n) line.points.emplace_back(rod.getNodeBody(n), SimTK::Vec3(0));
+    if (rod->isModal()) {
+      for (int n = 0; n < rod->getNumNodes(); ++n)
+        line.points.emplace_back(rod->getRootBody(), SimTK::Vec3(rod->getStation(n), 0, 0));
+      line.elastic = [rod](const SimTK::State& s, std::size_t k) {
+        const int n = static_cast<int>(k);
+        return SimTK::Vec3(0, rod->getNodeDisplacement(s, n, Uy), rod->getNodeDisplacement(s, n, Uz));
+      };
+    } else {
+      for (int n = 0; n < rod->getNumNodes(); ++n) line.points.emplace_back(rod->getNodeBody(n), SimTK::Vec3(0));
+    }
     lines.push_back(std::move(line));
     const Crank& crank = mechanism_->getCrank();
-    lines.push_back({"crank", {{crank.getBody(), SimTK::Vec3(0)},
-                               {crank.getBody(), SimTK::Vec3(mechanism_->getOptions().crankLength, 0, 0)}},
-                     /*deformable=*/false});
+    if (crank.hasBody())
+      lines.push_back({"crank", {{crank.getBody(), SimTK::Vec3(0)},
+                                 {crank.getBody(), SimTK::Vec3(mechanism_->getOptions().crankLength, 0, 0)}},
+                       /*deformable=*/false});
   }
   return lines;
 }

@@ -28,6 +28,11 @@ class Bearing::Impl : public SimTK::Force::Custom::Implementation {
   // r = p_N - p_Bo in Ground, and the bearing frame's orientation in Ground.
   void kinematics(const SimTK::State& s, Eigen::Vector2d* d, Eigen::Vector2d* ddot,
                   SimTK::Vec3* p_GN) const {
+    if (node_.isModal()) {  // a modal shaft's bearings are to Ground (checked at construction)
+      if (d) *d << node_.getQ(s, Uy), node_.getQ(s, Uz);
+      if (ddot) *ddot << node_.getU(s, Uy), node_.getU(s, Uz);
+      return;
+    }
     const SimTK::Transform X_GB = housing_.getBodyTransform(s) * X_HB_;
     const SimTK::Vec3 pN = node_.body.getBodyOriginLocation(s);
     const SimTK::Vec3 r_G = pN - X_GB.p();
@@ -45,8 +50,15 @@ class Bearing::Impl : public SimTK::Force::Custom::Implementation {
   }
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
-                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
     Eigen::Vector2d d, dd;
+    if (node_.isModal()) {  // to Ground: d = (V, W), forces on the node's dofs (NodeLink.h)
+      kinematics(s, &d, &dd, nullptr);
+      const Eigen::Vector2d F = -(K_ * d + C_ * dd);
+      node_.addForce(s, Uy, F(0), mobilityForces);
+      node_.addForce(s, Uz, F(1), mobilityForces);
+      return;
+    }
     SimTK::Vec3 pN;
     kinematics(s, &d, &dd, &pN);
     const Eigen::Vector2d F = -(K_ * d + C_ * dd);
@@ -96,7 +108,7 @@ Bearing::Bearing(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaf
         const SimTK::Transform X_GB =
             shaft.getX_PS() * SimTK::Transform(SimTK::Vec3(shaft.getStation(node), 0, 0));
         Impl* impl = new Impl(shaft.getNodeLink(node),
-                              shaft.getNodeBody(node).getMatterSubsystem().getGround(), X_GB, true, K, C);
+                              shaft.getNodeLink(node).body.getMatterSubsystem().getGround(), X_GB, true, K, C);
         impl->onNodeCoordinates_ = true;
         return impl;
       }()) {}
@@ -113,6 +125,9 @@ Bearing::Bearing(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaf
           throw std::invalid_argument(where + ": the node (" +
                                       toString(shaft.getNodeCoordinates(node)) +
                                       ") carries no lateral displacement");
+        if (shaft.isModal())
+          throw std::invalid_argument(where + ": a bearing on a modal shaft acts to Ground (use the Ground "
+                                      "constructor)");
         return new Impl(shaft.getNodeLink(node), housing, X_HB,
                         housing.getMobilizedBodyIndex() == SimTK::GroundIndex, K, C);
       }()) {}

@@ -72,12 +72,34 @@ std::vector<int> selectModeCounts(const std::vector<Eigen::VectorXd>& w, const M
 }
 
 ModalCarriers::ModalCarriers(SimTK::SimbodyMatterSubsystem&, ModalBasis basis, const SimTK::MobilizedBody& parentIn,
-                             const std::function<SimTK::Transform(int)>& X_PF)
+                             const std::function<SimTK::Transform(int)>& X_PF, double limit)
     : basis_(std::move(basis)) {
   SimTK::MobilizedBody parent = parentIn;
-  const SimTK::Body::Rigid unitMass(SimTK::MassProperties(1.0, SimTK::Vec3(0), SimTK::Inertia(0)));
-  for (int k = 0; k < basis_.getNumCoordinates(); ++k)
-    carriers_.push_back(SimTK::MobilizedBody::Slider(parent, X_PF(k), unitMass, SimTK::Transform()));
+  const int n = basis_.getNumCoordinates();
+  mass_ = Eigen::VectorXd::Ones(n);
+  for (int k = basis_.getNumNormalModes(); k < n; ++k) {
+    const double w = basis_.getFrequencies()(k);
+    if (limit > 0 && w > limit) mass_(k) = (w / limit) * (w / limit);
+  }
+  for (int k = 0; k < n; ++k)
+    carriers_.push_back(SimTK::MobilizedBody::Slider(
+        parent, X_PF(k), SimTK::Body::Rigid(SimTK::MassProperties(mass_(k), SimTK::Vec3(0), SimTK::Inertia(0))),
+        SimTK::Transform()));
+}
+
+double calcStaticCorrectionLimit(const std::vector<Eigen::VectorXd>& w, const std::vector<int>& counts,
+                                 const ModalOptions& o) {
+  if (o.staticCorrectionFrequency > 0) return o.staticCorrectionFrequency;
+  double highest = o.cutoff, lowest = INFINITY;
+  for (size_t b = 0; b < w.size(); ++b) {
+    if (counts[b] > 0) highest = std::max(highest, w[b](counts[b] - 1));
+    if (w[b].size()) lowest = std::min(lowest, w[b](0));
+  }
+  return highest > 0 ? highest : lowest;
+}
+
+Eigen::VectorXd ModalCarriers::calcCarrierFrequencies() const {
+  return (basis_.getFrequencies().cwiseAbs2().array() / mass_.array()).sqrt().matrix();
 }
 
 std::vector<ModalTerm> ModalCarriers::calcTerms(int basisNode, int dof) const {

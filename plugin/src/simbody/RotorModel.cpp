@@ -22,7 +22,7 @@ int RotorModel::addShaft(const FlexibleShaft& shaft, double ratio) {
     throw std::invalid_argument("RotorModel::addShaft: speed ratio of shaft '" + shaft.getName() +
                                 "' must be finite (got " + std::to_string(ratio) + ")");
   shafts_.push_back({shaft, ratio});
-  forces_.push_back([f = shaft.getElasticForce()]() { return f.calcLinearMatrices(); });
+  if (!shaft.isModal()) forces_.push_back([f = shaft.getElasticForce()]() { return f.calcLinearMatrices(); });
   return static_cast<int>(shafts_.size()) - 1;
 }
 
@@ -112,7 +112,7 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
     const FlexibleShaft& sh = shafts_[si].shaft;
     for (int node = 0; node < sh.getNumNodes(); ++node)
       for (int dof = 0; dof < kDofsPerNode; ++dof)
-        if (sh.carries(node, dof)) {
+        if (sh.getNodeLink(node).isSingleCoordinate(dof)) {  // a modal shaft's carriers stay unlabelled
           RotorCoordinate c;
           c.shaft = si;
           c.node = node;

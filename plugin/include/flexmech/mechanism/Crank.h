@@ -14,6 +14,9 @@ Two ways to mount it:
   driven  on a Pin to a parent (Ground, uncoupled case: every deflection at O held
           zero) about C_z, at constant speed by a Constraint::ConstantSpeed on the
           pin (its torque is the drive torque, its power the drive power).
+  on a modal station  no body of its own (a modal shaft has no node body): the
+          sliding joint moves the pin with the station (SlidingJoint.h) and the
+          crank's inertia joins the shaft (QuickReturnMechanism.h).
 */
 #include "SimTKsimbody.h"
 
@@ -26,10 +29,12 @@ class Crank {
                       const SimTK::Transform& X_PC, double length, double mass);
   static Crank driven(SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody& parent,
                       const SimTK::Transform& X_PC, double length, double mass, double speed);
+  static Crank onModalStation(double length, double mass);
   /// Slender bar about O in C (see the file comment).
   static SimTK::MassProperties calcMassProperties(double length, double mass);
 
   bool isDriven() const { return driven_; }
+  bool hasBody() const { return !body_.isEmptyHandle(); }
   const SimTK::MobilizedBody& getBody() const { return body_; }
   double getLength() const { return length_; }
   double getMass() const { return mass_; }

@@ -72,6 +72,13 @@ class QuickReturnMechanism {
   /// Uncoupled: crank on a Pin to Ground, driven at options.crankSpeed.
   QuickReturnMechanism(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
                        const QuickReturnOptions& options, const SimTK::Transform& X_GO = SimTK::Transform());
+  /// Coupled to a modal shaft's node (no body there): the pin moves with the
+  /// station, C at R_BC in the node frame (FlexibleShaft.h, modal). The crank's
+  /// inertia is the caller's to put on the shaft (SceneModel adds it as a disk
+  /// and an unbalance).
+  QuickReturnMechanism(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+                       const FlexibleShaft& shaft, int node, const SimTK::Rotation& R_BC,
+                       const QuickReturnOptions& options, const SimTK::Transform& X_GO);
   /// Coupled: crank welded to crankParent with its frame C (z = rotation axis = X,
   /// x along the crank) at X_BC; the rod's pivot in Ground from X_GO.
   QuickReturnMechanism(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
@@ -103,7 +110,8 @@ class QuickReturnMechanism {
   MechanismEnergy calcEnergy(const SimTK::State& state) const;
 
  private:
-  void build(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces);
+  void build(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+             const FlexibleShaft* shaft = nullptr, int node = -1, const SimTK::Rotation& R_BC = SimTK::Rotation());
   TipDeflection tipInFrameRotatedBy(const SimTK::State& state, double delta) const;
   QuickReturnOptions options_;
   QuickReturnGeometry geometry_;

@@ -65,11 +65,22 @@ at the joint (test_QuickReturnMechanism). The in-plane support (v only) shows
 no such effect (0.004 % mid-element).
 
 Constrained bodies: the rod's root body (frame F) and the pin body; constrained
-mobilizers: every rod node but the root (s can reach any element).
+mobilizers: every coordinate the rod's node dofs read (node bodies, or a modal
+rod's carriers: NodeLink.h), since s can reach any element.
+
+Pin on a modal shaft's station (the second constructor). A modal shaft has no
+body at its nodes (FlexibleShaft.h); the pin's frame C then moves with the
+node's dofs (V, W, phi, B, Gamma), fixed in the node frame by R_BC, and the
+joint reads and forces the shaft's coordinates directly (Ground is the second
+constrained body, so the ancestor frame is Ground). That saves the station
+body and its six slaving equations: Simbody's constrained dynamics costs about
+one O(n) pass per constraint equation. The crank then has no body of its own;
+QuickReturnMechanism.h puts its inertia on the shaft.
 */
 #include "SimTKsimbody.h"
 #include "flexmech/mechanism/FlexibleRod.h"
 #include "flexmech/mechanism/RodCenterline.h"
+#include "flexmech/simbody/FlexibleShaft.h"
 
 namespace flexmech {
 
@@ -90,7 +101,16 @@ class SlidingJoint : public SimTK::Constraint::Custom {
                const SimTK::MobilizedBody& pinBody, const SimTK::Vec3& pinStation,
                const SimTK::Vec3& pinAxis, bool rotationalCondition = true, double smoothing = 0.25);
 
+  /// The pin on node `node` of a modal shaft, C at R_BC in the node frame.
+  SlidingJoint(SimTK::SimbodyMatterSubsystem& matter, const FlexibleRod& rod, const FlexibleShaft& shaft, int node,
+               const SimTK::Rotation& R_BC, const SimTK::Vec3& pinStation, const SimTK::Vec3& pinAxis,
+               bool rotationalCondition = true, double smoothing = 0.25);
+
   bool hasRotationalCondition() const;
+  /// X_GC: the pin body's frame, or the modal station's crank frame (Stage::Position).
+  SimTK::Transform calcPinFrame(const SimTK::State& state) const;
+  /// Velocity of the pin point P in Ground (Stage::Velocity).
+  SimTK::Vec3 calcPinVelocity(const SimTK::State& state) const;
   const RodCenterline& getCenterline() const;
   /// Station, rate, pin position in F and the position errors (Stage::Position; the
   /// rate needs Stage::Velocity and is 0 before).

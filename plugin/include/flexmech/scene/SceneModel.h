@@ -72,6 +72,7 @@ with an uncoupled mechanism needs no shafts.
 #include "flexmech/simbody/FlexibleShaft.h"
 #include "flexmech/simbody/GearMesh.h"
 #include "flexmech/simbody/RotorModel.h"
+#include "flexmech/simbody/Unbalance.h"
 #include "flexmech/mechanism/CoupledModes.h"
 #include "flexmech/mechanism/QuickReturnMechanism.h"
 
@@ -116,6 +117,7 @@ class SceneModel {
     bool placed = false;
   };
   void buildShafts(const SceneTable& root);
+  void markModalInterfaces(const SceneTable& root, std::vector<ShaftDescription>& descriptions) const;
   void buildBearings(const SceneTable& root);
   void buildGearPairs(const SceneTable& root);
   void buildDrive(const SceneTable& root);
@@ -131,6 +133,7 @@ class SceneModel {
   std::vector<ShaftEntry> shafts_;
   std::vector<Bearing> bearings_;
   std::vector<GearMesh> meshes_;
+  std::vector<Unbalance> unbalances_;
   Drive drive_;
   int driveShaft_ = -1;
   double speed_ = 0;

@@ -15,6 +15,9 @@ into Simbody, chosen per body:
          basis mesh: `modes` (the lowest N normal modes of the body) or
          `cutoff` (every mode up to a frequency). Linear about the body's
          reference motion (small deflection; no geometric stiffening).
+         Static-correction coordinates are exact in statics but can be stiff
+         (a shape local to a short element); their modal mass is raised so
+         that none lies above staticCorrectionFrequency (ModalCarriers.h).
 */
 #include <cmath>
 #include <stdexcept>
@@ -41,6 +44,9 @@ struct ModalOptions {
   double cutoff = 0;           ///< or every normal mode with omega <= cutoff [rad/s]
   int basisElements = 40;      ///< elements of the consistent-mass basis model
   bool staticCorrections = true;  ///< residual static shapes at the interface points
+  /// Highest frequency of a static-correction coordinate [rad/s]; 0: the highest
+  /// kept normal mode of the body (ModalCarriers.h: their modal mass is raised).
+  double staticCorrectionFrequency = 0;
 
   /// Throws std::invalid_argument naming `where` and the option.
   void validate(const std::string& where) const {
@@ -49,6 +55,8 @@ struct ModalOptions {
       throw ModalOptionError("cutoff", where + ": cutoff must be a finite frequency >= 0");
     if ((modes > 0) == (cutoff > 0))
       throw ModalOptionError("modes", where + ": give exactly one of modes (a count) and cutoff (a frequency)");
+    if (!(staticCorrectionFrequency >= 0) || !std::isfinite(staticCorrectionFrequency))
+      throw ModalOptionError("static_correction", where + ": the static-correction frequency must be finite and >= 0");
     if (basisElements < 1 || basisElements > kMaxBasisElements)
       throw ModalOptionError("basis_elements", where + ": basis_elements must be 1 to " + std::to_string(kMaxBasisElements) +
                                                    " (got " + std::to_string(basisElements) + ")");

@@ -71,6 +71,47 @@ Assumptions (stated where used):
  - the torsional twist of an element is phi_2 - phi_1 (spin angles differenced
    before use, so a large accumulated spin loses no precision); a node that
    does not carry phi is taken as not rotating (phi = 0).
+
+Modal representation (ShaftDescription::representation = Modal; BeamRepresentation.h)
+------------------------------------------------------------------------------------
+The shaft becomes a reference body R on a MobilizedBody::Pin about S_x, which
+carries the rigid spin phi_R and the shaft's polar inertia, plus modal
+coordinates (ModalCarriers.h) of a fine consistent-mass model of basisElements
+elements with a node on every station:
+
+  lateral (V, W, B, Gamma)  free-free modes of the shaft with its disks (the
+      four rigid modes included: the bearings hold them), plus residual static
+      shapes of unit forces (V, W) at every interface node (bearings, gears,
+      the drive; tilts too at nodes with a station body or a moment node,
+      where a moment acts: the crank's pin). Carriers on the
+      parent, which must be Ground: S is non-rotating, so there is no coupling.
+      Gyroscopics: -phi_R. G_r eta. with G_r = Phi^T G Phi (disks' polar
+      inertia and the elements' rho I_p), phi_R. the reference body's rate.
+  torsion (alpha)  modes relative to R: with a prescribed-speed drive at
+      modalSpinNode the basis holds alpha = 0 there, so that node's spin is
+      R's pin angle exactly and Drive.h prescribes it unchanged; otherwise
+      free-free modes without the rigid one (R carries it). Static shapes of
+      unit torques at the interface nodes.
+  node dofs  V = Phi_V eta, ..., phi = phi_R + Phi_alpha eta_t (NodeLink.h).
+
+Neglected or approximate: everything of second order in the deflection (the
+lateral motion's effect on the spin, the torsion rate in the gyroscopic
+moment); geometric stiffening; axial motion (u not carried). With a drive
+node, the torsion modes are not orthogonal to the rigid spin: the coupling
+phi_R. L^T eta_t. (L = Phi_t^T M_t 1) is left out of the kinetic energy and its
+rate L^T eta_t.. out of the drive torque. At constant prescribed speed it
+changes nothing else (its Lagrange term on eta is L phi_R.. = 0), and the two
+omissions cancel in the energy balance.
+
+Station bodies. A force element that needs a body at a node (a crank welded to
+it, a user's part) gets one through modalStationBodies: a node body with the
+Full6 mobilizer whose six coordinates a linear constraint slaves to the modal
+coordinates (V, W, B, Gamma, phi from the map above, u = 0). It carries a share
+of the node's diagonal consistent-mass entries (10 %, less if the basis mass
+would lose positive definiteness), which the basis model's mass matrix gives
+up, so the total inertia is unchanged and Simbody's O(n) dynamics has the
+inertia it needs. Other nodes have no body:
+getNodeBody throws for them.
 */
 #include <string>
 #include <utility>
@@ -81,7 +122,9 @@ Assumptions (stated where used):
 #include "flexmech/element/BeamProperties.h"
 #include "flexmech/element/NodeMass.h"
 #include "flexmech/element/RigidDisk.h"
+#include "flexmech/simbody/BeamRepresentation.h"
 #include "flexmech/simbody/LinearForce.h"
+#include "flexmech/simbody/ModalCarriers.h"
 #include "flexmech/simbody/NodeLink.h"
 #include "flexmech/simbody/ShaftElasticForce.h"
 
@@ -110,6 +153,12 @@ struct ShaftDescription {
   std::vector<std::pair<int, NodeCoordinates>> nodeCoordinates;  ///< per-node overrides
   MassRepresentation mass = MassRepresentation::RigidHalfElements;
   Paper5Mobilizer paper5Mobilizer = Paper5Mobilizer::FunctionBased;
+  BeamRepresentation representation = BeamRepresentation::Nodes;
+  ModalOptions modal;                       ///< Modal only
+  std::vector<int> modalInterfaceNodes;     ///< Modal: nodes where forces act (static corrections)
+  std::vector<int> modalStationBodies;      ///< Modal: nodes that get a slaved node body
+  std::vector<int> modalMomentNodes;        ///< Modal: nodes where moments act too (tilt corrections)
+  int modalSpinNode = -1;                   ///< Modal: node of a prescribed-speed drive (-1: none)
 
   /// numElements equal elements over [0, length].
   static ShaftDescription uniform(double length, int numElements, const BeamProperties& properties,
@@ -144,9 +193,17 @@ class FlexibleShaft {
   const SimTK::Transform& getX_PS() const { return X_PS_; }
   SimTK::MobilizedBodyIndex getParentIndex() const { return parentIndex_; }
 
+  bool isModal() const { return description_.representation == BeamRepresentation::Modal; }
   /// The node's mobilized body: weld a crank, a coupling or an impeller to it.
+  /// A modal shaft has bodies only at its modalStationBodies (throws otherwise).
   const SimTK::MobilizedBody& getNodeBody(int node) const;
   SimTK::MobilizedBody& updNodeBody(int node);
+  /// Every body of the shaft: node bodies, or the reference body, the carriers
+  /// and the station bodies.
+  std::vector<SimTK::MobilizedBody> getBodies() const;
+  /// Modal shaft: the reference body (spin) and the blocks (lateral, torsion).
+  const SimTK::MobilizedBody& getReferenceBody() const;
+  const std::vector<ModalCarriers>& getModalBlocks() const { return blocks_; }
   NodeCoordinates getNodeCoordinates(int node) const;
   /// Inertia of node body `node` in its own frame (elements and disks).
   const NodeInertia& getNodeInertia(int node) const;
@@ -169,8 +226,10 @@ class FlexibleShaft {
   /// Throws if the node does not carry the dof.
   void setNodeDisplacement(SimTK::State& state, int node, int dof, double value) const;
   void setNodeVelocity(SimTK::State& state, int node, int dof, double value) const;
-  /// Sets the spin rate (phi dot) of every node that carries phi.
+  /// Sets the spin rate (phi dot) of every node that carries phi, no deflection rate.
   void setSpinRate(SimTK::State& state, double omega) const;
+  /// Sets the rigid spin angle of every node that carries phi, no deflection.
+  void setSpinAngle(SimTK::State& state, double angle) const;
   /// Adds a generalized force conjugate to the node's physical dof.
   void addInNodeForce(const SimTK::State& state, int node, int dof, double force,
                       SimTK::Vector& mobilityForces) const;
@@ -192,6 +251,13 @@ class FlexibleShaft {
   std::vector<NodeInertia> inertias_;
   std::vector<MobilityRef> locked_;
   ShaftElasticForce elastic_;
+  // Modal representation
+  void buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+                  const SimTK::MobilizedBody& parent);
+  SimTK::MobilizedBody reference_;
+  std::vector<ModalCarriers> blocks_;
+  ModalElasticForce modalForce_;
+  std::vector<std::pair<int, SimTK::MobilizedBody>> stationBodies_;
 };
 
 }  // namespace flexmech

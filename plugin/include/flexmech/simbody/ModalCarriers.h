@@ -22,7 +22,17 @@ linear about the parent's frame):
 Equations (per block, eta = the carriers' q, Omega from an optional spin
 coordinate, e.g. a modal shaft's reference body):
 
-    eta.. + (C_r + Omega G_r) eta. + K_r eta = Phi^T f_applied
+    M_r eta.. + (C_r + Omega G_r) eta. + K_r eta = Phi^T f_applied
+
+M_r = 1 for the normal modes. A static-correction coordinate (ModalBasis.h) of
+frequency omega_k above the limit omega_s gets modal mass (omega_k/omega_s)^2, so
+it vibrates at omega_s instead: selective mass scaling of the residual shapes
+only. Statics are untouched (K_r is), the kept modes are untouched (the blocks
+are M- and K-orthogonal), and a residual shape still responds quasi-statically
+to anything well below omega_s: its dynamic amplification error is about
+(omega/omega_s)^2, against omega_k that no explicit step could afford. The
+spurious inertia lives in the residual shapes alone and is reported
+(getModalMass); the work-precision study measures what it costs.
 
     potential energy     U   = 1/2 eta^T K_r eta           [J]
     dissipated power     P_d = eta.^T C_r eta.              [W]
@@ -48,12 +58,17 @@ class ModalCarriers {
   /// One unit-mass MobilizedBody::Slider per reduced coordinate, child of
   /// `parent`; carrier k slides along the x axis of the frame X_PF(k) in the
   /// parent.
+  /// staticCorrectionFrequency: omega_s of the file comment (0: no scaling).
   ModalCarriers(SimTK::SimbodyMatterSubsystem& matter, ModalBasis basis, const SimTK::MobilizedBody& parent,
-                const std::function<SimTK::Transform(int)>& X_PF);
+                const std::function<SimTK::Transform(int)>& X_PF, double staticCorrectionFrequency = 0);
 
   int getNumCoordinates() const { return static_cast<int>(carriers_.size()); }
   const ModalBasis& getBasis() const { return basis_; }
   const SimTK::MobilizedBody& getCarrier(int k) const { return carriers_.at(k); }
+  /// Modal mass of each coordinate (1, or raised for a stiff static correction).
+  const Eigen::VectorXd& getModalMass() const { return mass_; }
+  /// Frequencies the carriers vibrate at: sqrt(K_r / M_r) [rad/s].
+  Eigen::VectorXd calcCarrierFrequencies() const;
   /// The nonzero terms of (basis node, dof): dof = sum_k c_k eta_k.
   std::vector<ModalTerm> calcTerms(int basisNode, int dof) const;
   Eigen::VectorXd getQ(const SimTK::State& state) const;
@@ -63,6 +78,7 @@ class ModalCarriers {
 
  private:
   ModalBasis basis_;
+  Eigen::VectorXd mass_;
   std::vector<SimTK::MobilizedBody> carriers_;
 };
 
@@ -85,6 +101,11 @@ BasisMesh makeBasisMesh(const std::vector<double>& stations, const std::vector<B
 /// the cut-off lies below the first mode.
 std::vector<int> selectModeCounts(const std::vector<Eigen::VectorXd>& elasticFrequencies, const ModalOptions& options,
                                   const std::string& where);
+
+/// omega_s for a body's static corrections: the option, or else the highest
+/// kept elastic mode over all blocks (at least the cut-off).
+double calcStaticCorrectionLimit(const std::vector<Eigen::VectorXd>& elasticFrequencies,
+                                 const std::vector<int>& counts, const ModalOptions& options);
 
 /// K_r, C_r and G_r on one or more blocks of carriers (see the file comment).
 class ModalElasticForce : public SimTK::Force::Custom {

@@ -4,6 +4,8 @@
 // consistent-mass reference, and input checks.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 
@@ -258,4 +260,202 @@ TEST(FlexibleShaft, LinearizationRejectsUnknownConstraintsAndForeignCoordinates)
     EXPECT_THROW(model.linearize(0, LinearizationMethod::ForceElements), std::invalid_argument);
     EXPECT_EQ(model.linearize(0, LinearizationMethod::FiniteDifference).coordinates.size(), 5u * 5 + 1);
   }
+}
+
+// ---------------------------------------------------------------- modal representation
+namespace {
+
+// The paper's driven shaft (stations 6..11) with its gear, on two bearings; modal
+// with the bearings, the gear and the crank station as interface nodes.
+ShaftDescription paperDrivenShaft(double cutoff, int basisElements = 40) {
+  ShaftDescription d;
+  d.name = "driven";
+  d.stations = {0.0, 0.0635, 0.127, 0.1905, 0.254, 0.284};
+  d.elements.assign(5, steel(0.0185));
+  flexmech::RigidDisk gear;
+  gear.mass = 1.84;
+  gear.polarInertia = 0.0018;
+  gear.diametralInertia = 0.0009;
+  d.disks.push_back({2, gear});
+  d.representation = flexmech::BeamRepresentation::Modal;
+  d.modal.cutoff = cutoff;
+  d.modal.basisElements = basisElements;
+  d.modalInterfaceNodes = {0, 4, 2, 5};
+  d.modalMomentNodes = {5};
+  return d;
+}
+
+// The same shaft as a full consistent-mass model on the basis mesh, bearings included.
+flexmech::SystemMatrices fullModel(const ShaftDescription& d, double k, double c, std::vector<int> carried) {
+  const flexmech::BasisMesh mesh = flexmech::makeBasisMesh(d.stations, d.elements, d.modal.basisElements);
+  BeamModel m = mesh.toBeamModel();
+  for (const auto& sd : d.disks) m.addDisk(mesh.nodeOf[sd.node], sd.disk);
+  for (int node : {0, 4})
+    m.addBearing(mesh.nodeOf[node], Eigen::Matrix2d::Identity() * k, Eigen::Matrix2d::Identity() * c);
+  m.setCarriedDofs(std::move(carried));
+  return m.assemble(MassRepresentation::Consistent);
+}
+
+}  // namespace
+
+// Issue 13: a unit force at the crank station (node 5) and at the gear (node 2):
+// the modal shaft's static deflection, from Simbody's linearized stiffness of the
+// whole system (carriers, bearings through the node maps), equals the full
+// model's at every station, because the basis carries the static corrections.
+TEST(FlexibleShaft, ModalStaticDeflectionEqualsFullModel) {
+  const double k = 1e6;
+  const ShaftDescription d = paperDrivenShaft(2 * M_PI * 3000);
+  Rig rig;
+  FlexibleShaft shaft(rig.matter, rig.forces, d);
+  std::vector<flexmech::Bearing> bearings;
+  for (int node : {0, 4}) bearings.push_back(flexmech::Bearing::isotropic(rig.forces, shaft, node, k, 0.0));
+  flexmech::RotorModel model(rig.system);
+  model.addShaft(shaft);
+  for (const auto& b : bearings) model.addBearing(b);
+  const flexmech::LinearizedRotor lin = model.linearize(0.0);
+  // The lateral carriers among the linearized coordinates.
+  const flexmech::ModalCarriers& lateral = shaft.getModalBlocks().at(0);
+  std::vector<int> index;
+  for (int j = 0; j < lateral.getNumCoordinates(); ++j)
+    for (size_t i = 0; i < lin.coordinates.size(); ++i)
+      if (lin.coordinates[i].mobility.body == lateral.getCarrier(j).getMobilizedBodyIndex()) index.push_back(int(i));
+  ASSERT_EQ(index.size(), size_t(lateral.getNumCoordinates()));
+  Eigen::MatrixXd K(index.size(), index.size());
+  for (size_t a = 0; a < index.size(); ++a)
+    for (size_t b = 0; b < index.size(); ++b) K(a, b) = lin.K(index[a], index[b]);
+
+  const flexmech::SystemMatrices full = fullModel(d, k, 0, {flexmech::Uy, flexmech::Uz, flexmech::Ry, flexmech::Rz});
+  const flexmech::BasisMesh mesh = flexmech::makeBasisMesh(d.stations, d.elements, d.modal.basisElements);
+  for (int loaded : {5, 2}) {
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(index.size());  // generalized force of a unit V force
+    for (const flexmech::ModalTerm& t : shaft.getNodeLink(loaded).modal[flexmech::Uy])
+      for (size_t a = 0; a < index.size(); ++a)
+        if (lateral.getCarrier(int(a)).getMobilizedBodyIndex() == t.carrier.getMobilizedBodyIndex()) f(a) += t.coefficient;
+    const Eigen::VectorXd eta = K.fullPivLu().solve(f);
+    Eigen::VectorXd F = Eigen::VectorXd::Zero(full.M.rows());
+    F(full.indexOf(mesh.nodeOf[loaded], flexmech::Uy)) = 1;
+    const Eigen::VectorXd exact = full.K.ldlt().solve(F);
+    for (int node = 0; node < shaft.getNumNodes(); ++node) {
+      double v = 0;
+      for (const flexmech::ModalTerm& t : shaft.getNodeLink(node).modal[flexmech::Uy])
+        for (size_t a = 0; a < index.size(); ++a)
+          if (lateral.getCarrier(int(a)).getMobilizedBodyIndex() == t.carrier.getMobilizedBodyIndex()) v += t.coefficient * eta(a);
+      const double expected = exact(full.indexOf(mesh.nodeOf[node], flexmech::Uy));
+      EXPECT_NEAR(v, expected, 1e-6 * std::abs(exact(full.indexOf(mesh.nodeOf[loaded], flexmech::Uy))))
+          << "load at node " << loaded << ", deflection at node " << node;
+    }
+  }
+}
+
+namespace {
+std::vector<double> lateralFrequencies(const std::vector<flexmech::ComplexMode>& modes, double below) {
+  std::vector<double> f;
+  for (const auto& m : modes)
+    if (m.dampedFrequency > 1.0 && m.dampedFrequency < below) f.push_back(m.dampedFrequency);
+  return f;
+}
+}  // namespace
+
+// Issue 13: the modal shaft's own linearization in Simbody (carriers, reference
+// spin body, gyroscopic force, damped bearings) against the full consistent-mass
+// model's state-space modes, below a third of the cut-off, at several speeds.
+TEST(FlexibleShaft, ModalEigenvaluesMatchFullModelAtSeveralSpeeds) {
+  const double k = 1e6, c = 30, cutoff = 2 * M_PI * 6000;
+  const ShaftDescription d = paperDrivenShaft(cutoff);
+  Rig rig;
+  FlexibleShaft shaft(rig.matter, rig.forces, d);
+  std::vector<flexmech::Bearing> bearings;
+  for (int node : {0, 4}) bearings.push_back(flexmech::Bearing::isotropic(rig.forces, shaft, node, k, c));
+  flexmech::RotorModel model(rig.system);
+  model.addShaft(shaft);
+  for (const auto& b : bearings) model.addBearing(b);
+  const flexmech::SystemMatrices full =
+      fullModel(d, k, c, {flexmech::Uy, flexmech::Uz, flexmech::Rx, flexmech::Ry, flexmech::Rz});
+  for (double speed : {0.0, 500.0, 2000.0}) {
+    const std::vector<double> reduced = lateralFrequencies(model.calcModes(speed), cutoff / 3);
+    const std::vector<double> exact = lateralFrequencies(flexmech::calcSpinningModes(full, speed), cutoff / 3);
+    ASSERT_EQ(reduced.size(), exact.size()) << speed;
+    ASSERT_GE(exact.size(), 4u);
+    for (size_t i = 0; i < exact.size(); ++i) EXPECT_NEAR(reduced[i] / exact[i], 1.0, 1e-3) << speed << " mode " << i;
+  }
+}
+
+// Issue 13: Friswell et al. Example 5.9.1 with a modal shaft whose basis is the
+// example's own 6-element consistent mesh: the published frequencies at 0 and
+// 4000 rev/min within 0.1 %, from Simbody's linearization.
+TEST(FlexibleShaft, ModalFriswellExample591FromItsOwnMesh) {
+  const double D = 0.05, L = 1.5, rho = 7810;
+  const flexmech::Material m = flexmech::Material::fromModuli(211e9, 81.2e9, rho);
+  ShaftDescription d = ShaftDescription::uniform(
+      L, 6, BeamProperties::from(m, flexmech::CrossSection::solidCircle(D / 2, m.calcPoissonRatio())), "Friswell 5.9.1");
+  for (auto [node, diameter] : {std::pair{2, 0.28}, {4, 0.35}}) {
+    flexmech::RigidDisk disk;
+    disk.mass = rho * M_PI / 4 * (diameter * diameter - D * D) * 0.07;
+    disk.polarInertia = disk.mass * (diameter * diameter + D * D) / 8;
+    disk.diametralInertia = disk.polarInertia / 2 + disk.mass * 0.07 * 0.07 / 12;
+    d.disks.push_back({node, disk});
+  }
+  d.representation = flexmech::BeamRepresentation::Modal;
+  d.modal.cutoff = 2500;
+  d.modal.basisElements = 6;
+  d.modalInterfaceNodes = {0, 6};
+  Rig rig;
+  FlexibleShaft shaft(rig.matter, rig.forces, d);
+  std::vector<flexmech::Bearing> bearings;
+  for (int node : {0, 6}) bearings.push_back(flexmech::Bearing::isotropic(rig.forces, shaft, node, 1e6, 0.0));
+  flexmech::RotorModel model(rig.system);
+  model.addShaft(shaft);
+  for (const auto& b : bearings) model.addBearing(b);
+  const double published0[3] = {86.65811435, 274.31285391, 716.78631221};
+  const double published4000[6] = {85.389467, 87.7958637, 251.78460413, 294.71333087, 600.17936195, 827.07536193};
+  // Torsion does not couple with the lateral motion in the linearization: its
+  // modes are the torsion block's own frequencies, left out of the comparison.
+  const Eigen::VectorXd torsion = shaft.getModalBlocks().at(1).calcCarrierFrequencies();
+  auto lateralOnly = [&](std::vector<double> f) {
+    f.erase(std::remove_if(f.begin(), f.end(), [&](double x) {
+              return ((torsion.array() - x).abs() < 1e-6 * x).any();
+            }), f.end());
+    return f;
+  };
+  const std::vector<double> still = lateralOnly(lateralFrequencies(model.calcModes(0.0), 1000));
+  const std::vector<double> spinning = lateralOnly(lateralFrequencies(model.calcModes(4000 * M_PI / 30), 1000));
+  ASSERT_GE(still.size(), 6u);
+  ASSERT_GE(spinning.size(), 6u);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(still[i] / published0[i / 2], 1.0, 1e-3) << "0 rpm mode " << i;
+    EXPECT_NEAR(spinning[i] / published4000[i], 1.0, 1e-3) << "4000 rpm mode " << i;
+  }
+}
+
+// Issue 13: undamped, a spinning modal shaft on bearings (no drive) released from
+// a lateral deflection keeps its energy over 100 revolutions: the gyroscopic
+// force does no work and the carriers' elastic forces are conservative.
+TEST(FlexibleShaft, ModalUndampedEnergyConservedOver100Revolutions) {
+  ShaftDescription d = paperDrivenShaft(2 * M_PI * 3000);
+  Rig rig;
+  FlexibleShaft shaft(rig.matter, rig.forces, d);
+  std::vector<flexmech::Bearing> bearings;
+  for (int node : {0, 4}) bearings.push_back(flexmech::Bearing::isotropic(rig.forces, shaft, node, 1e6, 0.0));
+  rig.system.realizeTopology();
+  SimTK::State s = rig.system.getDefaultState();
+  const double spin = 2000;
+  shaft.setSpinRate(s, spin);
+  const flexmech::ModalCarriers& lateral = shaft.getModalBlocks().at(0);
+  Eigen::VectorXd eta = Eigen::VectorXd::Zero(lateral.getNumCoordinates());
+  eta(0) = 1e-4;  // a rigid-mode displacement and an elastic one
+  eta(4) = 2e-5;
+  lateral.setQ(s, eta);
+  rig.system.realize(s, SimTK::Stage::Dynamics);
+  const double E0 = rig.system.calcEnergy(s);
+  SimTK::RungeKuttaMersonIntegrator integ(rig.system);
+  integ.setAccuracy(1e-9);
+  SimTK::TimeStepper ts(rig.system, integ);
+  ts.initialize(s);
+  ts.stepTo(100 * 2 * M_PI / spin);
+  rig.system.realize(ts.getState(), SimTK::Stage::Dynamics);
+  const double E1 = rig.system.calcEnergy(ts.getState());
+  // The integrator's relative accuracy is 1e-9; the drift is a fraction of it.
+  std::printf("energy %.12g -> %.12g J, drift %.3g of E0\n", E0, E1, (E1 - E0) / E0);
+  EXPECT_LT(std::abs(E1 - E0), 1e-9 * E0) << E0 << " " << E1;
+  EXPECT_NEAR(shaft.getNodeVelocity(ts.getState(), 0, flexmech::Rx), spin, 1e-6 * spin);
 }

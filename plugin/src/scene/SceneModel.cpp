@@ -542,6 +542,8 @@ void SceneModel::buildMechanism(const SceneTable& root) {
       rod.getChoice("mass", {"rigid-half-elements", "row-sum", "hrz"}, toString(kDefaultNodeMass)));
   o.rod.torsion = rod.getBool("torsion", false);
   readRepresentation(rod, o.rod.representation, o.rod.modal);
+  if (o.rod.torsion && o.rod.representation == BeamRepresentation::Modal)
+    throw rod.makeError("torsion", "a modal rod carries no torsion (torsion = true needs representation = \"nodes\")");
   if (coupled) {
     const int shaft = findShaft(crank, "shaft");
     const int node = findNode(crank, shaft, "station");

@@ -20,7 +20,14 @@ says _deg). Keys not listed are errors.
                    "euler-bernoulli", mass = "rigid-half-elements" |
                    "row-sum" | "hrz", origin = [x, y, z] of the shaft frame
                    in ground (axis along ground x; omitted for the second
-                   shaft of a gear pair: placed at the centre distance)
+                   shaft of a gear pair: placed at the centre distance),
+                   representation = "nodes" | "modal" and, for "modal"
+                   (BeamRepresentation.h, FlexibleShaft.h): modes (the
+                   lowest N elastic modes) or cutoff_hz (every mode up to it),
+                   basis_elements (40), static_corrections (true; at
+                   bearings, gears, the drive and the crank), static_correction_hz
+                   (the highest frequency a static-correction coordinate may
+                   keep; default: the highest kept mode)
     [[disks]]      shaft, station, mass, polar_inertia, diametral_inertia
     [bearing]      defaults for every bearing: k, c (isotropic) or kyy, kzz,
                    kyz, kzy, cyy, czz, cyz, czy
@@ -45,7 +52,10 @@ says _deg). Keys not listed are errors.
                    axis at zero spin angle); uncoupled: speed [rad/s] (driven
                    at constant speed), origin = [x, y, z] of O, angle_deg
     [mechanism.rod]    length L (> l_g + l_c), material, section, elements,
-                   mass (node mass representation), torsion = false
+                   mass (node mass representation), torsion = false,
+                   representation = "nodes" | "modal" with the same modal keys
+                   as a shaft (FlexibleRod.h; the static corrections sit at
+                   l_g, where the joint holds w and beta)
     [[probes]]     kind = "node" (shaft, station, dof = ux|uy|uz|rx|ry|rz|alpha,
                    rate = false), "energy" (total, kinetic, potential),
                    "drive" (torque, power), "mesh" (pair, deflection | force),

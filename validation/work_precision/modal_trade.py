@@ -1,0 +1,123 @@
+#!/usr/bin/python3
+"""The representation axis of the speed/accuracy trade (issue 13): modal bodies on the
+paper's coupled scene over the full 0.2 s, against converged solutions.
+
+Each point is one `flexmech run` of examples/scenes/paper_coupled_modal.toml with
+overrides: rod modes carried, the shafts' cut-off, the basis mesh, static
+corrections on or off, the integrator. Its tip v (paper frame, `tip_v_m`) is
+compared with two converged solutions computed in the same run of this script:
+
+  e_modal  against the modal model itself, converged: rod 12 modes, shafts up to
+           10 kHz, 80-element bases, rk-merson at 1e-9;
+  e_nodes  against the node-body model with 12 rod elements at rk-merson 1e-9
+           (the lumped-mass mesh of paper_coupled.toml refined; the shafts keep
+           the paper's 9 elements).
+e = max_t |v - v_ref| / max_t |v_ref|, rows every 1e-4 s. Points, both fronts
+(CPU against e_modal and against e_nodes), and the node model's own scene default
+are written to REPORTDIR/modal_trade.{csv,json,md}.
+
+usage: modal_trade.py FLEXMECH SCENE_DIR WORKDIR REPORTDIR
+"""
+import csv
+import json
+import math
+import os
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import work_precision as wp  # noqa: E402
+
+DURATION = 0.2
+CONVERGED_MODAL = ["mechanism.rod.modes=12", "shafts[0].cutoff_hz=10000", "shafts[1].cutoff_hz=10000",
+                   "mechanism.rod.basis_elements=80", "shafts[0].basis_elements=80", "shafts[1].basis_elements=80",
+                   "integrator.accuracy=1e-9"]
+CONVERGED_NODES = ["mechanism.rod.elements=12", "integrator.accuracy=1e-9"]
+INTEGRATORS = [
+    ("rk-merson 1e-3", ['integrator.type="rk-merson"', "integrator.accuracy=1e-3"]),
+    ("rk-merson 1e-5", ['integrator.type="rk-merson"', "integrator.accuracy=1e-5"]),
+    ("rk4-fixed 1e-4", ['integrator.type="rk4-fixed"', "integrator.fixed_step=1e-4"]),
+]
+
+
+def grid():
+    for rod in (3, 4, 6, 8):
+        for cutoff in (1500, 3000, 6000):
+            for label, integ in INTEGRATORS:
+                yield (f"rod {rod} modes, shafts {cutoff} Hz, {label}",
+                       [f"mechanism.rod.modes={rod}", f"shafts[0].cutoff_hz={cutoff}", f"shafts[1].cutoff_hz={cutoff}"] + integ,
+                       {"rod_modes": rod, "shaft_cutoff_hz": cutoff, "integrator": label, "static_corrections": True})
+    base = ["mechanism.rod.modes=6", "shafts[0].cutoff_hz=3000", "shafts[1].cutoff_hz=3000"]
+    yield ("rod 6 modes, shafts 3000 Hz, no static corrections, rk-merson 1e-5",
+           base + ["mechanism.rod.static_corrections=false", "shafts[0].static_corrections=false",
+                   "shafts[1].static_corrections=false"] + INTEGRATORS[1][1],
+           {"rod_modes": 6, "shaft_cutoff_hz": 3000, "integrator": "rk-merson 1e-5", "static_corrections": False})
+    yield ("rod 6 modes, shafts 3000 Hz, 20-element bases, rk-merson 1e-5",
+           base + ["mechanism.rod.basis_elements=20", "shafts[0].basis_elements=20", "shafts[1].basis_elements=20"]
+           + INTEGRATORS[1][1],
+           {"rod_modes": 6, "shaft_cutoff_hz": 3000, "integrator": "rk-merson 1e-5", "static_corrections": True,
+            "basis_elements": 20})
+
+
+def main(argv):
+    flexmech, scene_dir, work, report = argv[1:5]
+    os.makedirs(report, exist_ok=True)
+    wp.CPU_LIMIT = 900.0
+    modal = os.path.join(scene_dir, "paper_coupled_modal.toml")
+    nodes = os.path.join(scene_dir, "paper_coupled.toml")
+    t0 = time.time()
+    ref_modal = wp.run_flexmech(flexmech, modal, os.path.join(work, "ref_modal"), CONVERGED_MODAL, DURATION)
+    ref_nodes = wp.run_flexmech(flexmech, nodes, os.path.join(work, "ref_nodes12"), CONVERGED_NODES, DURATION)
+    default_nodes = wp.run_flexmech(flexmech, nodes, os.path.join(work, "nodes_default"), [], DURATION)
+    print(f"references: modal {ref_modal['cpu']:.1f} s, nodes-12 {ref_nodes['cpu']:.1f} s; their difference "
+          f"{wp.rel_error(ref_modal, ref_nodes, DURATION):.3g}", flush=True)
+    points = []
+    for label, overrides, axes in grid():
+        safe = "".join(c if c.isalnum() else "_" for c in label)
+        r = wp.run_flexmech(flexmech, modal, os.path.join(work, safe), overrides, DURATION)
+        p = dict(axes, label=label, cpu=r["cpu"], steps=r["steps"], status=r["status"],
+                 e_modal=wp.rel_error(r, ref_modal, DURATION), e_nodes=wp.rel_error(r, ref_nodes, DURATION))
+        points.append(p)
+        print(f"{label:70s} cpu {p['cpu']:6.2f} s steps {p['steps']:6d} e_modal {p['e_modal']:.3g} "
+              f"e_nodes {p['e_nodes']:.3g}", flush=True)
+    node_point = {"label": "node bodies, paper_coupled.toml default (rk-merson 1e-6)", "cpu": default_nodes["cpu"],
+                  "steps": default_nodes["steps"], "e_modal": wp.rel_error(default_nodes, ref_modal, DURATION),
+                  "e_nodes": wp.rel_error(default_nodes, ref_nodes, DURATION)}
+
+    def front(key):
+        pts = [dict(p, e=p[key]) for p in points]
+        return [points[i]["label"] for i in wp.pareto(pts)]
+
+    result = {"duration_s": DURATION, "references": {
+        "modal": {"overrides": CONVERGED_MODAL, "cpu_s": ref_modal["cpu"], "peak_tip_v_m": max(abs(v) for v in ref_modal["v"])},
+        "nodes12": {"overrides": CONVERGED_NODES, "cpu_s": ref_nodes["cpu"], "peak_tip_v_m": max(abs(v) for v in ref_nodes["v"])},
+        "modal_vs_nodes12": wp.rel_error(ref_modal, ref_nodes, DURATION)},
+        "node_default": node_point, "points": points, "front_modal": front("e_modal"), "front_nodes": front("e_nodes"),
+        "wall_s": time.time() - t0}
+    json.dump(result, open(os.path.join(report, "modal_trade.json"), "w"), indent=1, default=str)
+    with open(os.path.join(report, "modal_trade.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=["label", "rod_modes", "shaft_cutoff_hz", "integrator", "static_corrections",
+                                          "basis_elements", "cpu", "steps", "status", "e_modal", "e_nodes"])
+        w.writeheader()
+        for p in points:
+            w.writerow({k: p.get(k, "") for k in w.fieldnames})
+    lines = ["# Modal bodies: speed against accuracy, coupled scene, 0.2 s (modal_trade.py)", "",
+             f"Converged modal reference ({', '.join(CONVERGED_MODAL)}): {ref_modal['cpu']:.1f} s CPU, peak tip v "
+             f"{result['references']['modal']['peak_tip_v_m']:.6g} m. Converged node reference "
+             f"({', '.join(CONVERGED_NODES)}): {ref_nodes['cpu']:.1f} s CPU, peak {result['references']['nodes12']['peak_tip_v_m']:.6g} m. "
+             f"They differ by e = {result['references']['modal_vs_nodes12']:.3g}.", "",
+             f"Node bodies at the scene default: {node_point['cpu']:.2f} s CPU, e_modal {wp.fmt(node_point['e_modal'])}, "
+             f"e_nodes {wp.fmt(node_point['e_nodes'])}.", "",
+             "| run | CPU [s] | CPU / simulated | steps | e_modal | e_nodes |", "|---|---|---|---|---|---|"]
+    for p in points:
+        lines.append(f"| {p['label']} | {p['cpu']:.2f} | {p['cpu'] / DURATION:.1f} | {p['steps']} | {wp.fmt(p['e_modal'])} | "
+                     f"{wp.fmt(p['e_nodes'])} |")
+    lines += ["", "Pareto front against the converged modal model (cheapest first): " + "; ".join(result["front_modal"]),
+              "", "Pareto front against the converged node model: " + "; ".join(result["front_nodes"])]
+    open(os.path.join(report, "modal_trade.md"), "w").write("\n".join(lines) + "\n")
+    print("\n".join(lines[-3:]))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

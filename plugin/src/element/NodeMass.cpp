@@ -1,5 +1,8 @@
 #include "flexmech/element/NodeMass.h"
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -154,6 +157,51 @@ Matrix12 calcElementGyroscopic(const TimoshenkoElement& e, MassRepresentation r)
     G(n + Rz, n + Ry) = -polar;
   }
   return G;
+}
+
+std::vector<NodeInertia> calcBeamNodeInertias(const std::vector<double>& stations,
+                                              const std::vector<BeamProperties>& elements,
+                                              MassRepresentation representation) {
+  std::vector<NodeInertia> nodes(stations.size());
+  for (size_t e = 0; e + 1 < stations.size() && e < elements.size(); ++e) {
+    const TimoshenkoElement element(stations[e + 1] - stations[e], elements[e]);
+    nodes[e] += calcNodeInertia(element, 0, representation);
+    nodes[e + 1] += calcNodeInertia(element, 1, representation);
+  }
+  return nodes;
+}
+
+namespace {
+
+// Simbody's Inertia::isValidInertiaMatrix with a smaller slop (1e-14 of the
+// trace, Simbody's is about 1.8e-14 of at least 1), so what passes here passes there.
+std::string describeInvalidMatrix(const Eigen::Matrix3d& I, const char* about) {
+  const Eigen::Vector3d d = I.diagonal();
+  const double slop = 1e-14 * std::max(d.sum(), 0.0);
+  std::ostringstream out;
+  out.precision(6);
+  out << "moments " << d(0) << ", " << d(1) << ", " << d(2) << " kg m^2 about " << about;
+  if (!(d.array() >= 0).all() || !I.allFinite()) return out.str() + " are not all zero or positive";
+  for (int i = 0; i < 3; ++i)
+    if (d(i) > d((i + 1) % 3) + d((i + 2) % 3) + slop)
+      return out.str() + ": the " + std::string(i == 0 ? "polar" : "tilt") +
+             " moment exceeds the sum of the other two (no rigid body has such an inertia)";
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j)
+      if (2 * std::abs(I(i, j)) > d(3 - i - j) + slop)
+        return out.str() + ": a product of inertia exceeds half a moment (no rigid body has such an inertia)";
+  return "";
+}
+
+}  // namespace
+
+std::string describeNonRigidInertia(const NodeInertia& n) {
+  if (const std::string why = describeInvalidMatrix(n.inertiaAboutNode, "the node"); !why.empty()) return why;
+  // About the centroid: I_C = I_N - m (|c|^2 1 - c c^T).
+  const Eigen::Vector3d& c = n.centroid;
+  const Eigen::Matrix3d central =
+      n.inertiaAboutNode - n.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+  return describeInvalidMatrix(central, "the centroid");
 }
 
 }  // namespace flexmech

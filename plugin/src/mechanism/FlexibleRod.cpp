@@ -135,6 +135,11 @@ FlexibleRod::FlexibleRod(SimTK::SimbodyMatterSubsystem&, SimTK::GeneralForceSubs
     inertias_[e + 1] += calcNodeInertia(el, 1, description_.mass);
     stiffness_.push_back(el.calcStiffness());
   }
+  for (int i = 0; i < n; ++i)  // Simbody would refuse these with an internal error
+    if (const std::string why = describeNonRigidInertia(inertias_[i]); !why.empty())
+      throw std::invalid_argument("rod '" + description_.name + "': node " + std::to_string(i) + " with mass '" +
+                                  toString(description_.mass) + "': " + why +
+                                  "; use 'rigid-half-elements' (always a rigid body's inertia) or fewer elements");
   for (int i = 1; i < n; ++i) {
     const NodeInertia& I = inertias_[i];
     if (!(I.mass > 0 && I.inertiaAboutNode(1, 1) > 0 && I.inertiaAboutNode(2, 2) > 0 &&

@@ -172,6 +172,13 @@ void FlexibleShaft::build(SimTK::SimbodyMatterSubsystem& matter,
                                     "); choose a mass representation with rotary inertia, add a "
                                     "disk, or do not carry the dof");
     }
+    // Simbody would refuse it with an internal error; say which node and why.
+    if (const std::string why = describeNonRigidInertia(I); !why.empty())
+      throw std::invalid_argument(where + ": node " + std::to_string(i) + " (station " +
+                                  fmt(description_.stations[i]) + " m) with mass '" +
+                                  toString(description_.mass) + "': " + why +
+                                  "; use 'rigid-half-elements' (always a rigid body's inertia) or "
+                                  "longer elements");
     const SimTK::Body::Rigid body(toMassProperties(I));
     const SimTK::Transform X_PF = X_PS_ * SimTK::Transform(R_SF(), SimTK::Vec3(description_.stations[i], 0, 0));
     NodeLink link;

@@ -29,6 +29,8 @@ I_N about the node, in the order [translation; rotation], is
 A node's inertia is the sum of the blocks of the elements on either side of it.
 */
 #include <Eigen/Core>
+#include <string>
+#include <vector>
 
 #include "flexmech/element/Dofs.h"
 #include "flexmech/element/TimoshenkoElement.h"
@@ -79,5 +81,19 @@ Matrix12 calcElementGyroscopic(const TimoshenkoElement& element,
 /// node 2 (end = 1). Not defined for Consistent (throws).
 NodeInertia calcNodeInertia(const TimoshenkoElement& element, int end,
                             MassRepresentation representation);
+
+/// The node inertias of a beam (stations, one BeamProperties per element): the
+/// element halves next to each node, as FlexibleShaft and FlexibleRod build them.
+std::vector<NodeInertia> calcBeamNodeInertias(const std::vector<double>& stations,
+                                              const std::vector<BeamProperties>& elements,
+                                              MassRepresentation representation);
+
+/// "" if a rigid body can have this inertia, else what is wrong: each principal
+/// moment must not exceed the sum of the other two (about the node and about
+/// the centroid) and no product may exceed half a moment (Simbody refuses such a
+/// body with an internal error). A lumped representation (hrz, row-sum) on a
+/// short, thick element can break it: its tilt inertia falls below half the
+/// polar inertia. The test is at least as strict as Simbody's own.
+std::string describeNonRigidInertia(const NodeInertia& inertia);
 
 }  // namespace flexmech

@@ -19,6 +19,45 @@ constexpr double kDeg = kPi / 180;
 
 std::string format(double v) { return detail::formatValue(v); }
 
+// A CSV column name must stay one cell of one header line and must not repeat
+// the time column, or the header no longer matches the rows.
+void checkProbeName(const SceneTable& t, const std::string& name) {
+  if (name.empty()) throw t.makeError("name", "must not be empty (it is the CSV column's name)");
+  if (name == "time_s") throw t.makeError("name", "'time_s' is the time column's name; choose another");
+  for (const char c : name)
+    if (c == ',' || c == '"' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      throw t.makeError("name", "must not contain commas, quotes, line breaks or control characters (it is a "
+                                "CSV column's name)");
+}
+
+// A whole-number key bounded by the limits the scene format states.
+int getBoundedInteger(const SceneTable& t, const std::string& key, int minimum, int maximum, const std::string& why) {
+  const int n = t.getInteger(key, minimum);
+  if (n > maximum)
+    throw t.makeError(key, "must be at most " + std::to_string(maximum) + " (got " + std::to_string(n) + "; " + why + ")");
+  return n;
+}
+
+// A speed [rad/s] within kMaxSpeed in magnitude.
+double getSpeed(const SceneTable& t, const std::string& key) {
+  const double w = t.getNumber(key);
+  if (std::abs(w) > kMaxSpeed)
+    throw t.makeError(key, "must lie within +-" + format(kMaxSpeed) + " rad/s (got " + format(w) + " rad/s)");
+  return w;
+}
+double getSpeed(const SceneTable& t, const std::string& key, double fallback) {
+  return t.has(key) ? getSpeed(t, key) : fallback;
+}
+
+// A length [m] within kMaxLength: beyond it the geometry loses every digit that
+// the deflections (micrometres) need.
+double getLength(const SceneTable& t, const std::string& key) {
+  const double x = t.getPositive(key);
+  if (x > kMaxLength)
+    throw t.makeError(key, "must be at most " + format(kMaxLength) + " m (got " + format(x) + " m)");
+  return x;
+}
+
 // Runs a builder step and turns the element layer's and the parts' own
 // std::invalid_argument messages into SceneErrors about `key` of `table`.
 template <class F>
@@ -31,6 +70,23 @@ auto withContext(const SceneTable& table, const std::string& key, F&& f) -> decl
     throw table.makeError(key, e.what());
   } catch (const std::out_of_range& e) {
     throw table.makeError(key, e.what());
+  }
+}
+
+// Sizes that would overflow the row count, leave a step unused or never end.
+void checkRunSize(const SceneTable& integrator, const SceneTable& run, const RunSettings& r) {
+  if (r.duration > kMaxDuration)
+    throw run.makeError("duration", "must be at most " + format(kMaxDuration) + " s (got " + format(r.duration) + " s)");
+  const double rows = r.duration / r.outputInterval;
+  if (!(rows <= kMaxRows))
+    throw run.makeError("output_interval", "gives " + format(rows) + " rows over the duration (" + format(r.duration) +
+                                               " s); at most " + format(kMaxRows) + " rows: output_interval >= " +
+                                               format(r.duration / kMaxRows) + " s");
+  const IntegratorSettings& i = r.integrator;
+  for (const auto& [key, step] : {std::pair<const char*, double>{"fixed_step", i.fixedStep}, {"max_step", i.maxStep}}) {
+    if (step > 0 && r.duration / step > kMaxSteps)
+      throw integrator.makeError(key, "gives " + format(r.duration / step) + " steps over the duration; at most " +
+                                          format(kMaxSteps) + ": " + key + " >= " + format(r.duration / kMaxSteps) + " s");
   }
 }
 
@@ -139,6 +195,13 @@ SceneModel::SceneModel(const SceneDocument& document) : matter_(system_), forces
   integ.constraintTolerance = integrator.getPositive("constraint_tolerance", 1e-8);
   for (const char* key : {"accuracy", "constraint_tolerance"})
     if (integrator.getNumber(key, 0.5) >= 1) throw integrator.makeError(key, "must be below 1 (a relative tolerance)");
+  // Tighter than a few ulps of a double cannot be met: the step shrinks without end.
+  if (integ.accuracy < kMinAccuracy)
+    throw integrator.makeError("accuracy", "must be at least " + format(kMinAccuracy) + " (got " + format(integ.accuracy) +
+                                               "; a double holds about 16 digits)");
+  if (integ.constraintTolerance < kMinConstraintTolerance)
+    throw integrator.makeError("constraint_tolerance", "must be at least " + format(kMinConstraintTolerance) + " (got " +
+                                                           format(integ.constraintTolerance) + "; a double holds about 16 digits)");
   integ.fixedStep = integrator.getNonNegative("fixed_step", 0);
   integ.maxStep = integrator.getNonNegative("max_step", 0);
   integ.orderLimit = integrator.getInteger("order_limit", 0, 0);
@@ -155,6 +218,7 @@ SceneModel::SceneModel(const SceneDocument& document) : matter_(system_), forces
   run_.outputInterval = run.getPositive("output_interval");
   if (run_.outputInterval > run_.duration)
     throw run.makeError("output_interval", "must not exceed the duration (" + format(run_.duration) + " s)");
+  checkRunSize(integrator, run, run_);
 
   if (!shafts_.empty()) {
     rotor_ = std::make_unique<RotorModel>(system_);
@@ -200,6 +264,17 @@ void SceneModel::buildShafts(const SceneTable& root) {
     const Material& material = materials.at(materialName);
     const std::vector<double> stations = t.getNumbers("stations");
     if (stations.size() < 2) throw t.makeError("stations", "needs at least two stations (one element)");
+    if (stations.size() > kMaxElements + 1)
+      throw t.makeError("stations", "at most " + std::to_string(kMaxElements + 1) + " stations (" +
+                                        std::to_string(kMaxElements) + " elements; got " +
+                                        std::to_string(stations.size()) + ")");
+    for (const double x : stations)
+      if (std::abs(x) > kMaxLength)
+        throw t.makeError("stations", "stations must lie within +-" + format(kMaxLength) + " m (got " + format(x) + " m)");
+    // Both would leave one of them silently unused.
+    if (t.has("section") && t.has("sections"))
+      throw t.makeError("section", "give either section (one for every element) or sections (one per element), "
+                                   "not both");
     std::vector<std::string> sectionNames;
     if (t.has("sections")) {
       const toml::value& list = t.getValue().as_table().at("sections");
@@ -237,6 +312,9 @@ void SceneModel::buildShafts(const SceneTable& root) {
     if (t.has("origin")) {
       const std::vector<double> o = t.getNumbers("origin");
       if (o.size() != 3) throw t.makeError("origin", "must be [x, y, z] (got " + std::to_string(o.size()) + " numbers)");
+      for (const double x : o)
+        if (std::abs(x) > kMaxLength)
+          throw t.makeError("origin", "must lie within +-" + format(kMaxLength) + " m (got " + format(x) + " m)");
       entry.origin = SimTK::Vec3(o[0], o[1], o[2]);
       entry.placed = true;
     }
@@ -263,6 +341,11 @@ void SceneModel::buildShafts(const SceneTable& root) {
       if (std::abs(st[n] - x) <= 1e-9 * (1 + std::abs(x))) node = static_cast<int>(n);
     if (node < 0) throw t.makeError("station", "station " + format(x) + " m is not a node of shaft '" + name + "'");
     RigidDisk disk{t.getNonNegative("mass"), t.getNonNegative("polar_inertia"), t.getNonNegative("diametral_inertia")};
+    // A rigid body's polar moment is at most the sum of its two diametral ones (a thin disk: equal).
+    if (disk.polarInertia > 2 * disk.diametralInertia * (1 + 1e-12))
+      throw t.makeError("polar_inertia", "must be at most twice the diametral inertia (" +
+                                             format(2 * disk.diametralInertia) + " kg m^2; got " +
+                                             format(disk.polarInertia) + "): no rigid disk has such an inertia");
     descriptions[shaft].disks.push_back({node, disk});
   }
 
@@ -298,8 +381,11 @@ void SceneModel::buildShafts(const SceneTable& root) {
   }
   for (size_t i = 0; i < shafts_.size(); ++i) {
     if (!shafts_[i].placed) throw shafts[i].makeError("origin", "missing (the shaft is not placed by a gear pair)");
-    shafts_[i].shaft = std::make_unique<FlexibleShaft>(matter_, forces_, descriptions[i],
-                                                       SimTK::Transform(shafts_[i].origin));
+    // The node bodies' inertias are checked there (e.g. hrz on a short element);
+    // the message belongs to the shaft's mass key.
+    shafts_[i].shaft = withContext(shafts[i], "mass", [&] {
+      return std::make_unique<FlexibleShaft>(matter_, forces_, descriptions[i], SimTK::Transform(shafts_[i].origin));
+    });
   }
 }
 
@@ -356,7 +442,7 @@ void SceneModel::buildGearPairs(const SceneTable& root) {
       if (done[b] && !done[a]) { shafts_[a].speedRatio = -shafts_[b].speedRatio * n2 / n1; done[a] = true; }
     }
   speed_ = 0;
-  if (const auto drive = root.findTable("drive")) speed_ = drive->getNumber("speed", 0);
+  if (const auto drive = root.findTable("drive")) speed_ = getSpeed(*drive, "speed", 0);
   if (shafts_.empty()) return;
 
   for (const SceneTable& g : pairs) {
@@ -368,15 +454,19 @@ void SceneModel::buildGearPairs(const SceneTable& root) {
     p.meshDamping = g.getNonNegative("mesh_damping", 0);
     p.pressureAngle = g.getNumber("pressure_angle_deg", 0) * kDeg;
     p.centreLineAngle = g.getNumber("centre_line_angle_deg", 0) * kDeg;
-    p.baseRadius1 = g1.getPositive("base_radius");
-    p.baseRadius2 = g2.getPositive("base_radius");
-    p.teeth1 = g1.getInteger("teeth", 1);
-    p.teeth2 = g2.getInteger("teeth", 1);
+    p.baseRadius1 = getLength(g1, "base_radius");
+    p.baseRadius2 = getLength(g2, "base_radius");
+    p.teeth1 = getBoundedInteger(g1, "teeth", 1, kMaxTeeth, "gears have at most a few thousand teeth");
+    p.teeth2 = getBoundedInteger(g2, "teeth", 1, kMaxTeeth, "gears have at most a few thousand teeth");
     p.nominalSpeed1 = speed_ * shafts_[a].speedRatio;
     for (const SceneTable& h : g.getTableArray("transmission_error")) {
       h.requireOnly({"amplitude", "order", "phase_deg"});
-      p.transmissionError.push_back({h.getPositive("order", 1), h.getNonNegative("amplitude"),
-                                     h.getNumber("phase_deg", 0) * kDeg});
+      const double order = h.getPositive("order", 1);
+      // Each order multiplies the frequency the integrator must follow.
+      if (order > kMaxHarmonicOrder)
+        throw h.makeError("order", "must be at most " + format(kMaxHarmonicOrder) + " (got " + format(order) +
+                                       "; the tooth-mesh order is the number of teeth)");
+      p.transmissionError.push_back({order, h.getNonNegative("amplitude"), h.getNumber("phase_deg", 0) * kDeg});
     }
     const int n1 = findNode(g1, a, "station"), n2 = findNode(g2, b, "station");
     meshes_.push_back(withContext(g, "gear2", [&] {
@@ -422,24 +512,28 @@ void SceneModel::buildMechanism(const SceneTable& root) {
   if (!m) return;
   m->requireOnly({"pivot_distance", "geometry", "rotational_condition", "smoothing", "crank", "rod"});
   QuickReturnOptions o;
-  o.pivotDistance = m->getPositive("pivot_distance");
+  o.pivotDistance = getLength(*m, "pivot_distance");
   o.formula = m->getChoice("geometry", {"law-of-sines", "printed-eq28"}, "law-of-sines") == "law-of-sines"
                   ? RodAngleFormula::LawOfSines
                   : RodAngleFormula::PrintedEq28;
   o.rotationalCondition = m->getBool("rotational_condition", true);
   o.smoothing = m->getNonNegative("smoothing", 0.25);
+  // Checked here, or the joint's own check would be reported against the crank.
+  if (o.smoothing > 0.5)
+    throw m->makeError("smoothing", "must lie in [0, 0.5] (a fraction of the shorter element next to a node; got " +
+                                        format(o.smoothing) + ")");
   const SceneTable crank = m->getTable("crank");
   const bool coupled = crank.has("shaft");
   crank.requireOnly(coupled ? std::vector<std::string>{"length", "mass", "shaft", "station"}
                             : std::vector<std::string>{"length", "mass", "speed", "origin", "angle_deg"});
-  o.crankLength = crank.getPositive("length");
+  o.crankLength = getLength(crank, "length");
   o.crankMass = crank.getPositive("mass");
   if (!(o.crankLength < o.pivotDistance))
     throw crank.makeError("length", "the crank (" + format(o.crankLength) + " m) must be shorter than the pivot "
                                     "distance l_g (" + format(o.pivotDistance) + " m)");
   const SceneTable rod = m->getTable("rod");
   rod.requireOnly({"length", "material", "section", "elements", "mass", "torsion"});
-  const double L = rod.getPositive("length");
+  const double L = getLength(rod, "length");
   if (!(L > o.pivotDistance + o.crankLength))
     throw rod.makeError("length", "the rod (" + format(L) + " m) must reach past the joint's farthest station "
                                   "l_g + l_c = " + format(o.pivotDistance + o.crankLength) + " m");
@@ -453,10 +547,17 @@ void SceneModel::buildMechanism(const SceneTable& root) {
   if (!sections.has(sectionName)) throw rod.makeError("section", "no section named '" + sectionName + "'");
   const CrossSection cs = readSection(sections.getTable(sectionName), sectionName, material.calcPoissonRatio());
   const BeamProperties props = BeamProperties::from(material, cs);
-  o.rod = withContext(rod, "elements", [&] { return RodDescription::uniform(L, rod.getInteger("elements", 1), props); });
+  const int elements = getBoundedInteger(rod, "elements", 1, kMaxElements, "a finer rod takes hours to run");
+  o.rod = withContext(rod, "elements", [&] { return RodDescription::uniform(L, elements, props); });
   o.rod.mass = massRepresentationFromString(
       rod.getChoice("mass", {"rigid-half-elements", "row-sum", "hrz"}, toString(kDefaultNodeMass)));
   o.rod.torsion = rod.getBool("torsion", false);
+  // Here, not in FlexibleRod: the mechanism's own errors are reported against the crank.
+  const std::vector<NodeInertia> nodes = calcBeamNodeInertias(o.rod.stations, o.rod.elements, o.rod.mass);
+  for (size_t i = 0; i < nodes.size(); ++i)
+    if (const std::string why = describeNonRigidInertia(nodes[i]); !why.empty())
+      throw rod.makeError("mass", "rod node " + std::to_string(i) + " with mass '" + toString(o.rod.mass) + "': " + why +
+                                      "; use 'rigid-half-elements' (always a rigid body's inertia) or fewer elements");
   if (coupled) {
     const int shaft = findShaft(crank, "shaft");
     const int node = findNode(crank, shaft, "station");
@@ -472,12 +573,15 @@ void SceneModel::buildMechanism(const SceneTable& root) {
                                                     SimTK::Transform(R_BC, SimTK::Vec3(0)), o, X_GO);
     });
   } else {
-    o.crankSpeed = crank.getNumber("speed");
+    o.crankSpeed = getSpeed(crank, "speed");
     o.initialCrankAngle = crank.getNumber("angle_deg", 0) * kDeg;
     SimTK::Vec3 origin(0);
     if (crank.has("origin")) {
       const std::vector<double> v = crank.getNumbers("origin");
       if (v.size() != 3) throw crank.makeError("origin", "must be [x, y, z] (got " + std::to_string(v.size()) + " numbers)");
+      for (const double x : v)
+        if (std::abs(x) > kMaxLength)
+          throw crank.makeError("origin", "must lie within +-" + format(kMaxLength) + " m (got " + format(x) + " m)");
       origin = SimTK::Vec3(v[0], v[1], v[2]);
     }
     mechanism_ = withContext(crank, "length", [&] {
@@ -589,6 +693,7 @@ void SceneModel::buildProbes(const SceneTable& root) {
                                     : Eval([m](const SimTK::State& st) { return m->calcDeflection(st); });
     }
     if (t.has("name")) probe.name = t.getString("name");
+    checkProbeName(t, probe.name);
     for (const Probe& p : probes_)
       if (p.name == probe.name) throw t.makeError("name", "a second probe named '" + probe.name + "'");
     probes_.push_back(std::move(probe));

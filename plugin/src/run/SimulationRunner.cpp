@@ -47,6 +47,7 @@ std::string writeRow(const SimTK::MultibodySystem& system, const SimTK::State& s
   }
   csv << row.str() << '\n';
   csv.flush();  // a run that dies later keeps this row
+  if (!csv) return "the CSV output could not be written (disk full or not writable) " + at(s.getTime());
   return failure;
 }
 
@@ -116,6 +117,10 @@ void RunSettings::validate() const {
   if (!(outputInterval > 0) || !std::isfinite(outputInterval) || outputInterval > duration)
     throw std::invalid_argument("run: output interval must be positive and at most the duration (got " +
                                 std::to_string(outputInterval) + " s)");
+  // The row count is a long: beyond this it overflows and the run "completes" with no rows.
+  if (!(duration / outputInterval <= 1e12))
+    throw std::invalid_argument("run: duration / output interval must be at most 1e12 rows (got " +
+                                std::to_string(duration / outputInterval) + ")");
   if (!(cpuLimit >= 0) || !std::isfinite(cpuLimit))
     throw std::invalid_argument("run: cpu_limit must be zero (none) or positive (got " + std::to_string(cpuLimit) +
                                 " s)");
@@ -180,6 +185,14 @@ RunResult runSimulation(const SimTK::MultibodySystem& system, const SimTK::State
     result.failure = out.str();
     return true;
   };
+  auto interrupted = [&] {
+    if (!settings.interrupt || *settings.interrupt == 0) return false;
+    result.interrupted = true;
+    result.failure = "interrupted by signal " + std::to_string(*settings.interrupt) + " (" +
+                     (*settings.interrupt == SIGTERM ? "SIGTERM" : *settings.interrupt == SIGINT ? "SIGINT" : "signal") +
+                     ") " + at(current->getTime());
+    return true;
+  };
   for (long k = 0; k <= outputs; ++k) {
     const double target = k == outputs ? tEnd : t0 + k * settings.outputInterval;
     try {
@@ -209,6 +222,9 @@ RunResult runSimulation(const SimTK::MultibodySystem& system, const SimTK::State
                        (integ ? diagnoseFailure(system, *current) : std::string());
     }
     if (integ) copyStatistics(*integ, result.statistics);
+    // Between intervals: an interval that needs few steps never reaches the
+    // in-interval check above, so the limit is also looked at here.
+    if (result.failure.empty() && k < outputs && !interrupted()) overCpuLimit();
     if (!result.failure.empty()) return finish(current->getTime());
     progress.update(current->getTime());
   }

@@ -16,8 +16,13 @@ a failure, never a silent NaN, when:
     that would take hours (extreme stiffness, an impossible tolerance) ends
     clearly instead of hanging. The limit is checked every kCpuCheckSteps
     internal steps (Integrator::setInternalStepLimit; the step sequence and
-    the results are the same as without a limit).
+    the results are the same as without a limit). It is also checked after
+    every output interval, however few steps each needs;
+  - the CSV stream fails (disk full, a closed pipe): the message names the time;
+  - RunSettings::interrupt is set (a signal handler's flag): the run ends at
+    the next output interval with RunResult::interrupted, its rows kept.
 */
+#include <csignal>
 #include <functional>
 #include <iosfwd>
 #include <string>
@@ -43,6 +48,8 @@ struct RunSettings {
   IntegratorSettings integrator;
   bool showProgress = true;   ///< the bar still draws only on a terminal
   double cpuLimit = 0;        ///< [s] of thread CPU; 0 = no limit (scene key run.cpu_limit)
+  /// Non-zero ends the run between output intervals (set by SIGINT/SIGTERM handlers).
+  const volatile std::sig_atomic_t* interrupt = nullptr;
   void validate() const;
 };
 
@@ -56,6 +63,7 @@ struct IntegratorStatistics {
 
 struct RunResult {
   bool completed = false;
+  bool interrupted = false;  ///< ended by RunSettings::interrupt (failure says when)
   std::string failure;     ///< empty when completed
   double endTime = 0;      ///< simulated time reached [s]
   int rowsWritten = 0;

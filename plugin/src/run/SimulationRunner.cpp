@@ -47,7 +47,7 @@ std::string writeRow(const SimTK::MultibodySystem& system, const SimTK::State& s
   }
   csv << row.str() << '\n';
   csv.flush();  // a run that dies later keeps this row
-  if (!csv) return "the CSV output could not be written (disk full or not writable) " + at(s.getTime());
+  if (!csv) return "the CSV output failed " + at(s.getTime());
   return failure;
 }
 
@@ -213,7 +213,7 @@ RunResult runSimulation(const SimTK::MultibodySystem& system, const SimTK::State
       }
       if (result.failure.empty()) {
         const std::string bad = writeRow(system, *current, probes, csv);
-        ++result.rowsWritten;
+        if (csv) ++result.rowsWritten;  // a row the stream refused is not kept
         if (observer) observer(*current);
         if (!bad.empty()) result.failure = bad;
       }

@@ -1,9 +1,13 @@
 // The flexmech command's run, modes and campbell subcommands.
 #include "Commands.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -22,6 +26,83 @@ namespace fs = std::filesystem;
 using scene::SceneDocument;
 using scene::SceneError;
 using scene::SceneModel;
+
+namespace {
+volatile std::sig_atomic_t gInterruptSignal = 0;
+
+std::string formatNumber(double v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << v;
+  return out.str();
+}
+
+// A table written in full, or OutputError naming it.
+void checkWritten(std::ofstream& out, const fs::path& path) {
+  out.flush();
+  if (!out) throw OutputError("cannot write " + path.string() + ": " + std::strerror(errno));
+}
+
+// Only sets the flag (async-signal-safe); the runner looks at it between output
+// intervals. The default action comes back, so a second signal ends at once.
+extern "C" void onInterrupt(int signal) {
+  gInterruptSignal = signal;
+  std::signal(signal, SIG_DFL);
+}
+}  // namespace
+
+const volatile std::sig_atomic_t* getInterruptFlag() { return &gInterruptSignal; }
+int getInterruptSignal() { return gInterruptSignal; }
+
+void installInterruptHandlers() {
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+}
+
+double parseOptionNumber(const std::string& option, const std::string& text) {
+  size_t used = 0;
+  double x = 0;
+  try {
+    x = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  while (used < text.size() && std::isspace(static_cast<unsigned char>(text[used]))) ++used;
+  if (text.empty() || used != text.size() || !std::isfinite(x))
+    throw SceneError("command line", 0, option, "'" + text + "' is not a finite number");
+  return x;
+}
+
+void checkOutputDirectory(const std::string& outDir) {
+  auto refuse = [&](const std::string& why) {
+    throw SceneError("command line", 0, "--out", "'" + outDir + "' " + why);
+  };
+  if (outDir.empty()) refuse("is empty: give a directory to write into");
+  std::error_code ec;
+  fs::path p = fs::absolute(outDir, ec);
+  if (ec) refuse("cannot be resolved: " + ec.message());
+  if (fs::exists(p, ec)) {
+    if (!fs::is_directory(p, ec)) refuse("is an existing file, not a directory");
+    if (access(p.c_str(), W_OK | X_OK) != 0) refuse("is a directory this user cannot write into");
+    return;
+  }
+  // The nearest existing ancestor must be a writable directory.
+  for (p = p.parent_path(); !p.empty(); p = p.parent_path()) {
+    if (!fs::exists(p, ec)) {
+      if (p == p.root_path()) return;
+      continue;
+    }
+    if (!fs::is_directory(p, ec)) refuse("cannot be made: '" + p.string() + "' is a file, not a directory");
+    if (access(p.c_str(), W_OK | X_OK) != 0) refuse("cannot be made: '" + p.string() + "' is not writable");
+    return;
+  }
+}
+
+void makeOutputDirectory(const std::string& outDir) {
+  std::error_code ec;
+  fs::create_directories(outDir, ec);
+  if (ec) throw OutputError("cannot make the output directory '" + outDir + "': " + ec.message());
+}
 
 
 // A scene file, or the resolved scene inside an earlier run's record.json.
@@ -64,13 +145,21 @@ nlohmann::json baseRecord(const std::string& command, const Common& c, const Sce
 
 void writeJson(const fs::path& path, const nlohmann::json& j) {
   std::ofstream out(path);
-  out << j.dump(2) << '\n';
+  if (out) out << j.dump(2) << '\n';
+  if (out) out.flush();
+  if (!out) throw OutputError("cannot write " + path.string() + ": " + std::strerror(errno));
 }
 
 int runCommand(const Common& c) {
   const SceneDocument doc = loadScene(c);
+  checkOutputDirectory(c.outDir);
   const RunResult r = runScene(c, doc, c.outDir);
   const fs::path csvPath = fs::path(c.outDir) / "run.csv";
+  if (r.interrupted) {
+    std::cerr << "flexmech run: " << r.failure << "\n  " << r.rowsWritten << " rows kept in " << csvPath.string()
+              << "; record marked interrupted\n";
+    return kExitRunFailed;
+  }
   if (!r.completed) {
     std::cerr << "flexmech run: " << r.failure << "\n  " << r.rowsWritten << " rows kept in " << csvPath.string()
               << "; record marked failed\n";
@@ -86,9 +175,12 @@ RunResult runScene(const Common& c, const SceneDocument& doc, const std::string&
   // The visualizer first: if it cannot be shown, nothing is run or written.
   std::unique_ptr<RunVisualizer> viz;
   if (c.visualize) viz = std::make_unique<RunVisualizer>(model.getSystem(), model.getPolylines(), c.magnification);
-  fs::create_directories(outDir);
+  makeOutputDirectory(outDir);
   const fs::path csvPath = fs::path(outDir) / "run.csv";
   std::ofstream csv(csvPath);
+  // Nothing is run into a file that cannot be opened (a folder in its place);
+  // the record still says why.
+  const std::string cannotOpen = csv ? "" : "cannot write " + csvPath.string() + ": " + std::strerror(errno);
   std::unique_ptr<VtkSeriesWriter> vtk;
   if (c.vtk) {
     vtk = std::make_unique<VtkSeriesWriter>((fs::path(outDir) / "vtk").string());
@@ -100,8 +192,20 @@ RunResult runScene(const Common& c, const SceneDocument& doc, const std::string&
       if (vtk) vtk->writeFrame(s);
       if (viz) viz->report(s);
     };
-  const RunResult r = runSimulation(model.getSystem(), model.getInitialState(), model.getProbes(),
-                                                        model.getRunSettings(), csv, observer);
+  RunSettings settings = model.getRunSettings();
+  settings.interrupt = getInterruptFlag();
+  RunResult r;
+  if (cannotOpen.empty()) {
+    r = runSimulation(model.getSystem(), model.getInitialState(), model.getProbes(), settings, csv, observer);
+    csv.flush();
+    if (!csv) {  // the runner stops at the first row that fails; name the file here
+      r.completed = false;
+      r.interrupted = false;
+      r.failure = "cannot write " + csvPath.string() + ": " + std::strerror(errno) + " (" + r.failure + ")";
+    }
+  } else {
+    r.failure = cannotOpen;
+  }
   if (vtk) vtk->writeIndex();
   nlohmann::json record = baseRecord("run", c, doc);
   if (viz)
@@ -111,7 +215,7 @@ RunResult runScene(const Common& c, const SceneDocument& doc, const std::string&
                             {"program", viz->getExecutable().directory + viz->getExecutable().name}};
   const auto& s = r.statistics;
   const auto& integ = model.getRunSettings().integrator;
-  record["status"] = r.completed ? "completed" : "failed";
+  record["status"] = r.completed ? "completed" : r.interrupted ? "interrupted" : "failed";
   record["failure"] = r.failure;
   record["end_time_s"] = r.endTime;
   record["rows"] = r.rowsWritten;
@@ -134,19 +238,32 @@ RunResult runScene(const Common& c, const SceneDocument& doc, const std::string&
   return r;
 }
 
-int modesCommand(const Common& c, double speed, int count, double crankAngleDeg) {
+// The options of modes and campbell: finite and within the scene format's limits.
+void checkSpeedOption(const std::string& option, double w) {
+  if (!std::isfinite(w) || std::abs(w) > scene::kMaxSpeed)
+    throw SceneError("command line", 0, option, "must be a finite speed within +-" +
+                                                   formatNumber(scene::kMaxSpeed) + " rad/s (got " +
+                                                   formatNumber(w) + ")");
+}
+
+int modesCommand(const Common& c, std::optional<double> speed, int count, std::optional<double> crankAngleDeg) {
+  if (speed) checkSpeedOption("--speed", *speed);
+  if (crankAngleDeg && !(std::abs(*crankAngleDeg) <= 3600))
+    throw SceneError("command line", 0, "--crank-angle",
+                     "must be a finite angle within +-3600 degrees (got " + formatNumber(*crankAngleDeg) + ")");
   const SceneDocument doc = loadScene(c);
+  checkOutputDirectory(c.outDir);
   const SceneModel model(doc);
   const bool mechanism = model.hasMechanism();
-  if (!mechanism && !std::isnan(crankAngleDeg))
+  if (!mechanism && crankAngleDeg)
     throw SceneError(c.scene, 0, "--crank-angle", "the scene has no [mechanism]: no crank to place");
   // A mechanism: the coupled (or uncoupled) modes at the crank angle (CoupledModes.h);
   // the speed is the rotor's reference speed, or the crank's for an uncoupled scene.
-  const double crankAngle = std::isnan(crankAngleDeg) ? 0.0 : crankAngleDeg * M_PI / 180;
+  const double crankAngle = crankAngleDeg ? *crankAngleDeg * M_PI / 180 : 0.0;
   const double nominal = mechanism && model.getMechanism().getCrank().isDriven()
                              ? model.getMechanism().getOptions().crankSpeed
                              : model.getNominalSpeed();
-  const double omega = std::isnan(speed) ? nominal : speed;
+  const double omega = speed ? *speed : nominal;
   std::vector<CoupledMode> modes;
   if (mechanism) {
     modes = model.getMechanismModes().calcModes(crankAngle, omega);
@@ -157,8 +274,9 @@ int modesCommand(const Common& c, double speed, int count, double crankAngleDeg)
       modes.push_back(cm);
     }
   }
-  fs::create_directories(c.outDir);
-  std::ofstream csv(fs::path(c.outDir) / "modes.csv");
+  makeOutputDirectory(c.outDir);
+  const fs::path csvPath = fs::path(c.outDir) / "modes.csv";
+  std::ofstream csv(csvPath);
   csv.precision(10);
   csv << "mode,damped_frequency_rad_s,damped_frequency_hz,damping_ratio,whirl"
       << (mechanism ? ",location,rod_energy_share" : "") << "\n";
@@ -178,11 +296,12 @@ int modesCommand(const Common& c, double speed, int count, double crankAngleDeg)
     if (mechanism) std::printf(" %-8s  %10.4f", toString(m.location), m.rodEnergyShare);
     std::printf("\n");
   }
+  checkWritten(csv, csvPath);
   nlohmann::json record = baseRecord("modes", c, doc);
   record["speed_rad_s"] = omega;
   if (mechanism) {
     const ConstrainedLinearizationOptions& o = model.getMechanismModes().getLinearizationOptions();
-    record["crank_angle_deg"] = std::isnan(crankAngleDeg) ? 0.0 : crankAngleDeg;
+    record["crank_angle_deg"] = crankAngleDeg ? *crankAngleDeg : 0.0;
     record["linearization"] = {{"q_step", o.qStep},
                                {"relative_u_step", o.relativeUStep},
                                {"operating_loads", o.operatingLoads},
@@ -194,6 +313,9 @@ int modesCommand(const Common& c, double speed, int count, double crankAngleDeg)
 }
 
 namespace {
+// Each speed is one eigenvalue problem: beyond this a diagram takes hours.
+constexpr long kMaxCampbellSpeeds = 10000;
+
 std::vector<double> parseSpeeds(const std::string& spec) {
   double a = 0, b = 0;
   long n = 0;
@@ -202,23 +324,46 @@ std::vector<double> parseSpeeds(const std::string& spec) {
   if (!(in >> a >> c1 >> b >> c2 >> n) || c1 != ':' || c2 != ':' || n < 2 || !(b > a) || !in.eof())
     throw SceneError("command line", 0, "--speeds",
                      "'" + spec + "' is not A:B:N with A < B and N >= 2 speeds (e.g. 0:2000:41)");
+  if (n > kMaxCampbellSpeeds)
+    throw SceneError("command line", 0, "--speeds", "'" + spec + "': at most " + std::to_string(kMaxCampbellSpeeds) +
+                                                        " speeds (got " + std::to_string(n) + ")");
+  checkSpeedOption("--speeds", a);
+  checkSpeedOption("--speeds", b);
   std::vector<double> speeds;
   for (long i = 0; i < n; ++i) speeds.push_back(a + (b - a) * i / (n - 1));
   return speeds;
+}
+
+// --orders 1,28: each a positive excitation order (findCriticalSpeeds' rule).
+std::vector<double> parseOrders(const std::string& spec) {
+  std::vector<double> orders;
+  std::istringstream in(spec);
+  for (std::string item; std::getline(in, item, ',');) {
+    const double order = parseOptionNumber("--orders", item);
+    if (!(order > 0) || order > scene::kMaxHarmonicOrder)
+      throw SceneError("command line", 0, "--orders", "each order must be positive and at most " +
+                                                          formatNumber(scene::kMaxHarmonicOrder) + " (got '" +
+                                                          item + "')");
+    orders.push_back(order);
+  }
+  if (orders.empty() || spec.back() == ',')
+    throw SceneError("command line", 0, "--orders", "'" + spec + "' is not a list of orders such as 1,28");
+  return orders;
 }
 
 }  // namespace
 
 int campbellCommand(const Common& c, const std::string& spec, int count, const std::string& ordersSpec) {
   const std::vector<double> speeds = parseSpeeds(spec);
-  std::vector<double> orders;
-  std::istringstream os(ordersSpec);
-  for (std::string item; std::getline(os, item, ',');) orders.push_back(std::stod(item));
+  const std::vector<double> orders = parseOrders(ordersSpec);
   const SceneDocument doc = loadScene(c);
+  checkOutputDirectory(c.outDir);
   const SceneModel model(doc);
+  // Everything is computed before the first file is written: a refusal leaves none.
   const auto diagram = calcCampbellDiagram(
       [&](double w) { return model.getRotor().calcModes(w); }, speeds, count);
-  fs::create_directories(c.outDir);
+  const auto critical = findCriticalSpeeds(diagram, orders);
+  makeOutputDirectory(c.outDir);
   std::ofstream csv(fs::path(c.outDir) / "campbell.csv");
   csv.precision(10);
   csv << "speed_rad_s,mode,damped_frequency_rad_s,damping_ratio,whirl\n";
@@ -226,11 +371,13 @@ int campbellCommand(const Common& c, const std::string& spec, int count, const s
     for (int k = 0; k < diagram.getNumModes(); ++k)
       csv << speeds[i] << ',' << k + 1 << ',' << diagram.frequencies(i, k) << ',' << diagram.dampingRatios(i, k) << ','
           << toString(diagram.whirl[i][k]) << '\n';
+  checkWritten(csv, fs::path(c.outDir) / "campbell.csv");
   std::ofstream crit(fs::path(c.outDir) / "critical_speeds.csv");
   crit << "order,mode,speed_rad_s,frequency_rad_s,whirl\n";
-  for (const auto& cs : findCriticalSpeeds(diagram, orders))
+  for (const auto& cs : critical)
     crit << cs.order << ',' << cs.mode + 1 << ',' << cs.speed << ',' << cs.frequency << ','
          << toString(cs.whirl) << '\n';
+  checkWritten(crit, fs::path(c.outDir) / "critical_speeds.csv");
   nlohmann::json record = baseRecord("campbell", c, doc);
   record["speeds"] = spec;
   record["orders"] = orders;

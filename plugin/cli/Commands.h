@@ -1,7 +1,10 @@
 #pragma once
 // The flexmech command's subcommands (flexmech_main.cpp parses the command line).
+#include <csignal>
 #include <filesystem>
+#include <stdexcept>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,18 +25,44 @@ struct Common {
   double magnification = 1;  ///< run --visualize: factor on the FE bodies' deflections
 };
 
+/// An output that could not be written (disk full, a folder in the way): exit 1,
+/// the message names the file.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Refuses (SceneError about --out, exit 2) an output directory that cannot be
+/// made: '', an existing file, or inside a place that is not a writable
+/// directory. Creates nothing: called before any work, so a refused command
+/// leaves nothing behind.
+void checkOutputDirectory(const std::string& outDir);
+/// Makes the checked directory; OutputError if that fails after all.
+void makeOutputDirectory(const std::string& outDir);
+
+/// Set by SIGINT/SIGTERM (flexmech_main.cpp): runs stop at the next output
+/// interval, keep their rows and write a record with status "interrupted".
+const volatile std::sig_atomic_t* getInterruptFlag();
+/// The signal that set the flag (0 if none).
+int getInterruptSignal();
+/// Installs the SIGINT/SIGTERM handlers (a second signal ends the process at once).
+void installInterruptHandlers();
+/// Parses a command-line number of `option` ("--orders"): finite, or SceneError.
+double parseOptionNumber(const std::string& option, const std::string& text);
+
 /// A scene file, or the resolved scene inside an earlier run's record.json, with
 /// the command line's overrides applied.
 scene::SceneDocument loadScene(const Common& c);
 nlohmann::json baseRecord(const std::string& command, const Common& c, const scene::SceneDocument& doc);
+/// Throws OutputError naming the file if it cannot be written completely.
 void writeJson(const std::filesystem::path& path, const nlohmann::json& j);
 
 /// One run of a resolved scene into outDir (run.csv, record.json, vtk/).
 RunResult runScene(const Common& c, const scene::SceneDocument& doc, const std::string& outDir);
 
 int runCommand(const Common& c);
-/// speed, crankAngleDeg: NaN for the scene's nominal speed and crank angle 0.
-int modesCommand(const Common& c, double speed, int count, double crankAngleDeg);
+/// speed, crankAngleDeg: std::nullopt for the scene's nominal speed and crank angle 0.
+int modesCommand(const Common& c, std::optional<double> speed, int count, std::optional<double> crankAngleDeg);
 int campbellCommand(const Common& c, const std::string& speeds, int count, const std::string& orders);
 
 }  // namespace flexmech::cli

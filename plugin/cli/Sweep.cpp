@@ -36,8 +36,16 @@ std::vector<Axis> parseAxes(const std::vector<std::string>& vary) {
     if (eq == std::string::npos || eq == 0 || eq + 1 == v.size())
       throw SceneError("command line", 0, "--vary", "'" + v + "' is not path=v1,v2,...");
     Axis a{v.substr(0, eq), {}};
+    for (const Axis& other : axes)  // the later one would silently win in every point
+      if (other.path == a.path)
+        throw SceneError("command line", 0, "--vary", "'" + a.path + "' is varied twice; give its values in one --vary");
     std::istringstream in(v.substr(eq + 1));
-    for (std::string item; std::getline(in, item, ',');) a.values.push_back(item);
+    for (std::string item; std::getline(in, item, ',');) {
+      if (item.find_first_not_of(" \t") == std::string::npos)
+        throw SceneError("command line", 0, "--vary", "'" + v + "' has an empty value");
+      a.values.push_back(item);
+    }
+    if (v.back() == ',') throw SceneError("command line", 0, "--vary", "'" + v + "' has an empty value");
     axes.push_back(a);
   }
   if (axes.empty()) throw SceneError("command line", 0, "--vary", "a sweep needs at least one --vary");
@@ -58,6 +66,33 @@ std::vector<std::vector<std::string>> gridPoints(const std::vector<Axis>& axes) 
     points = next;
   }
   return points;
+}
+
+// Refuses (exit 2, nothing run) an axis value that no point can use: a path the
+// scene lacks, a value that is not TOML, or one of another type than the
+// scene's own value there (a string for a number). A value of the right type
+// that the scene refuses (bearing.k=-5) fails its points alone, as any point can.
+void checkAxisValues(const SceneDocument& base, const Axis& axis) {
+  const toml::value* old = base.findValue(axis.path);
+  auto kind = [](const toml::value& v) { return v.is_integer() || v.is_floating() ? "a number" : v.is_string() ? "a string" : v.is_boolean() ? "true or false" : v.is_array() ? "an array" : "a table"; };
+  for (const std::string& value : axis.values) {
+    const std::string assignment = axis.path + "=" + value;
+    SceneDocument d = base;
+    d.applyOverride(assignment, "--vary");  // a missing path or a value that is not TOML: SceneError
+    if (old) {
+      const toml::value* now = d.findValue(axis.path);
+      if (now && std::string(kind(*now)) != kind(*old))
+        throw SceneError("command line", 0, "--vary", "'" + assignment + "': the scene's value there is " + kind(*old) +
+                                                          ", this is " + kind(*now) + "; nothing run");
+      continue;
+    }
+    try {  // a new key: is it one its table allows?
+      scene::SceneModel model(d);
+    } catch (const SceneError& e) {
+      if (e.getKey() == axis.path && e.getProblem().rfind("unknown key", 0) == 0)
+        throw SceneError("command line", 0, "--vary", "'" + assignment + "': " + e.getProblem() + "; nothing run");
+    }
+  }
 }
 
 nlohmann::json readRecord(const fs::path& path) {
@@ -133,8 +168,10 @@ int sweepCommand(const Common& c, const SweepOptions& options, WorkQueue& queue)
   const std::vector<Axis> axes = parseAxes(options.vary);
   const auto points = gridPoints(axes);
   const SceneDocument base = loadScene(c);
+  checkOutputDirectory(c.outDir);
+  for (const Axis& a : axes) checkAxisValues(base, a);
   const fs::path out = c.outDir;
-  fs::create_directories(out);
+  makeOutputDirectory(out.string());
 
   // Every process resolves every point (cheap) so that all agree on the list.
   std::vector<SceneDocument> docs;
@@ -142,7 +179,7 @@ int sweepCommand(const Common& c, const SweepOptions& options, WorkQueue& queue)
   for (size_t i = 0; i < points.size(); ++i) {
     SceneDocument d = base;
     try {
-      for (const auto& o : points[i]) d.applyOverride(o);
+      for (const auto& o : points[i]) d.applyOverride(o, "--vary");
     } catch (const SceneError& e) {
       inputErrors[i] = e.what();
     }
@@ -151,7 +188,9 @@ int sweepCommand(const Common& c, const SweepOptions& options, WorkQueue& queue)
 
   std::mutex printing;
   auto worker = [&] {
-    for (long i = queue.next(); i < static_cast<long>(points.size()); i = queue.next()) {
+    // After SIGINT/SIGTERM no new point starts; the running ones end at their
+    // next output interval with a record marked interrupted.
+    for (long i = queue.next(); i < static_cast<long>(points.size()) && !*getInterruptFlag(); i = queue.next()) {
       const fs::path dir = out / ("point_" + std::to_string(i));
       std::string status = "done";
       if (options.resume && inputErrors[i].empty() && isComplete(dir, docs[i].toToml())) {
@@ -188,8 +227,11 @@ int sweepCommand(const Common& c, const SweepOptions& options, WorkQueue& queue)
   for (auto& t : pool) t.join();
   queue.waitForAll();
 
-  if (queue.getRank() != 0) return 0;
+  if (queue.getRank() != 0) return *getInterruptFlag() ? kExitRunFailed : 0;
   writeSummary(out, axes, points);
+  if (*getInterruptFlag())
+    std::cerr << "flexmech sweep: interrupted by signal " << getInterruptSignal()
+              << "; points not started are listed as missing\n";
   int failed = 0;
   for (size_t i = 0; i < points.size(); ++i)
     failed += isComplete(out / ("point_" + std::to_string(i)), docs[i].toToml()) ? 0 : 1;

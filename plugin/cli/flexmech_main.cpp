@@ -57,14 +57,15 @@ int main(int argc, char** argv) {
   run->add_flag("--vtk", common.vtk, "also write the deformed shafts as a VTK time series (OUTDIR/vtk/frame.pvd)");
   run->add_flag("--visualize", common.visualize, "show the model in Simbody's visualizer (needs a display)");
   run->add_option("--magnify", common.magnification, "--visualize: factor on the shafts' and rod's deflections")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1e-3, 1e6))
       ->capture_default_str();
   CLI::App* modes = app.add_subcommand("modes", "damped natural frequencies, damping ratios and whirl");
   addCommon(modes);
   double speed = std::nan("");
   int count = 10;
   modes->add_option("--speed", speed, "spin speed [rad/s] (default: the drive's)");
-  modes->add_option("--count", count, "number of modes")->check(CLI::PositiveNumber);
+  // Ranges with plain bounds: CLI::PositiveNumber's message prints DBL_MAX in 300 digits.
+  modes->add_option("--count", count, "number of modes")->check(CLI::Range(1, 100000));
   double crankAngle = std::nan("");
   modes->add_option("--crank-angle", crankAngle,
                     "scenes with a mechanism: crank angle phi0 [deg] of the operating point (default 0)");
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
   std::string speeds, orders = "1";
   int campbellCount = 8;
   campbell->add_option("--speeds", speeds, "A:B:N speeds [rad/s]")->required();
-  campbell->add_option("--count", campbellCount, "number of modes")->check(CLI::PositiveNumber);
+  campbell->add_option("--count", campbellCount, "number of modes")->check(CLI::Range(1, 1000));
   campbell->add_option("--orders", orders, "excitation orders for critical speeds, e.g. 1,28");
 
   CLI::App* sweep = app.add_subcommand("sweep", "a grid of overrides run in parallel; one record per point");
@@ -82,7 +83,7 @@ int main(int argc, char** argv) {
   sweepOptions.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   sweep->add_option("--vary", sweepOptions.vary, "path=v1,v2,... (repeatable: a grid)")->required();
   sweep->add_option("--jobs", sweepOptions.jobs, "parallel runs per process (1 per rank under MPI)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1024));
   sweep->add_flag("--resume", sweepOptions.resume, "skip points whose records are complete");
 
   try {
@@ -90,9 +91,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kExitBadInput;
   }
+  installInterruptHandlers();
   try {
     if (*run) return runCommand(common);
-    if (*modes) return modesCommand(common, speed, count, crankAngle);
+    // Given or not is the option's count: a NaN given on the command line is an error, not "not given".
+    if (*modes)
+      return modesCommand(common, modes->get_option("--speed")->count() ? std::optional<double>(speed) : std::nullopt,
+                          count,
+                          modes->get_option("--crank-angle")->count() ? std::optional<double>(crankAngle) : std::nullopt);
     if (*campbell) return campbellCommand(common, speeds, campbellCount, orders);
     if (*sweep) {
 #ifdef FLEXMECH_WITH_MPI
@@ -110,6 +116,12 @@ int main(int argc, char** argv) {
   } catch (const SceneError& e) {
     std::cerr << "flexmech: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const OutputError& e) {
+    std::cerr << "flexmech: " << e.what() << "\n";
+    return kExitRunFailed;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "flexmech: cannot write the output: " << e.what() << "\n";
+    return kExitRunFailed;
   } catch (const std::invalid_argument& e) {
     std::cerr << "flexmech: " << e.what() << "\n";
     return kExitBadInput;

@@ -57,6 +57,19 @@ add_test(NAME FlexmechCli.ExitCodesRecordsAndReruns
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_flexmech_cli.py
                  $<TARGET_FILE:flexmech_cli> ${PROJECT_SOURCE_DIR}/examples/scenes)
 set_tests_properties(FlexmechCli.ExitCodesRecordsAndReruns PROPERTIES LABELS "python;cli" TIMEOUT 600)
+# Bad input and faults (issue 15): a generated corpus of a few hundred bad inputs, each
+# exit 2 naming the place with nothing written; SIGTERM/SIGINT part way, unwritable
+# outputs and the CPU limit, each exit 1 with its rows and record.
+add_test(NAME FlexmechCli.MalformedInputExits2NamingThePlaceAndWritesNothing
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_flexmech_malformed.py
+                 $<TARGET_FILE:flexmech_cli> ${PROJECT_SOURCE_DIR}/examples/scenes
+                 ${CMAKE_CURRENT_SOURCE_DIR}/scenes/malformed)
+set_tests_properties(FlexmechCli.MalformedInputExits2NamingThePlaceAndWritesNothing
+                     PROPERTIES LABELS "python;cli;malformed" TIMEOUT 300)
+add_test(NAME FlexmechCli.FaultsKeepRowsAndRecords
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_flexmech_faults.py
+                 $<TARGET_FILE:flexmech_cli> ${PROJECT_SOURCE_DIR}/examples/scenes)
+set_tests_properties(FlexmechCli.FaultsKeepRowsAndRecords PROPERTIES LABELS "python;cli" TIMEOUT 300)
 flexmech_add_simbody_test(test_QuickReturnMechanism flexmech_analytic flexmech_validation_support)
 
 # Sweeps on local cores and under mpirun (2 ranks), resume and failed points.

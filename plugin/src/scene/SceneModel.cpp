@@ -185,6 +185,7 @@ SceneModel::SceneModel(const SceneDocument& document) : matter_(system_), forces
   buildBearings(root);
   buildGearPairs(root);
   buildDrive(root);
+  checkLateralShaftsDoNotSpin(root);  // after the drive's own check of its node
   buildMechanism(root);
 
   const SceneTable integrator = root.getTable("integrator");
@@ -389,6 +390,20 @@ void SceneModel::buildShafts(const SceneTable& root) {
   }
 }
 
+// A 'lateral' shaft carries no spin coordinate: its node bodies do not turn, so
+// it would have no gyroscopic terms and its modes would be those at rest.
+void SceneModel::checkLateralShaftsDoNotSpin(const SceneTable& root) const {
+  const auto tables = root.getTableArray("shafts");
+  for (size_t i = 0; i < shafts_.size() && i < tables.size(); ++i) {
+    const double spin = speed_ * shafts_[i].speedRatio;
+    if (shafts_[i].shaft->getDescription().coordinates == NodeCoordinates::LateralOnly && spin != 0)
+      throw tables[i].makeError("coordinates", "'lateral' carries no spin, so shaft '" + shafts_[i].name +
+                                                   "' would have no gyroscopic terms at its " + format(spin) +
+                                                   " rad/s; use 'paper5' or 'full6' for a spinning shaft, or "
+                                                   "drive.speed = 0");
+  }
+}
+
 void SceneModel::buildBearings(const SceneTable& root) {
   static const std::vector<std::string> coefficientKeys{"k", "c", "kyy", "kzz", "kyz", "kzy", "cyy", "czz", "cyz", "czy"};
   const auto defaults = root.findTable("bearing");
@@ -426,7 +441,7 @@ void SceneModel::buildGearPairs(const SceneTable& root) {
     g.requireOnly({"gear1", "gear2", "mesh_stiffness", "mesh_damping", "pressure_angle_deg",
                    "centre_line_angle_deg", "transmission_error"});
   // Speed ratios: the drive's shaft turns at the nominal speed; each mesh maps
-  // Omega2 = -(N1/N2) Omega1. Shafts not geared to the drive's start at rest.
+  // Omega2 = -(r1/r2) Omega1. Shafts not geared to the drive's start at rest.
   for (auto& s : shafts_) s.speedRatio = 0;
   if (shafts_.empty()) return;
   int first = 0;
@@ -437,9 +452,10 @@ void SceneModel::buildGearPairs(const SceneTable& root) {
   for (size_t sweep = 0; sweep < pairs.size(); ++sweep)
     for (const SceneTable& g : pairs) {
       const int a = findShaft(g.getTable("gear1"), "shaft"), b = findShaft(g.getTable("gear2"), "shaft");
-      const double n1 = g.getTable("gear1").getInteger("teeth", 1), n2 = g.getTable("gear2").getInteger("teeth", 1);
-      if (done[a] && !done[b]) { shafts_[b].speedRatio = -shafts_[a].speedRatio * n1 / n2; done[b] = true; }
-      if (done[b] && !done[a]) { shafts_[a].speedRatio = -shafts_[b].speedRatio * n2 / n1; done[a] = true; }
+      // The ratio the mesh's kinematics hold (r1/r2; N1/N2 within kGearRatioTolerance, GearMesh checks it).
+      const double r1 = getLength(g.getTable("gear1"), "base_radius"), r2 = getLength(g.getTable("gear2"), "base_radius");
+      if (done[a] && !done[b]) { shafts_[b].speedRatio = -shafts_[a].speedRatio * r1 / r2; done[b] = true; }
+      if (done[b] && !done[a]) { shafts_[a].speedRatio = -shafts_[b].speedRatio * r2 / r1; done[a] = true; }
     }
   speed_ = 0;
   if (const auto drive = root.findTable("drive")) speed_ = getSpeed(*drive, "speed", 0);

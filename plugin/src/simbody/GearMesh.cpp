@@ -39,9 +39,10 @@ void GearMeshParameters::validate() const {
     throw std::invalid_argument("gear mesh: tooth numbers must be at least 1 (got N1 = " +
                                 std::to_string(teeth1) + ", N2 = " + std::to_string(teeth2) + ")");
   const double ratioR = baseRadius1 / baseRadius2, ratioN = double(teeth1) / teeth2;
-  if (std::abs(ratioR - ratioN) > 1e-9 * ratioN)
-    throw std::invalid_argument("gear mesh: base radii must be in the ratio of the tooth numbers "
-                                "(r1/r2 = " + fmt(ratioR) + ", N1/N2 = " + fmt(ratioN) + ")");
+  if (std::abs(ratioR - ratioN) > kGearRatioTolerance * ratioN)
+    throw std::invalid_argument("gear mesh: base radii must be in the ratio of the tooth numbers to within " +
+                                fmt(100 * kGearRatioTolerance) + " % (r1/r2 = " + fmt(ratioR) + ", N1/N2 = " +
+                                fmt(ratioN) + ", off by " + fmt(100 * std::abs(ratioR - ratioN) / ratioN) + " %)");
   if (!std::isfinite(nominalSpeed1))
     throw std::invalid_argument("gear mesh: nominal speed of gear 1 must be finite (got " +
                                 fmt(nominalSpeed1) + ")");

@@ -133,6 +133,7 @@ class SceneModel {
   void buildBearings(const SceneTable& root);
   void buildGearPairs(const SceneTable& root);
   void buildDrive(const SceneTable& root);
+  void checkLateralShaftsDoNotSpin(const SceneTable& root) const;
   void buildMechanism(const SceneTable& root);
   void buildProbes(const SceneTable& root);
   int findShaft(const SceneTable& table, const std::string& key) const;

@@ -51,6 +51,11 @@ struct TransmissionErrorHarmonic {
   double phase = 0;      ///< psi_k [rad]
 };
 
+/// How closely r1/r2 must match N1/N2 (relative). Published data round the base
+/// radii (0.5086 m / 0.03567 m at 328:23 teeth is off by 1.7e-4); the mesh's
+/// kinematics follow the radii, the tooth numbers give the tooth-passing frequency.
+constexpr double kGearRatioTolerance = 1e-3;
+
 struct GearMeshParameters {
   double meshStiffness = 0;     ///< k_h [N/m]
   double meshDamping = 0;       ///< c_h [N s/m]
@@ -65,8 +70,9 @@ struct GearMeshParameters {
 
   /// Throws std::invalid_argument naming the parameter and its value.
   void validate() const;
-  /// -N1/N2: driven speed over driving speed.
-  double calcSpeedRatio() const { return -static_cast<double>(teeth1) / teeth2; }
+  /// -r1/r2: driven speed over driving speed, the ratio the mesh's kinematics hold
+  /// (-N1/N2 within kGearRatioTolerance).
+  double calcSpeedRatio() const { return -baseRadius1 / baseRadius2; }
   double calcToothPassingFrequency() const;  ///< Omega_t = N1 |Omega1| [rad/s]
   Eigen::Vector2d calcLineOfAction() const;  ///< n
   Eigen::Matrix<double, 6, 1> calcH() const; ///< h

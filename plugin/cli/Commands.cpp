@@ -246,6 +246,19 @@ void checkSpeedOption(const std::string& option, double w) {
                                                    formatNumber(w) + ")");
 }
 
+// modes and campbell at a speed of their own: a 'lateral' shaft cannot spin
+// (SceneModel refuses it at the scene's speed for the same reason).
+void checkShaftsCanSpin(const SceneModel& model, double omega, const std::string& option) {
+  if (omega == 0 || model.getNumShafts() == 0 || model.hasMechanism()) return;
+  for (int i = 0; i < model.getNumShafts(); ++i)
+    if (model.getShaft(i).getDescription().coordinates == NodeCoordinates::LateralOnly &&
+        model.getRotor().getSpeedRatio(i) != 0)
+      throw SceneError("command line", 0, option, "shaft '" + model.getShaft(i).getName() +
+                                                      "' has coordinates 'lateral' (no spin): its modes at " +
+                                                      formatNumber(omega) + " rad/s would lack the gyroscopic "
+                                                      "terms; use 'paper5' or 'full6', or speed 0");
+}
+
 int modesCommand(const Common& c, std::optional<double> speed, int count, std::optional<double> crankAngleDeg) {
   if (speed) checkSpeedOption("--speed", *speed);
   if (crankAngleDeg && !(std::abs(*crankAngleDeg) <= 3600))
@@ -264,6 +277,7 @@ int modesCommand(const Common& c, std::optional<double> speed, int count, std::o
                              ? model.getMechanism().getOptions().crankSpeed
                              : model.getNominalSpeed();
   const double omega = speed ? *speed : nominal;
+  checkShaftsCanSpin(model, omega, "--speed");
   std::vector<CoupledMode> modes;
   if (mechanism) {
     modes = model.getMechanismModes().calcModes(crankAngle, omega);
@@ -351,39 +365,96 @@ std::vector<double> parseOrders(const std::string& spec) {
   return orders;
 }
 
+// What a mode moves most, by kinetic energy (diagonal mass weights) per kind of
+// coordinate: "torsional" (spin), "axial", "lateral" (deflections and tilts) or
+// "other" (coordinates of no shaft). A torsional mode's whirl label means nothing.
+std::string modeType(const LinearizedRotor& lin, const ComplexMode& m) {
+  double lateral = 0, torsional = 0, axial = 0, other = 0;
+  for (int i = 0; i < static_cast<int>(lin.coordinates.size()) && i < m.shape.size(); ++i) {
+    const double e = lin.M(i, i) * std::norm(m.shape(i));
+    const int dof = lin.coordinates[i].dof;
+    (dof < 0 ? other : dof == Rx ? torsional : dof == Ux ? axial : lateral) += e;
+  }
+  const double most = std::max({lateral, torsional, axial, other});
+  return most == torsional ? "torsional" : most == axial ? "axial" : most == lateral ? "lateral" : "other";
+}
+
+// Whirl describes lateral motion: a torsional or axial mode has none.
+const char* whirlOf(Whirl whirl, const std::string& type) { return type == "lateral" ? toString(whirl) : "none"; }
+
+// The grid speed nearest to `speed`.
+size_t nearestSpeed(const std::vector<double>& speeds, double speed) {
+  size_t best = 0;
+  for (size_t j = 1; j < speeds.size(); ++j)
+    if (std::abs(speeds[j] - speed) < std::abs(speeds[best] - speed)) best = j;
+  return best;
+}
+
 }  // namespace
 
-int campbellCommand(const Common& c, const std::string& spec, int count, const std::string& ordersSpec) {
+int campbellCommand(const Common& c, const std::string& spec, int count, const std::string& ordersSpec,
+                    double maxDampingRatio) {
+  if (!(maxDampingRatio >= 0 && maxDampingRatio <= 1))
+    throw SceneError("command line", 0, "--max-damping-ratio",
+                     "must lie in [0, 1] (got " + formatNumber(maxDampingRatio) + ")");
   const std::vector<double> speeds = parseSpeeds(spec);
   const std::vector<double> orders = parseOrders(ordersSpec);
   const SceneDocument doc = loadScene(c);
   checkOutputDirectory(c.outDir);
   const SceneModel model(doc);
   // Everything is computed before the first file is written: a refusal leaves none.
+  checkShaftsCanSpin(model, std::max(std::abs(speeds.front()), std::abs(speeds.back())), "--speeds");
+  // As RotorModel::calcModes, keeping each oscillating mode's type in the order
+  // calcCampbellDiagram takes them (damped frequency > 0, the first `count`).
+  std::vector<std::vector<std::string>> types;
   const auto diagram = calcCampbellDiagram(
-      [&](double w) { return model.getRotor().calcModes(w); }, speeds, count);
-  const auto critical = findCriticalSpeeds(diagram, orders);
+      [&](double w) {
+        const LinearizedRotor lin = model.getRotor().linearize(w);
+        std::vector<ComplexMode> modes = calcStateSpaceModes(lin.M, lin.C, lin.K, lin.whirlPairs);
+        types.emplace_back();
+        for (const ComplexMode& m : modes)
+          if (m.dampedFrequency > 0 && static_cast<int>(types.back().size()) < count)
+            types.back().push_back(modeType(lin, m));
+        return modes;
+      },
+      speeds, count);
+  // A crossing of a mode damped above the limit is no resonance (Q = 1/(2 zeta) <= 1
+  // at 0.5): listed as skipped, not as a critical speed.
+  std::vector<CriticalSpeed> critical;
+  int skipped = 0;
+  for (const CriticalSpeed& cs : findCriticalSpeeds(diagram, orders)) {
+    if (diagram.dampingRatios(nearestSpeed(speeds, cs.speed), cs.mode) > maxDampingRatio)
+      ++skipped;
+    else
+      critical.push_back(cs);
+  }
   makeOutputDirectory(c.outDir);
   std::ofstream csv(fs::path(c.outDir) / "campbell.csv");
   csv.precision(10);
-  csv << "speed_rad_s,mode,damped_frequency_rad_s,damping_ratio,whirl\n";
+  csv << "speed_rad_s,mode,damped_frequency_rad_s,damping_ratio,whirl,type\n";
   for (size_t i = 0; i < speeds.size(); ++i)
     for (int k = 0; k < diagram.getNumModes(); ++k)
       csv << speeds[i] << ',' << k + 1 << ',' << diagram.frequencies(i, k) << ',' << diagram.dampingRatios(i, k) << ','
-          << toString(diagram.whirl[i][k]) << '\n';
+          << whirlOf(diagram.whirl[i][k], types[i][k]) << ',' << types[i][k] << '\n';
   checkWritten(csv, fs::path(c.outDir) / "campbell.csv");
   std::ofstream crit(fs::path(c.outDir) / "critical_speeds.csv");
-  crit << "order,mode,speed_rad_s,frequency_rad_s,whirl\n";
-  for (const auto& cs : critical)
+  crit << "order,mode,speed_rad_s,frequency_rad_s,whirl,type,damping_ratio\n";
+  for (const auto& cs : critical) {
+    const size_t j = nearestSpeed(speeds, cs.speed);
     crit << cs.order << ',' << cs.mode + 1 << ',' << cs.speed << ',' << cs.frequency << ','
-         << toString(cs.whirl) << '\n';
+         << whirlOf(cs.whirl, types[j][cs.mode]) << ',' << types[j][cs.mode] << ',' << diagram.dampingRatios(j, cs.mode)
+         << '\n';
+  }
   checkWritten(crit, fs::path(c.outDir) / "critical_speeds.csv");
   nlohmann::json record = baseRecord("campbell", c, doc);
   record["speeds"] = spec;
   record["orders"] = orders;
+  record["max_damping_ratio"] = maxDampingRatio;
+  record["crossings_skipped_as_damped"] = skipped;
   writeJson(fs::path(c.outDir) / "campbell_record.json", record);
   std::cout << "flexmech campbell: " << speeds.size() << " speeds x " << diagram.getNumModes() << " modes -> "
-            << (fs::path(c.outDir) / "campbell.csv").string() << "\n";
+            << (fs::path(c.outDir) / "campbell.csv").string() << "; " << critical.size() << " critical speeds ("
+            << skipped << " crossings of modes damped above " << maxDampingRatio << " left out)\n";
   return 0;
 }
 

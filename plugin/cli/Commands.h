@@ -63,6 +63,8 @@ RunResult runScene(const Common& c, const scene::SceneDocument& doc, const std::
 int runCommand(const Common& c);
 /// speed, crankAngleDeg: std::nullopt for the scene's nominal speed and crank angle 0.
 int modesCommand(const Common& c, std::optional<double> speed, int count, std::optional<double> crankAngleDeg);
-int campbellCommand(const Common& c, const std::string& speeds, int count, const std::string& orders);
+/// Critical speeds of modes whose damping ratio exceeds maxDampingRatio are left out.
+int campbellCommand(const Common& c, const std::string& speeds, int count, const std::string& orders,
+                    double maxDampingRatio);
 
 }  // namespace flexmech::cli

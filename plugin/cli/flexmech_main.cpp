@@ -76,6 +76,10 @@ int main(int argc, char** argv) {
   campbell->add_option("--speeds", speeds, "A:B:N speeds [rad/s]")->required();
   campbell->add_option("--count", campbellCount, "number of modes")->check(CLI::Range(1, 1000));
   campbell->add_option("--orders", orders, "excitation orders for critical speeds, e.g. 1,28");
+  double maxDampingRatio = 0.5;
+  campbell->add_option("--max-damping-ratio", maxDampingRatio,
+                       "critical speeds only of modes damped at most this (above 0.5 a mode has no resonance peak)")
+      ->capture_default_str();
 
   CLI::App* sweep = app.add_subcommand("sweep", "a grid of overrides run in parallel; one record per point");
   addCommon(sweep);
@@ -99,7 +103,7 @@ int main(int argc, char** argv) {
       return modesCommand(common, modes->get_option("--speed")->count() ? std::optional<double>(speed) : std::nullopt,
                           count,
                           modes->get_option("--crank-angle")->count() ? std::optional<double>(crankAngle) : std::nullopt);
-    if (*campbell) return campbellCommand(common, speeds, campbellCount, orders);
+    if (*campbell) return campbellCommand(common, speeds, campbellCount, orders, maxDampingRatio);
     if (*sweep) {
 #ifdef FLEXMECH_WITH_MPI
       if (isLaunchedByMpi()) {

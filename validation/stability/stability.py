@@ -205,10 +205,11 @@ def judge(r, overrides, expectation):
 
 
 def critical_speed(flexmech, scene_dir, out):
-    """First forward-whirl critical speed (order 1) of the paper's geared rotor below 3000 rad/s."""
+    """First forward-whirl critical speed (order 1) of the paper's geared rotor below 3000 rad/s (every
+    crossing, also of heavily damped modes, as the study was measured: --max-damping-ratio 1)."""
     d = os.path.join(out, "campbell")
     subprocess.run([flexmech, "campbell", os.path.join(scene_dir, "paper_geared_rotor.toml"), "--speeds",
-                    "0:3000:31", "--orders", "1", "-o", d], capture_output=True, text=True, check=True)
+                    "0:3000:31", "--orders", "1", "--max-damping-ratio", "1", "-o", d], capture_output=True, text=True, check=True)
     with open(os.path.join(d, "critical_speeds.csv")) as f:
         rows = list(csv.DictReader(f))
     speeds = sorted(float(r["speed_rad_s"]) for r in rows if float(r["speed_rad_s"]) > 0)

@@ -188,3 +188,29 @@ TEST(NodeMass, DefaultHasTheLowestHighestFrequency) {
     for (int i = 0; i < 3; ++i) EXPECT_LT(top[3], top[i]) << n << " elements vs " << toString(reps[i]);
   }
 }
+
+// Issue 15: hrz on a short, thick element (the geared rotor's 0.03 m overhang, radius
+// 18.5 mm) gives a node a tilt inertia below half its polar inertia, which no rigid
+// body has; rigid halves of elements never do. Simbody refuses such a body.
+TEST(NodeMass, NonRigidInertiaIsFoundBeforeSimbodySeesIt) {
+  const BeamProperties shaft =
+      BeamProperties::from(Material::fromModuli(207e9, 79.5e9, 7800), CrossSection::solidCircle(0.0185));
+  const std::vector<double> stations{0.0, 0.254, 0.284};
+  const std::vector<BeamProperties> elements{shaft, shaft};
+  const auto hrz = calcBeamNodeInertias(stations, elements, MassRepresentation::HRZ);
+  ASSERT_EQ(hrz.size(), 3u);
+  EXPECT_NE(describeNonRigidInertia(hrz[2]).find("polar moment exceeds the sum"), std::string::npos)
+      << describeNonRigidInertia(hrz[2]);
+  for (const NodeInertia& n : calcBeamNodeInertias(stations, elements, MassRepresentation::RigidHalfElements))
+    EXPECT_EQ(describeNonRigidInertia(n), "");
+  NodeInertia thinDisk;  // the limit: polar = twice diametral
+  thinDisk.mass = 1;
+  thinDisk.inertiaAboutNode.diagonal() << 2e-3, 1e-3, 1e-3;
+  EXPECT_EQ(describeNonRigidInertia(thinDisk), "");
+  thinDisk.inertiaAboutNode(0, 0) = 2.001e-3;
+  EXPECT_NE(describeNonRigidInertia(thinDisk), "");
+  NodeInertia offCentre = thinDisk;  // fine about the node, but not about its centroid
+  offCentre.inertiaAboutNode.diagonal() << 1e-3, 1e-3, 1e-3;
+  offCentre.centroid = Eigen::Vector3d(0.1, 0, 0);
+  EXPECT_NE(describeNonRigidInertia(offCentre).find("centroid"), std::string::npos) << describeNonRigidInertia(offCentre);
+}

@@ -119,3 +119,50 @@ TEST(SceneReader, ResolvedSceneRoundTrips) {
   EXPECT_EQ(again.getRoot().getTable("bearing").getNumber("k"), 12345.678901234567);  // bit for bit
   EXPECT_EQ(again.getRoot().getTableArray("shafts")[1].getInteger("elements", -5), -2);
 }
+
+// Issue 15: what toml11 gets wrong silently or fatally is refused with the line.
+TEST(SceneReader, RefusesNestingThatWouldCrashTheParser) {
+  const std::string deep = "x = " + std::string(30000, '[') + std::string(30000, ']') + "\n";
+  expectSceneError([&] { SceneDocument::parse("a = 1\n" + deep, "deep.toml"); }, 2, "", "nest deeper than 64 levels");
+  const std::string tables = "y = " + [] {
+    std::string s;
+    for (int i = 0; i < 30000; ++i) s += "{a = ";
+    return s + "1" + std::string(30000, '}');
+  }() + "\n";
+  expectSceneError([&] { SceneDocument::parse(tables, "deep.toml"); }, 1, "", "nest deeper than 64 levels");
+  std::string dotted = "z";
+  for (int i = 0; i < 100; ++i) dotted += ".a";
+  expectSceneError([&] { SceneDocument::parse(dotted + " = 1\n", "deep.toml"); }, 1, "", "dotted keys nest deeper");
+  // Brackets inside strings and comments are not nesting.
+  EXPECT_NO_THROW(SceneDocument::parse("s = \"" + std::string(100, '[') + "\" # " + std::string(100, '{') + "\n"
+                                       "t = '''\n" + std::string(100, '[') + "'''\n", "strings.toml"));
+  std::string wide = "w = [";
+  for (int i = 0; i < 10001; ++i) wide += "1,";
+  expectSceneError([&] { SceneDocument::parse(wide + "1]\n", "wide.toml"); }, 1, "", "more than 10000 entries");
+}
+
+TEST(SceneReader, RefusesNumbersTheParserWouldClamp) {
+  expectSceneError([&] { SceneDocument::parse("[a]\nn = 99999999999999999999\n", "n.toml"); }, 2, "a.n",
+                   "out of range (allowed: |n| < 2^63");
+  expectSceneError([&] { SceneDocument::parse("[a]\nx = -1e400\n", "x.toml"); }, 2, "a.x", "out of the range of a double");
+  expectSceneError([&] { SceneDocument::parse("[a]\nx = 1e-400\n", "x.toml"); }, 2, "a.x", "out of the range of a double");
+  expectSceneError([&] { SceneDocument::parse("x = [1.0, nan]\n", "x.toml"); }, 1, "x[1]", "must be a finite number");
+  const SceneDocument ok = SceneDocument::parse("x = 1.7976931348623157e308\ny = 0.0\nz = 1_000\n", "ok.toml");
+  EXPECT_EQ(ok.getRoot().getNumber("z"), 1000);
+  SceneDocument doc = SceneDocument::parse(kScene, "scene.toml");
+  expectSceneError([&] { doc.applyOverride("bearing.k=1e400"); }, 0, "bearing.k", "out of the range of a double");
+  expectSceneError([&] { doc.applyOverride("bearing.k=" + std::string(100, '[') + std::string(100, ']')); }, 0,
+                   "bearing.k", "nest deeper");
+}
+
+TEST(SceneReader, ErrorsAboutOverriddenValuesNameTheOption) {
+  SceneDocument doc = SceneDocument::parse(kScene, "scene.toml");
+  doc.applyOverride("bearing.k=-3");
+  doc.applyOverride("bearing.q=1", "--vary");
+  const SceneTable bearing = doc.getRoot().getTable("bearing");
+  expectSceneError([&] { bearing.getPositive("k"); }, 0, "bearing.k", "(from --set bearing.k=-3): must be positive");
+  expectSceneError([&] { bearing.requireOnly({"k", "c"}); }, 0, "bearing.q", "(from --vary bearing.q=1): unknown key");
+  EXPECT_EQ(doc.findValue("shafts[1].elements")->as_integer(), -2);
+  EXPECT_EQ(doc.findValue("shafts[7].elements"), nullptr);
+  expectSceneError([&] { SceneDocument::load("/tmp"); }, 0, "", "is a directory");
+}

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <csignal>
 #include <sstream>
 #include <stdexcept>
 
@@ -201,4 +202,50 @@ TEST(SimulationRunner, CpuLimitEndsLongRunsClearlyAndChangesNothingElse) {
   EXPECT_LT(r.cpuSeconds, 1.0);
   s.cpuLimit = -1;
   EXPECT_THROW(s.validate(), std::invalid_argument);
+}
+
+// Issue 15: the limit also holds when every output interval needs only a few
+// steps (the in-interval check never ran), and an interrupt flag (a signal
+// handler's) ends the run at the next output interval with its rows.
+TEST(SimulationRunner, CpuLimitHoldsWhenEachIntervalNeedsFewSteps) {
+  Pendulum p;
+  RunSettings s = settings("rk-merson", 1e-6);
+  s.duration = 1e5;  // about 2e7 rows of one or two steps each: far more than 0.05 s of CPU
+  s.outputInterval = 5e-3;
+  s.cpuLimit = 0.05;
+  std::ostringstream csv;
+  const RunResult r = runSimulation(p.system, p.state, p.probes(), s, csv);
+  EXPECT_FALSE(r.completed);
+  EXPECT_NE(r.failure.find("CPU limit of 0.05 s reached"), std::string::npos) << r.failure;
+  EXPECT_LT(r.cpuSeconds, 2.0);
+  EXPECT_EQ(static_cast<size_t>(r.rowsWritten), parseCsv(csv.str()).size());
+}
+
+TEST(SimulationRunner, InterruptFlagEndsTheRunBetweenIntervalsKeepingRows) {
+  Pendulum p;
+  volatile std::sig_atomic_t flag = 0;
+  RunSettings s = settings("rk-merson", 1e-6);
+  s.interrupt = &flag;
+  std::ostringstream csv;
+  int rows = 0;
+  // The observer sees each row: raise the flag at the fifth, as a signal would.
+  const RunResult r = runSimulation(p.system, p.state, p.probes(), s, csv, [&](const SimTK::State&) {
+    if (++rows == 5) flag = SIGTERM;
+  });
+  EXPECT_FALSE(r.completed);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(r.rowsWritten, 5);
+  EXPECT_EQ(parseCsv(csv.str()).size(), 5u);
+  EXPECT_NEAR(r.endTime, 0.04, 1e-12);
+  EXPECT_NE(r.failure.find("SIGTERM"), std::string::npos) << r.failure;
+}
+
+TEST(SimulationRunner, FailingCsvStreamEndsTheRun) {
+  Pendulum p;
+  std::ostringstream csv;
+  csv.setstate(std::ios::badbit);  // as a full disk leaves an ofstream
+  const RunResult r = runSimulation(p.system, p.state, p.probes(), settings("rk-merson", 1e-6), csv);
+  EXPECT_FALSE(r.completed);
+  EXPECT_EQ(r.rowsWritten, 0);
+  EXPECT_NE(r.failure.find("CSV output failed at t = 0"), std::string::npos) << r.failure;
 }

@@ -67,6 +67,20 @@ with tempfile.TemporaryDirectory() as d:
     code, out = run("campbell", ROTOR, "-o", d, "--speeds", "0:200:3", "--count", "6", "--orders", "1,28")
     check(code == 0 and len(rows(os.path.join(d, "campbell.csv"))) == 1 + 3 * 6, "campbell writes 3 speeds x 6 modes")
     check(os.path.exists(os.path.join(d, "critical_speeds.csv")), "campbell writes critical speeds")
+    # Issue 15: each mode's type, and no critical speeds of modes damped beyond a resonance.
+    table = rows(os.path.join(d, "campbell.csv"))
+    crit = rows(os.path.join(d, "critical_speeds.csv"))
+    check(table[0][-1] == "type" and {r[-1] for r in table[1:]} <= {"lateral", "torsional", "axial", "other"}
+          and "torsional" in {r[-1] for r in table[1:]}, "campbell labels modes lateral or torsional")
+    check(crit[0][-2:] == ["type", "damping_ratio"] and all(float(r[-1]) <= 0.5 for r in crit[1:]),
+          "critical speeds carry the mode type and only modes damped at most 0.5")
+    # A published pair whose base radii match 328:23 teeth to 1.7e-4 (not 1e-9) is accepted.
+    code, out = run("modes", ROTOR, "-o", d, "--set", "gear_pairs[0].gear1.teeth=328",
+                    "--set", "gear_pairs[0].gear2.teeth=23", "--set", "gear_pairs[0].gear1.base_radius=0.5086",
+                    "--set", "gear_pairs[0].gear2.base_radius=0.03567")
+    check(code == 0, f"gear base radii within 0.1 % of the tooth ratio are accepted ({out.strip()[-160:]})")
+    code, out = run("modes", ROTOR, "-o", d, "--set", "gear_pairs[0].gear2.base_radius=0.0446")
+    check(code == 2 and "to within 0.1 %" in out, "base radii 0.2 % off the tooth ratio are refused, naming the tolerance")
     code, out = run("campbell", ROTOR, "-o", d, "--speeds", "200:0:3")
     check(code == 2 and "is not A:B:N" in out, "bad --speeds exits 2")
 

@@ -188,6 +188,14 @@ with tempfile.TemporaryDirectory() as d:
     out = fresh()
     add("--vary an empty value", ["sweep", ROTOR, "-o", out, "--vary", "bearing.k=1e6,,1e7"], ["--vary", "empty value"],
         out=out)
+    # Results that mislead: a 'lateral' shaft has no spin, so no gyroscopic terms.
+    lateral = ['shafts[0].coordinates="lateral"', 'shafts[1].coordinates="lateral"', 'drive.type="free"',
+               "gear_pairs[0].mesh_stiffness=1e8"]
+    run_set("a spinning 'lateral' shaft", ROTOR, lateral, ["shafts[0].coordinates", "no gyroscopic terms"])
+    out = fresh()
+    add("modes --speed on 'lateral' shafts", ["modes", ROTOR, "-o", out, "--speed", "400"]
+        + [a for s in lateral + ["drive.speed=0", 'probes[2].dof="ry"', 'probes[5].kind="energy"',
+                                   'probes[5].quantity="kinetic"'] for a in ("--set", s)], ["--speed", "gyroscopic"], out=out)
     # Exit 1 or 3 for a user mistake.
     run_set("pivot distance 1e300", COUPLED, ["mechanism.pivot_distance=1e300", "mechanism.rod.length=1e301"],
             ["mechanism.pivot_distance", "at most 1000 m"])

@@ -208,6 +208,9 @@ with tempfile.TemporaryDirectory() as d:
     add("--out naming an existing file", ["run", ROTOR, "-o", existing], ["--out", "existing file"])
     add("--out ''", ["run", ROTOR, "-o", ""], ["--out", "empty"])
     add("--out inside a file", ["run", ROTOR, "-o", "/dev/null/x"], ["--out", "is a file"])
+    # Root passes every permission test; /proc refuses anyway: the place is tried, not judged.
+    add("--out in /proc", ["run", ROTOR, "-o", "/proc/flexmech_out"], ["--out", "cannot be made"])
+    add("--out /proc itself", ["run", ROTOR, "-o", "/proc"], ["--out", "can write into"])
     add("modes --out naming an existing file", ["modes", ROTOR, "-o", existing], ["--out", "existing file"])
     add("campbell --out ''", ["campbell", ROTOR, "-o", "", "--speeds", "0:10:2"], ["--out", "empty"])
     add("sweep --out naming an existing file", ["sweep", ROTOR, "-o", existing, "--vary", "bearing.k=1e6"],

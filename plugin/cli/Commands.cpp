@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -73,29 +74,32 @@ double parseOptionNumber(const std::string& option, const std::string& text) {
   return x;
 }
 
+// Permissions alone do not say (root passes every access() test, /proc and /sys
+// refuse anyway): the directory is made and a file created in it, then both are
+// removed again, so a refused command leaves nothing behind.
 void checkOutputDirectory(const std::string& outDir) {
   auto refuse = [&](const std::string& why) {
     throw SceneError("command line", 0, "--out", "'" + outDir + "' " + why);
   };
   if (outDir.empty()) refuse("is empty: give a directory to write into");
   std::error_code ec;
-  fs::path p = fs::absolute(outDir, ec);
+  const fs::path p = fs::absolute(outDir, ec);
   if (ec) refuse("cannot be resolved: " + ec.message());
-  if (fs::exists(p, ec)) {
-    if (!fs::is_directory(p, ec)) refuse("is an existing file, not a directory");
-    if (access(p.c_str(), W_OK | X_OK) != 0) refuse("is a directory this user cannot write into");
-    return;
+  if (fs::exists(p, ec) && !fs::is_directory(p, ec)) refuse("is an existing file, not a directory");
+  fs::path existing = p;  // the nearest existing ancestor: made directories are removed up to it
+  while (!fs::exists(existing, ec) && existing != existing.root_path()) existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec)) refuse("cannot be made: '" + existing.string() + "' is a file, not a directory");
+  fs::create_directories(p, ec);
+  if (ec) refuse("cannot be made: " + ec.message());
+  std::string probe = (p / ".flexmech-write-test-XXXXXX").string();
+  const int fd = mkstemp(probe.data());
+  const std::string why = fd < 0 ? std::strerror(errno) : "";
+  if (fd >= 0) {
+    close(fd);
+    fs::remove(probe, ec);
   }
-  // The nearest existing ancestor must be a writable directory.
-  for (p = p.parent_path(); !p.empty(); p = p.parent_path()) {
-    if (!fs::exists(p, ec)) {
-      if (p == p.root_path()) return;
-      continue;
-    }
-    if (!fs::is_directory(p, ec)) refuse("cannot be made: '" + p.string() + "' is a file, not a directory");
-    if (access(p.c_str(), W_OK | X_OK) != 0) refuse("cannot be made: '" + p.string() + "' is not writable");
-    return;
-  }
+  for (fs::path made = p; made != existing && made.has_parent_path(); made = made.parent_path()) fs::remove(made, ec);
+  if (fd < 0) refuse("is not a place this user can write into: " + why);
 }
 
 void makeOutputDirectory(const std::string& outDir) {

@@ -56,6 +56,10 @@ with tempfile.TemporaryDirectory() as d:
 
     code, out = run("modes", ROTOR, "-o", d, "--count", "10")
     check(code == 0 and len(rows(os.path.join(d, "modes.csv"))) == 11, "modes writes ten modes")
+    table = rows(os.path.join(d, "modes.csv"))
+    torsional = [r for r in table[1:] if r[-1] == "torsional"]
+    check(table[0][-1] == "type" and torsional and all(r[4] == "none" for r in torsional),
+          "modes labels each mode's type; a torsional mode has no whirl")
     coupled = os.path.join(SCENES, "paper_coupled.toml")
     code, out = run("modes", coupled, "-o", d, "--count", "12", "--crank-angle", "30")
     table = rows(os.path.join(d, "modes.csv"))

@@ -250,6 +250,26 @@ void checkSpeedOption(const std::string& option, double w) {
                                                    formatNumber(w) + ")");
 }
 
+namespace {
+// What a mode moves most, by kinetic energy (diagonal mass weights) per kind of
+// coordinate: "torsional" (spin), "axial", "lateral" (deflections and tilts) or
+// "other" (coordinates of no shaft). A torsional mode's whirl label means nothing.
+std::string modeType(const LinearizedRotor& lin, const ComplexMode& m) {
+  double lateral = 0, torsional = 0, axial = 0, other = 0;
+  for (int i = 0; i < static_cast<int>(lin.coordinates.size()) && i < m.shape.size(); ++i) {
+    const double e = lin.M(i, i) * std::norm(m.shape(i));
+    const int dof = lin.coordinates[i].dof;
+    (dof < 0 ? other : dof == Rx ? torsional : dof == Ux ? axial : lateral) += e;
+  }
+  const double most = std::max({lateral, torsional, axial, other});
+  return most == torsional ? "torsional" : most == axial ? "axial" : most == lateral ? "lateral" : "other";
+}
+
+// Whirl describes lateral motion: a torsional or axial mode has none.
+const char* whirlOf(Whirl whirl, const std::string& type) { return type == "lateral" ? toString(whirl) : "none"; }
+
+}  // namespace
+
 // modes and campbell at a speed of their own: a 'lateral' shaft cannot spin
 // (SceneModel refuses it at the scene's speed for the same reason).
 void checkShaftsCanSpin(const SceneModel& model, double omega, const std::string& option) {
@@ -283,13 +303,16 @@ int modesCommand(const Common& c, std::optional<double> speed, int count, std::o
   const double omega = speed ? *speed : nominal;
   checkShaftsCanSpin(model, omega, "--speed");
   std::vector<CoupledMode> modes;
+  std::vector<std::string> types;  // rotor scenes: lateral, torsional, axial
   if (mechanism) {
     modes = model.getMechanismModes().calcModes(crankAngle, omega);
-  } else {
-    for (const ComplexMode& m : model.getRotor().calcModes(omega)) {
+  } else {  // as RotorModel::calcModes, with each mode's type
+    const LinearizedRotor lin = model.getRotor().linearize(omega);
+    for (const ComplexMode& m : calcStateSpaceModes(lin.M, lin.C, lin.K, lin.whirlPairs)) {
       CoupledMode cm;
       static_cast<ComplexMode&>(cm) = m;
       modes.push_back(cm);
+      types.push_back(modeType(lin, m));
     }
   }
   makeOutputDirectory(c.outDir);
@@ -297,21 +320,24 @@ int modesCommand(const Common& c, std::optional<double> speed, int count, std::o
   std::ofstream csv(csvPath);
   csv.precision(10);
   csv << "mode,damped_frequency_rad_s,damped_frequency_hz,damping_ratio,whirl"
-      << (mechanism ? ",location,rod_energy_share" : "") << "\n";
+      << (mechanism ? ",location,rod_energy_share" : ",type") << "\n";
   if (mechanism)
     std::printf("modes at %.6g rad/s, crank angle %.6g deg\n  #   frequency [Hz]   damping ratio   whirl     "
                 "location  rod energy\n",
                 omega, crankAngle * 180 / M_PI);
   else
-    std::printf("modes at %.6g rad/s\n  #   frequency [Hz]   damping ratio   whirl\n", omega);
+    std::printf("modes at %.6g rad/s\n  #   frequency [Hz]   damping ratio   whirl     type\n", omega);
   for (int k = 0; k < count && k < static_cast<int>(modes.size()); ++k) {
     const auto& m = modes[k];
+    const char* whirl = mechanism ? toString(m.whirl) : whirlOf(m.whirl, types[k]);
     csv << k + 1 << ',' << m.dampedFrequency << ',' << m.dampedFrequency / (2 * M_PI) << ',' << m.dampingRatio << ','
-        << toString(m.whirl);
+        << whirl;
     if (mechanism) csv << ',' << toString(m.location) << ',' << m.rodEnergyShare;
+    else csv << ',' << types[k];
     csv << '\n';
-    std::printf("%3d %16.4f %15.5f   %-9s", k + 1, m.dampedFrequency / (2 * M_PI), m.dampingRatio, toString(m.whirl));
+    std::printf("%3d %16.4f %15.5f   %-9s", k + 1, m.dampedFrequency / (2 * M_PI), m.dampingRatio, whirl);
     if (mechanism) std::printf(" %-8s  %10.4f", toString(m.location), m.rodEnergyShare);
+    else std::printf(" %s", types[k].c_str());
     std::printf("\n");
   }
   checkWritten(csv, csvPath);
@@ -368,23 +394,6 @@ std::vector<double> parseOrders(const std::string& spec) {
     throw SceneError("command line", 0, "--orders", "'" + spec + "' is not a list of orders such as 1,28");
   return orders;
 }
-
-// What a mode moves most, by kinetic energy (diagonal mass weights) per kind of
-// coordinate: "torsional" (spin), "axial", "lateral" (deflections and tilts) or
-// "other" (coordinates of no shaft). A torsional mode's whirl label means nothing.
-std::string modeType(const LinearizedRotor& lin, const ComplexMode& m) {
-  double lateral = 0, torsional = 0, axial = 0, other = 0;
-  for (int i = 0; i < static_cast<int>(lin.coordinates.size()) && i < m.shape.size(); ++i) {
-    const double e = lin.M(i, i) * std::norm(m.shape(i));
-    const int dof = lin.coordinates[i].dof;
-    (dof < 0 ? other : dof == Rx ? torsional : dof == Ux ? axial : lateral) += e;
-  }
-  const double most = std::max({lateral, torsional, axial, other});
-  return most == torsional ? "torsional" : most == axial ? "axial" : most == lateral ? "lateral" : "other";
-}
-
-// Whirl describes lateral motion: a torsional or axial mode has none.
-const char* whirlOf(Whirl whirl, const std::string& type) { return type == "lateral" ? toString(whirl) : "none"; }
 
 // The grid speed nearest to `speed`.
 size_t nearestSpeed(const std::vector<double>& speeds, double speed) {

@@ -95,7 +95,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kExitBadInput;
   }
-  installInterruptHandlers();
+  // Only run and sweep look at the flag; modes and campbell keep the default
+  // action, so that Ctrl-C ends them at once.
+  if (*run || *sweep) installInterruptHandlers();
   try {
     if (*run) return runCommand(common);
     // Given or not is the option's count: a NaN given on the command line is an error, not "not given".

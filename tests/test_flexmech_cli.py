@@ -42,6 +42,8 @@ with tempfile.TemporaryDirectory() as d:
     failed = json.load(open(os.path.join(c, "record.json")))
     check(code == 1 and failed["status"] == "failed" and "at t = " in failed["failure"],
           f"a diverging run exits 1 with the time of failure ({failed['failure'][:120]})")
+    check(failed["integrator"]["fixed_step_used_s"] == 1e-4 and "the step used is 0.0001 s" in out,
+          "a fixed step beyond the output interval: the record gives the step used (issue 15)")
     kept = rows(os.path.join(c, "run.csv"))
     check(len(kept) - 1 == failed["rows"] and failed["rows"] >= 2, f"its {failed['rows']} rows are kept")
 

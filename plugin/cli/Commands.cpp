@@ -235,6 +235,19 @@ RunResult runScene(const Common& c, const SceneDocument& doc, const std::string&
                           {"q_projections", s.qProjections},
                           {"u_projections", s.uProjections},
                           {"projection_failures", s.projectionFailures}};
+  // Every row's time ends a step, so a fixed step beyond the output interval is
+  // cut to it: the record says which step was used, not only which was asked for.
+  if (integ.fixedStep > 0) {
+    // rk4-fixed splits each interval into equal steps (SimulationRunner); Simbody's
+    // integrators step by fixed_step and shorten the one that meets an output time.
+    const double interval = model.getRunSettings().outputInterval;
+    const double used = integ.isHandRolledRk4() ? interval / std::max(1.0, std::ceil(interval / integ.fixedStep - 1e-9))
+                                                : std::min(integ.fixedStep, interval);
+    record["integrator"]["fixed_step_used_s"] = used;
+    if (integ.fixedStep > interval)
+      std::cerr << "flexmech run: note: integrator.fixed_step " << integ.fixedStep << " s exceeds run.output_interval "
+                << used << " s; every output time ends a step, so the step used is " << used << " s\n";
+  }
   record["cpu_time_s"] = r.cpuSeconds;
   record["wall_time_s"] = r.wallSeconds;
   record["csv"] = csvPath.string();

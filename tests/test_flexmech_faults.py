@@ -32,7 +32,10 @@ def wait_for_rows(path, n, timeout=60):
 
 
 def interrupted_run(out, sig, *args):
-    p = subprocess.Popen([EXE, *args, "-o", out], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    # The child gets SIGINT's default disposition: a test run in the background of a
+    # script inherits it ignored, and flexmech leaves an ignored signal ignored.
+    p = subprocess.Popen([EXE, *args, "-o", out], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     csv_path = os.path.join(out, "run.csv") if args[0] == "run" else os.path.join(out, "point_0", "run.csv")
     started = wait_for_rows(csv_path, 20)
     p.send_signal(sig)

@@ -55,9 +55,14 @@ extern "C" void onInterrupt(int signal) {
 const volatile std::sig_atomic_t* getInterruptFlag() { return &gInterruptSignal; }
 int getInterruptSignal() { return gInterruptSignal; }
 
+// A signal the parent set to be ignored (nohup, a background job of a script)
+// stays ignored, as POSIX shells expect.
 void installInterruptHandlers() {
-  std::signal(SIGINT, onInterrupt);
-  std::signal(SIGTERM, onInterrupt);
+  for (const int signal : {SIGINT, SIGTERM}) {
+    struct sigaction old {};
+    if (sigaction(signal, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    std::signal(signal, onInterrupt);
+  }
 }
 
 double parseOptionNumber(const std::string& option, const std::string& text) {

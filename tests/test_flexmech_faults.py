@@ -103,6 +103,13 @@ with tempfile.TemporaryDirectory() as d:
     code, text = run("modes", ROTOR, "-o", modes_full)
     check(code == 1 and os.path.join(modes_full, "modes.csv") in text, f"modes into /dev/full: exit 1 naming the file ({code})")
 
+    sweep_full = os.path.join(d, "sweep_full")
+    os.makedirs(sweep_full)
+    os.symlink("/dev/full", os.path.join(sweep_full, "summary.csv"))
+    code, text = run("sweep", ROTOR, "-o", sweep_full, "--set", "run.duration=0.001", "--vary", "bearing.k=1e6")
+    check(code == 1 and os.path.join(sweep_full, "summary.csv") in text,
+          f"a sweep whose summary cannot be written: exit 1 naming it ({code}, {text.strip()[-160:]!r})")
+
     # cpu_limit on a run whose intervals need a few steps each (it was checked only inside
     # intervals of more than 50 steps): 2000 intervals of 1e-5 s, far more CPU than 0.2 s.
     out = os.path.join(d, "cpu")

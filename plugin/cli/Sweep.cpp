@@ -8,7 +8,9 @@
 #include "Sweep.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <mutex>
@@ -160,6 +162,8 @@ void writeSummary(const fs::path& out, const std::vector<Axis>& axes,
     for (size_t k = 1; k < columns.size(); ++k) summary << ',' << (k < peaks.size() ? peaks[k] : NAN);
     summary << ',' << oneLine(r.is_object() ? r.value("failure", "") : "no record") << '\n';
   }
+  summary.flush();
+  if (!summary) throw OutputError("cannot write " + (out / "summary.csv").string() + ": " + std::strerror(errno));
 }
 
 }  // namespace

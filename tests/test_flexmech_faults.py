@@ -103,6 +103,13 @@ with tempfile.TemporaryDirectory() as d:
     code, text = run("modes", ROTOR, "-o", modes_full)
     check(code == 1 and os.path.join(modes_full, "modes.csv") in text, f"modes into /dev/full: exit 1 naming the file ({code})")
 
+    vtk_full = os.path.join(d, "vtk_full")
+    os.makedirs(os.path.join(vtk_full, "vtk"))
+    os.symlink("/dev/full", os.path.join(vtk_full, "vtk", "frame_00001.vtp"))
+    code, text = run("run", ROTOR, "-o", vtk_full, "--vtk", "--set", "run.duration=0.001")
+    record = json.load(open(os.path.join(vtk_full, "record.json")))
+    check(code == 1 and os.path.join(vtk_full, "vtk", "frame_00001.vtp") in text and record["status"] == "failed",
+          f"a VTK frame that cannot be written: exit 1 naming it ({code}, {text.strip()[:160]!r})")
     sweep_full = os.path.join(d, "sweep_full")
     os.makedirs(sweep_full)
     os.symlink("/dev/full", os.path.join(sweep_full, "summary.csv"))

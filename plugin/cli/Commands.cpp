@@ -215,7 +215,14 @@ RunResult runScene(const Common& c, const SceneDocument& doc, const std::string&
   } else {
     r.failure = cannotOpen;
   }
-  if (vtk) vtk->writeIndex();
+  if (vtk) {
+    try {  // a frame that failed already ended the run (the runner names the file)
+      vtk->writeIndex();
+    } catch (const std::exception& e) {
+      r.completed = false;
+      if (r.failure.empty()) r.failure = e.what();
+    }
+  }
   nlohmann::json record = baseRecord("run", c, doc);
   if (viz)
     record["visualizer"] = {{"frames_shown", viz->getNumFramesShown()},

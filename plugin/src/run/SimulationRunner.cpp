@@ -214,8 +214,15 @@ RunResult runSimulation(const SimTK::MultibodySystem& system, const SimTK::State
       if (result.failure.empty()) {
         const std::string bad = writeRow(system, *current, probes, csv);
         if (csv) ++result.rowsWritten;  // a row the stream refused is not kept
-        if (observer) observer(*current);
-        if (!bad.empty()) result.failure = bad;
+        // The observer writes files (VTK frames): its failure is the output's, not the integration's.
+        if (observer) {
+          try {
+            observer(*current);
+          } catch (const std::exception& e) {
+            result.failure = std::string(e.what()) + " " + at(current->getTime());
+          }
+        }
+        if (!bad.empty() && result.failure.empty()) result.failure = bad;
       }
     } catch (const std::exception& e) {
       result.failure = "integration failed " + at(current->getTime()) + ": " + e.what() +

@@ -1,11 +1,23 @@
 #include "flexmech/run/VtkSeriesWriter.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
 namespace flexmech {
+namespace {
+
+// A frame or index that did not reach the disk (full, not writable) is an error,
+// not a silently missing file.
+void requireWritten(std::ofstream& out, const std::filesystem::path& path) {
+  out.flush();
+  if (!out) throw std::runtime_error("VTK output: cannot write " + path.string() + ": " + std::strerror(errno));
+}
+
+}  // namespace
 
 VtkSeriesWriter::VtkSeriesWriter(std::string directory, std::string stem)
     : directory_(std::move(directory)), stem_(std::move(stem)) {
@@ -31,7 +43,8 @@ void VtkSeriesWriter::writeFrame(const SimTK::State& state) {
     for (const auto& [body, p_BP] : l.points) p_GP.push_back(body.findStationLocationInGround(state, p_BP));
   char name[64];
   std::snprintf(name, sizeof name, "_%05d.vtp", getNumFrames());
-  std::ofstream out(std::filesystem::path(directory_) / (stem_ + name));
+  const std::filesystem::path path = std::filesystem::path(directory_) / (stem_ + name);
+  std::ofstream out(path);
   out.precision(12);
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       << "<PolyData>\n<Piece NumberOfPoints=\"" << p_GP.size() << "\" NumberOfLines=\"" << lines_.size() << "\">\n"
@@ -53,11 +66,13 @@ void VtkSeriesWriter::writeFrame(const SimTK::State& state) {
   size_t offset = 0;
   for (const Polyline& l : lines_) out << (offset += l.points.size()) << ' ';
   out << "\n</DataArray>\n</Lines>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+  requireWritten(out, path);
   times_.push_back(state.getTime());
 }
 
 void VtkSeriesWriter::writeIndex() const {
-  std::ofstream out(std::filesystem::path(directory_) / (stem_ + ".pvd"));
+  const std::filesystem::path path = std::filesystem::path(directory_) / (stem_ + ".pvd");
+  std::ofstream out(path);
   out.precision(12);
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
   for (size_t i = 0; i < times_.size(); ++i) {
@@ -66,6 +81,7 @@ void VtkSeriesWriter::writeIndex() const {
     out << "<DataSet timestep=\"" << times_[i] << "\" file=\"" << stem_ << name << "\"/>\n";
   }
   out << "</Collection>\n</VTKFile>\n";
+  requireWritten(out, path);
 }
 
 }  // namespace flexmech

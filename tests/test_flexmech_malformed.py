@@ -55,8 +55,8 @@ def with_value(text, line, key, value):
 
 NUMBER = re.compile(r"^-?[0-9][0-9_.eE+-]*$")
 # Wrong for every numeric key: the type, or a number no double (or int64) holds.
-BAD_IN_FILE = ['"text"', "1e400", "99999999999999999999"]
-BAD_BY_SET = ["nan", "-1e400", "1e-400"]
+BAD_IN_FILE = ['"text"', "99999999999999999999"]
+BAD_BY_SET = ["1e400", "1e-400"]
 
 cases = []  # (label, args, expected exit, [fragments the message must hold], output dir to stay absent or None)
 

@@ -126,8 +126,12 @@ std::vector<double> columnPeaks(const fs::path& csvPath, std::vector<std::string
   while (std::getline(in, line)) {
     std::istringstream cells(line);
     size_t i = 0;
-    for (std::string cell; std::getline(cells, cell, ',') && i < peaks.size(); ++i)
-      peaks[i] = std::max(peaks[i], std::abs(std::stod(cell)));
+    for (std::string cell; std::getline(cells, cell, ',') && i < peaks.size(); ++i) {
+      // A row cut short by a killed run (SIGKILL mid-write) is skipped, not a "stod" error.
+      char* end = nullptr;
+      const double x = std::strtod(cell.c_str(), &end);
+      if (end != cell.c_str()) peaks[i] = std::max(peaks[i], std::abs(x));
+    }
   }
   return peaks;
 }

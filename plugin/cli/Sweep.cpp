@@ -70,22 +70,29 @@ std::vector<std::vector<std::string>> gridPoints(const std::vector<Axis>& axes) 
   return points;
 }
 
+// What a value is, in a message's words (integers and floats are both numbers).
+const char* kindOf(const toml::value& v) {
+  if (v.is_integer() || v.is_floating()) return "a number";
+  if (v.is_string()) return "a string";
+  if (v.is_boolean()) return "true or false";
+  return v.is_array() ? "an array" : "a table";
+}
+
 // Refuses (exit 2, nothing run) an axis value that no point can use: a path the
 // scene lacks, a value that is not TOML, or one of another type than the
 // scene's own value there (a string for a number). A value of the right type
 // that the scene refuses (bearing.k=-5) fails its points alone, as any point can.
 void checkAxisValues(const SceneDocument& base, const Axis& axis) {
   const toml::value* old = base.findValue(axis.path);
-  auto kind = [](const toml::value& v) { return v.is_integer() || v.is_floating() ? "a number" : v.is_string() ? "a string" : v.is_boolean() ? "true or false" : v.is_array() ? "an array" : "a table"; };
   for (const std::string& value : axis.values) {
     const std::string assignment = axis.path + "=" + value;
     SceneDocument d = base;
     d.applyOverride(assignment, "--vary");  // a missing path or a value that is not TOML: SceneError
     if (old) {
       const toml::value* now = d.findValue(axis.path);
-      if (now && std::string(kind(*now)) != kind(*old))
-        throw SceneError("command line", 0, "--vary", "'" + assignment + "': the scene's value there is " + kind(*old) +
-                                                          ", this is " + kind(*now) + "; nothing run");
+      if (now && std::string(kindOf(*now)) != kindOf(*old))
+        throw SceneError("command line", 0, "--vary", "'" + assignment + "': the scene's value there is " + kindOf(*old) +
+                                                          ", this is " + kindOf(*now) + "; nothing run");
       continue;
     }
     try {  // a new key: is it one its table allows?

@@ -42,6 +42,8 @@ with tempfile.TemporaryDirectory() as d:
     failed = json.load(open(os.path.join(c, "record.json")))
     check(code == 1 and failed["status"] == "failed" and "at t = " in failed["failure"],
           f"a diverging run exits 1 with the time of failure ({failed['failure'][:120]})")
+    check(failed["integrator"]["fixed_step_used_s"] == 1e-4 and "the step used is 0.0001 s" in out,
+          "a fixed step beyond the output interval: the record gives the step used (issue 15)")
     kept = rows(os.path.join(c, "run.csv"))
     check(len(kept) - 1 == failed["rows"] and failed["rows"] >= 2, f"its {failed['rows']} rows are kept")
 
@@ -56,6 +58,10 @@ with tempfile.TemporaryDirectory() as d:
 
     code, out = run("modes", ROTOR, "-o", d, "--count", "10")
     check(code == 0 and len(rows(os.path.join(d, "modes.csv"))) == 11, "modes writes ten modes")
+    table = rows(os.path.join(d, "modes.csv"))
+    torsional = [r for r in table[1:] if r[-1] == "torsional"]
+    check(table[0][-1] == "type" and torsional and all(r[4] == "none" for r in torsional),
+          "modes labels each mode's type; a torsional mode has no whirl")
     coupled = os.path.join(SCENES, "paper_coupled.toml")
     code, out = run("modes", coupled, "-o", d, "--count", "12", "--crank-angle", "30")
     table = rows(os.path.join(d, "modes.csv"))
@@ -67,6 +73,20 @@ with tempfile.TemporaryDirectory() as d:
     code, out = run("campbell", ROTOR, "-o", d, "--speeds", "0:200:3", "--count", "6", "--orders", "1,28")
     check(code == 0 and len(rows(os.path.join(d, "campbell.csv"))) == 1 + 3 * 6, "campbell writes 3 speeds x 6 modes")
     check(os.path.exists(os.path.join(d, "critical_speeds.csv")), "campbell writes critical speeds")
+    # Issue 15: each mode's type, and no critical speeds of modes damped beyond a resonance.
+    table = rows(os.path.join(d, "campbell.csv"))
+    crit = rows(os.path.join(d, "critical_speeds.csv"))
+    check(table[0][-1] == "type" and {r[-1] for r in table[1:]} <= {"lateral", "torsional", "axial", "other"}
+          and "torsional" in {r[-1] for r in table[1:]}, "campbell labels modes lateral or torsional")
+    check(crit[0][-2:] == ["type", "damping_ratio"] and all(float(r[-1]) <= 0.5 for r in crit[1:]),
+          "critical speeds carry the mode type and only modes damped at most 0.5")
+    # A published pair whose base radii match 328:23 teeth to 1.7e-4 (not 1e-9) is accepted.
+    code, out = run("modes", ROTOR, "-o", d, "--set", "gear_pairs[0].gear1.teeth=328",
+                    "--set", "gear_pairs[0].gear2.teeth=23", "--set", "gear_pairs[0].gear1.base_radius=0.5086",
+                    "--set", "gear_pairs[0].gear2.base_radius=0.03567")
+    check(code == 0, f"gear base radii within 0.1 % of the tooth ratio are accepted ({out.strip()[-160:]})")
+    code, out = run("modes", ROTOR, "-o", d, "--set", "gear_pairs[0].gear2.base_radius=0.0446")
+    check(code == 2 and "to within 0.1 %" in out, "base radii 0.2 % off the tooth ratio are refused, naming the tolerance")
     code, out = run("campbell", ROTOR, "-o", d, "--speeds", "200:0:3")
     check(code == 2 and "is not A:B:N" in out, "bad --speeds exits 2")
 

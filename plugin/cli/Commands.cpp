@@ -1,9 +1,14 @@
 // The flexmech command's run, modes and campbell subcommands.
 #include "Commands.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -22,6 +27,91 @@ namespace fs = std::filesystem;
 using scene::SceneDocument;
 using scene::SceneError;
 using scene::SceneModel;
+
+namespace {
+volatile std::sig_atomic_t gInterruptSignal = 0;
+
+std::string formatNumber(double v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << v;
+  return out.str();
+}
+
+// A table written in full, or OutputError naming it.
+void checkWritten(std::ofstream& out, const fs::path& path) {
+  out.flush();
+  if (!out) throw OutputError("cannot write " + path.string() + ": " + std::strerror(errno));
+}
+
+// Only sets the flag (async-signal-safe); the runner looks at it between output
+// intervals. The default action comes back, so a second signal ends at once.
+extern "C" void onInterrupt(int signal) {
+  gInterruptSignal = signal;
+  std::signal(signal, SIG_DFL);
+}
+}  // namespace
+
+const volatile std::sig_atomic_t* getInterruptFlag() { return &gInterruptSignal; }
+int getInterruptSignal() { return gInterruptSignal; }
+
+// A signal the parent set to be ignored (nohup, a background job of a script)
+// stays ignored, as POSIX shells expect.
+void installInterruptHandlers() {
+  for (const int signal : {SIGINT, SIGTERM}) {
+    struct sigaction old {};
+    if (sigaction(signal, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    std::signal(signal, onInterrupt);
+  }
+}
+
+double parseOptionNumber(const std::string& option, const std::string& text) {
+  size_t used = 0;
+  double x = 0;
+  try {
+    x = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  while (used < text.size() && std::isspace(static_cast<unsigned char>(text[used]))) ++used;
+  if (text.empty() || used != text.size() || !std::isfinite(x))
+    throw SceneError("command line", 0, option, "'" + text + "' is not a finite number");
+  return x;
+}
+
+// Permissions alone do not say (root passes every access() test, /proc and /sys
+// refuse anyway): the directory is made and a file created in it, then both are
+// removed again, so a refused command leaves nothing behind.
+void checkOutputDirectory(const std::string& outDir) {
+  auto refuse = [&](const std::string& why) {
+    throw SceneError("command line", 0, "--out", "'" + outDir + "' " + why);
+  };
+  if (outDir.empty()) refuse("is empty: give a directory to write into");
+  std::error_code ec;
+  const fs::path p = fs::absolute(outDir, ec);
+  if (ec) refuse("cannot be resolved: " + ec.message());
+  if (fs::exists(p, ec) && !fs::is_directory(p, ec)) refuse("is an existing file, not a directory");
+  fs::path existing = p;  // the nearest existing ancestor: made directories are removed up to it
+  while (!fs::exists(existing, ec) && existing != existing.root_path()) existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec)) refuse("cannot be made: '" + existing.string() + "' is a file, not a directory");
+  fs::create_directories(p, ec);
+  if (ec) refuse("cannot be made: " + ec.message());
+  std::string probe = (p / ".flexmech-write-test-XXXXXX").string();
+  const int fd = mkstemp(probe.data());
+  const std::string why = fd < 0 ? std::strerror(errno) : "";
+  if (fd >= 0) {
+    close(fd);
+    fs::remove(probe, ec);
+  }
+  for (fs::path made = p; made != existing && made.has_parent_path(); made = made.parent_path()) fs::remove(made, ec);
+  if (fd < 0) refuse("is not a place this user can write into: " + why);
+}
+
+void makeOutputDirectory(const std::string& outDir) {
+  std::error_code ec;
+  fs::create_directories(outDir, ec);
+  if (ec) throw OutputError("cannot make the output directory '" + outDir + "': " + ec.message());
+}
 
 
 // A scene file, or the resolved scene inside an earlier run's record.json.
@@ -64,13 +154,21 @@ nlohmann::json baseRecord(const std::string& command, const Common& c, const Sce
 
 void writeJson(const fs::path& path, const nlohmann::json& j) {
   std::ofstream out(path);
-  out << j.dump(2) << '\n';
+  if (out) out << j.dump(2) << '\n';
+  if (out) out.flush();
+  if (!out) throw OutputError("cannot write " + path.string() + ": " + std::strerror(errno));
 }
 
 int runCommand(const Common& c) {
   const SceneDocument doc = loadScene(c);
+  checkOutputDirectory(c.outDir);
   const RunResult r = runScene(c, doc, c.outDir);
   const fs::path csvPath = fs::path(c.outDir) / "run.csv";
+  if (r.interrupted) {
+    std::cerr << "flexmech run: " << r.failure << "\n  " << r.rowsWritten << " rows kept in " << csvPath.string()
+              << "; record marked interrupted\n";
+    return kExitRunFailed;
+  }
   if (!r.completed) {
     std::cerr << "flexmech run: " << r.failure << "\n  " << r.rowsWritten << " rows kept in " << csvPath.string()
               << "; record marked failed\n";
@@ -86,9 +184,12 @@ RunResult runScene(const Common& c, const SceneDocument& doc, const std::string&
   // The visualizer first: if it cannot be shown, nothing is run or written.
   std::unique_ptr<RunVisualizer> viz;
   if (c.visualize) viz = std::make_unique<RunVisualizer>(model.getSystem(), model.getPolylines(), c.magnification);
-  fs::create_directories(outDir);
+  makeOutputDirectory(outDir);
   const fs::path csvPath = fs::path(outDir) / "run.csv";
   std::ofstream csv(csvPath);
+  // Nothing is run into a file that cannot be opened (a folder in its place);
+  // the record still says why.
+  const std::string cannotOpen = csv ? "" : "cannot write " + csvPath.string() + ": " + std::strerror(errno);
   std::unique_ptr<VtkSeriesWriter> vtk;
   if (c.vtk) {
     vtk = std::make_unique<VtkSeriesWriter>((fs::path(outDir) / "vtk").string());
@@ -100,9 +201,28 @@ RunResult runScene(const Common& c, const SceneDocument& doc, const std::string&
       if (vtk) vtk->writeFrame(s);
       if (viz) viz->report(s);
     };
-  const RunResult r = runSimulation(model.getSystem(), model.getInitialState(), model.getProbes(),
-                                                        model.getRunSettings(), csv, observer);
-  if (vtk) vtk->writeIndex();
+  RunSettings settings = model.getRunSettings();
+  settings.interrupt = getInterruptFlag();
+  RunResult r;
+  if (cannotOpen.empty()) {
+    r = runSimulation(model.getSystem(), model.getInitialState(), model.getProbes(), settings, csv, observer);
+    csv.flush();
+    if (!csv) {  // the runner stops at the first row that fails; name the file here
+      r.completed = false;
+      r.interrupted = false;
+      r.failure = "cannot write " + csvPath.string() + ": " + std::strerror(errno) + " (" + r.failure + ")";
+    }
+  } else {
+    r.failure = cannotOpen;
+  }
+  if (vtk) {
+    try {  // a frame that failed already ended the run (the runner names the file)
+      vtk->writeIndex();
+    } catch (const std::exception& e) {
+      r.completed = false;
+      if (r.failure.empty()) r.failure = e.what();
+    }
+  }
   nlohmann::json record = baseRecord("run", c, doc);
   if (viz)
     record["visualizer"] = {{"frames_shown", viz->getNumFramesShown()},
@@ -111,7 +231,7 @@ RunResult runScene(const Common& c, const SceneDocument& doc, const std::string&
                             {"program", viz->getExecutable().directory + viz->getExecutable().name}};
   const auto& s = r.statistics;
   const auto& integ = model.getRunSettings().integrator;
-  record["status"] = r.completed ? "completed" : "failed";
+  record["status"] = r.completed ? "completed" : r.interrupted ? "interrupted" : "failed";
   record["failure"] = r.failure;
   record["end_time_s"] = r.endTime;
   record["rows"] = r.rowsWritten;
@@ -127,6 +247,19 @@ RunResult runScene(const Common& c, const SceneDocument& doc, const std::string&
                           {"q_projections", s.qProjections},
                           {"u_projections", s.uProjections},
                           {"projection_failures", s.projectionFailures}};
+  // Every row's time ends a step, so a fixed step beyond the output interval is
+  // cut to it: the record says which step was used, not only which was asked for.
+  if (integ.fixedStep > 0) {
+    // rk4-fixed splits each interval into equal steps (SimulationRunner); Simbody's
+    // integrators step by fixed_step and shorten the one that meets an output time.
+    const double interval = model.getRunSettings().outputInterval;
+    const double used = integ.isHandRolledRk4() ? interval / std::max(1.0, std::ceil(interval / integ.fixedStep - 1e-9))
+                                                : std::min(integ.fixedStep, interval);
+    record["integrator"]["fixed_step_used_s"] = used;
+    if (integ.fixedStep > interval)
+      std::cerr << "flexmech run: note: integrator.fixed_step " << integ.fixedStep << " s exceeds run.output_interval "
+                << used << " s; every output time ends a step, so the step used is " << used << " s\n";
+  }
   record["cpu_time_s"] = r.cpuSeconds;
   record["wall_time_s"] = r.wallSeconds;
   record["csv"] = csvPath.string();
@@ -134,55 +267,110 @@ RunResult runScene(const Common& c, const SceneDocument& doc, const std::string&
   return r;
 }
 
-int modesCommand(const Common& c, double speed, int count, double crankAngleDeg) {
+// The options of modes and campbell: finite and within the scene format's limits.
+void checkSpeedOption(const std::string& option, double w) {
+  if (!std::isfinite(w) || std::abs(w) > scene::kMaxSpeed)
+    throw SceneError("command line", 0, option, "must be a finite speed within +-" +
+                                                   formatNumber(scene::kMaxSpeed) + " rad/s (got " +
+                                                   formatNumber(w) + ")");
+}
+
+namespace {
+// What a mode moves most, by kinetic energy (diagonal mass weights) per kind of
+// coordinate: "torsional" (spin), "axial", "lateral" (deflections and tilts) or
+// "other" (coordinates of no shaft). A torsional mode's whirl label means nothing.
+std::string modeType(const LinearizedRotor& lin, const ComplexMode& m) {
+  double lateral = 0, torsional = 0, axial = 0, other = 0;
+  for (int i = 0; i < static_cast<int>(lin.coordinates.size()) && i < m.shape.size(); ++i) {
+    const double e = lin.M(i, i) * std::norm(m.shape(i));
+    const int dof = lin.coordinates[i].dof;
+    (dof < 0 ? other : dof == Rx ? torsional : dof == Ux ? axial : lateral) += e;
+  }
+  const double most = std::max({lateral, torsional, axial, other});
+  return most == torsional ? "torsional" : most == axial ? "axial" : most == lateral ? "lateral" : "other";
+}
+
+// Whirl describes lateral motion: a torsional or axial mode has none.
+const char* whirlOf(Whirl whirl, const std::string& type) { return type == "lateral" ? toString(whirl) : "none"; }
+
+}  // namespace
+
+// modes and campbell at a speed of their own: a 'lateral' shaft cannot spin
+// (SceneModel refuses it at the scene's speed for the same reason).
+void checkShaftsCanSpin(const SceneModel& model, double omega, const std::string& option) {
+  if (omega == 0 || model.getNumShafts() == 0 || model.hasMechanism()) return;
+  for (int i = 0; i < model.getNumShafts(); ++i)
+    if (model.getShaft(i).getDescription().coordinates == NodeCoordinates::LateralOnly &&
+        model.getRotor().getSpeedRatio(i) != 0)
+      throw SceneError("command line", 0, option, "shaft '" + model.getShaft(i).getName() +
+                                                      "' has coordinates 'lateral' (no spin): its modes at " +
+                                                      formatNumber(omega) + " rad/s would lack the gyroscopic "
+                                                      "terms; use 'paper5' or 'full6', or speed 0");
+}
+
+int modesCommand(const Common& c, std::optional<double> speed, int count, std::optional<double> crankAngleDeg) {
+  if (speed) checkSpeedOption("--speed", *speed);
+  if (crankAngleDeg && !(std::abs(*crankAngleDeg) <= 3600))
+    throw SceneError("command line", 0, "--crank-angle",
+                     "must be a finite angle within +-3600 degrees (got " + formatNumber(*crankAngleDeg) + ")");
   const SceneDocument doc = loadScene(c);
+  checkOutputDirectory(c.outDir);
   const SceneModel model(doc);
   const bool mechanism = model.hasMechanism();
-  if (!mechanism && !std::isnan(crankAngleDeg))
+  if (!mechanism && crankAngleDeg)
     throw SceneError(c.scene, 0, "--crank-angle", "the scene has no [mechanism]: no crank to place");
   // A mechanism: the coupled (or uncoupled) modes at the crank angle (CoupledModes.h);
   // the speed is the rotor's reference speed, or the crank's for an uncoupled scene.
-  const double crankAngle = std::isnan(crankAngleDeg) ? 0.0 : crankAngleDeg * M_PI / 180;
+  const double crankAngle = crankAngleDeg ? *crankAngleDeg * M_PI / 180 : 0.0;
   const double nominal = mechanism && model.getMechanism().getCrank().isDriven()
                              ? model.getMechanism().getOptions().crankSpeed
                              : model.getNominalSpeed();
-  const double omega = std::isnan(speed) ? nominal : speed;
+  const double omega = speed ? *speed : nominal;
+  checkShaftsCanSpin(model, omega, "--speed");
   std::vector<CoupledMode> modes;
+  std::vector<std::string> types;  // rotor scenes: lateral, torsional, axial
   if (mechanism) {
     modes = model.getMechanismModes().calcModes(crankAngle, omega);
-  } else {
-    for (const ComplexMode& m : model.getRotor().calcModes(omega)) {
+  } else {  // as RotorModel::calcModes, with each mode's type
+    const LinearizedRotor lin = model.getRotor().linearize(omega);
+    for (const ComplexMode& m : calcStateSpaceModes(lin.M, lin.C, lin.K, lin.whirlPairs)) {
       CoupledMode cm;
       static_cast<ComplexMode&>(cm) = m;
       modes.push_back(cm);
+      types.push_back(modeType(lin, m));
     }
   }
-  fs::create_directories(c.outDir);
-  std::ofstream csv(fs::path(c.outDir) / "modes.csv");
+  makeOutputDirectory(c.outDir);
+  const fs::path csvPath = fs::path(c.outDir) / "modes.csv";
+  std::ofstream csv(csvPath);
   csv.precision(10);
   csv << "mode,damped_frequency_rad_s,damped_frequency_hz,damping_ratio,whirl"
-      << (mechanism ? ",location,rod_energy_share" : "") << "\n";
+      << (mechanism ? ",location,rod_energy_share" : ",type") << "\n";
   if (mechanism)
     std::printf("modes at %.6g rad/s, crank angle %.6g deg\n  #   frequency [Hz]   damping ratio   whirl     "
                 "location  rod energy\n",
                 omega, crankAngle * 180 / M_PI);
   else
-    std::printf("modes at %.6g rad/s\n  #   frequency [Hz]   damping ratio   whirl\n", omega);
+    std::printf("modes at %.6g rad/s\n  #   frequency [Hz]   damping ratio   whirl     type\n", omega);
   for (int k = 0; k < count && k < static_cast<int>(modes.size()); ++k) {
     const auto& m = modes[k];
+    const char* whirl = mechanism ? toString(m.whirl) : whirlOf(m.whirl, types[k]);
     csv << k + 1 << ',' << m.dampedFrequency << ',' << m.dampedFrequency / (2 * M_PI) << ',' << m.dampingRatio << ','
-        << toString(m.whirl);
+        << whirl;
     if (mechanism) csv << ',' << toString(m.location) << ',' << m.rodEnergyShare;
+    else csv << ',' << types[k];
     csv << '\n';
-    std::printf("%3d %16.4f %15.5f   %-9s", k + 1, m.dampedFrequency / (2 * M_PI), m.dampingRatio, toString(m.whirl));
+    std::printf("%3d %16.4f %15.5f   %-9s", k + 1, m.dampedFrequency / (2 * M_PI), m.dampingRatio, whirl);
     if (mechanism) std::printf(" %-8s  %10.4f", toString(m.location), m.rodEnergyShare);
+    else std::printf(" %s", types[k].c_str());
     std::printf("\n");
   }
+  checkWritten(csv, csvPath);
   nlohmann::json record = baseRecord("modes", c, doc);
   record["speed_rad_s"] = omega;
   if (mechanism) {
     const ConstrainedLinearizationOptions& o = model.getMechanismModes().getLinearizationOptions();
-    record["crank_angle_deg"] = std::isnan(crankAngleDeg) ? 0.0 : crankAngleDeg;
+    record["crank_angle_deg"] = crankAngleDeg ? *crankAngleDeg : 0.0;
     record["linearization"] = {{"q_step", o.qStep},
                                {"relative_u_step", o.relativeUStep},
                                {"operating_loads", o.operatingLoads},
@@ -194,6 +382,9 @@ int modesCommand(const Common& c, double speed, int count, double crankAngleDeg)
 }
 
 namespace {
+// Each speed is one eigenvalue problem: beyond this a diagram takes hours.
+constexpr long kMaxCampbellSpeeds = 10000;
+
 std::vector<double> parseSpeeds(const std::string& spec) {
   double a = 0, b = 0;
   long n = 0;
@@ -202,41 +393,106 @@ std::vector<double> parseSpeeds(const std::string& spec) {
   if (!(in >> a >> c1 >> b >> c2 >> n) || c1 != ':' || c2 != ':' || n < 2 || !(b > a) || !in.eof())
     throw SceneError("command line", 0, "--speeds",
                      "'" + spec + "' is not A:B:N with A < B and N >= 2 speeds (e.g. 0:2000:41)");
+  if (n > kMaxCampbellSpeeds)
+    throw SceneError("command line", 0, "--speeds", "'" + spec + "': at most " + std::to_string(kMaxCampbellSpeeds) +
+                                                        " speeds (got " + std::to_string(n) + ")");
+  checkSpeedOption("--speeds", a);
+  checkSpeedOption("--speeds", b);
   std::vector<double> speeds;
   for (long i = 0; i < n; ++i) speeds.push_back(a + (b - a) * i / (n - 1));
   return speeds;
 }
 
+// --orders 1,28: each a positive excitation order (findCriticalSpeeds' rule).
+std::vector<double> parseOrders(const std::string& spec) {
+  std::vector<double> orders;
+  std::istringstream in(spec);
+  for (std::string item; std::getline(in, item, ',');) {
+    const double order = parseOptionNumber("--orders", item);
+    if (!(order > 0) || order > scene::kMaxHarmonicOrder)
+      throw SceneError("command line", 0, "--orders", "each order must be positive and at most " +
+                                                          formatNumber(scene::kMaxHarmonicOrder) + " (got '" +
+                                                          item + "')");
+    orders.push_back(order);
+  }
+  if (orders.empty() || spec.back() == ',')
+    throw SceneError("command line", 0, "--orders", "'" + spec + "' is not a list of orders such as 1,28");
+  return orders;
+}
+
+// The grid speed nearest to `speed`.
+size_t nearestSpeed(const std::vector<double>& speeds, double speed) {
+  size_t best = 0;
+  for (size_t j = 1; j < speeds.size(); ++j)
+    if (std::abs(speeds[j] - speed) < std::abs(speeds[best] - speed)) best = j;
+  return best;
+}
+
 }  // namespace
 
-int campbellCommand(const Common& c, const std::string& spec, int count, const std::string& ordersSpec) {
+int campbellCommand(const Common& c, const std::string& spec, int count, const std::string& ordersSpec,
+                    double maxDampingRatio) {
+  if (!(maxDampingRatio >= 0 && maxDampingRatio <= 1))
+    throw SceneError("command line", 0, "--max-damping-ratio",
+                     "must lie in [0, 1] (got " + formatNumber(maxDampingRatio) + ")");
   const std::vector<double> speeds = parseSpeeds(spec);
-  std::vector<double> orders;
-  std::istringstream os(ordersSpec);
-  for (std::string item; std::getline(os, item, ',');) orders.push_back(std::stod(item));
+  const std::vector<double> orders = parseOrders(ordersSpec);
   const SceneDocument doc = loadScene(c);
+  checkOutputDirectory(c.outDir);
   const SceneModel model(doc);
+  // Everything is computed before the first file is written: a refusal leaves none.
+  checkShaftsCanSpin(model, std::max(std::abs(speeds.front()), std::abs(speeds.back())), "--speeds");
+  // As RotorModel::calcModes, keeping each oscillating mode's type in the order
+  // calcCampbellDiagram takes them (damped frequency > 0, the first `count`).
+  std::vector<std::vector<std::string>> types;
   const auto diagram = calcCampbellDiagram(
-      [&](double w) { return model.getRotor().calcModes(w); }, speeds, count);
-  fs::create_directories(c.outDir);
+      [&](double w) {
+        const LinearizedRotor lin = model.getRotor().linearize(w);
+        std::vector<ComplexMode> modes = calcStateSpaceModes(lin.M, lin.C, lin.K, lin.whirlPairs);
+        types.emplace_back();
+        for (const ComplexMode& m : modes)
+          if (m.dampedFrequency > 0 && static_cast<int>(types.back().size()) < count)
+            types.back().push_back(modeType(lin, m));
+        return modes;
+      },
+      speeds, count);
+  // A crossing of a mode damped above the limit is no resonance (Q = 1/(2 zeta) <= 1
+  // at 0.5): listed as skipped, not as a critical speed.
+  std::vector<CriticalSpeed> critical;
+  int skipped = 0;
+  for (const CriticalSpeed& cs : findCriticalSpeeds(diagram, orders)) {
+    if (diagram.dampingRatios(nearestSpeed(speeds, cs.speed), cs.mode) > maxDampingRatio)
+      ++skipped;
+    else
+      critical.push_back(cs);
+  }
+  makeOutputDirectory(c.outDir);
   std::ofstream csv(fs::path(c.outDir) / "campbell.csv");
   csv.precision(10);
-  csv << "speed_rad_s,mode,damped_frequency_rad_s,damping_ratio,whirl\n";
+  csv << "speed_rad_s,mode,damped_frequency_rad_s,damping_ratio,whirl,type\n";
   for (size_t i = 0; i < speeds.size(); ++i)
     for (int k = 0; k < diagram.getNumModes(); ++k)
       csv << speeds[i] << ',' << k + 1 << ',' << diagram.frequencies(i, k) << ',' << diagram.dampingRatios(i, k) << ','
-          << toString(diagram.whirl[i][k]) << '\n';
+          << whirlOf(diagram.whirl[i][k], types[i][k]) << ',' << types[i][k] << '\n';
+  checkWritten(csv, fs::path(c.outDir) / "campbell.csv");
   std::ofstream crit(fs::path(c.outDir) / "critical_speeds.csv");
-  crit << "order,mode,speed_rad_s,frequency_rad_s,whirl\n";
-  for (const auto& cs : findCriticalSpeeds(diagram, orders))
+  crit << "order,mode,speed_rad_s,frequency_rad_s,whirl,type,damping_ratio\n";
+  for (const auto& cs : critical) {
+    const size_t j = nearestSpeed(speeds, cs.speed);
     crit << cs.order << ',' << cs.mode + 1 << ',' << cs.speed << ',' << cs.frequency << ','
-         << toString(cs.whirl) << '\n';
+         << whirlOf(cs.whirl, types[j][cs.mode]) << ',' << types[j][cs.mode] << ',' << diagram.dampingRatios(j, cs.mode)
+         << '\n';
+  }
+  checkWritten(crit, fs::path(c.outDir) / "critical_speeds.csv");
   nlohmann::json record = baseRecord("campbell", c, doc);
   record["speeds"] = spec;
   record["orders"] = orders;
+  record["max_damping_ratio"] = maxDampingRatio;
+  record["crossings_skipped_as_damped"] = skipped;
   writeJson(fs::path(c.outDir) / "campbell_record.json", record);
   std::cout << "flexmech campbell: " << speeds.size() << " speeds x " << diagram.getNumModes() << " modes -> "
-            << (fs::path(c.outDir) / "campbell.csv").string() << "\n";
+            << (fs::path(c.outDir) / "campbell.csv").string() << "; " << critical.size() << " critical speeds ("
+            << skipped << " crossings of modes damped above " << maxDampingRatio << " left out)\n";
   return 0;
 }
 

@@ -8,7 +8,9 @@
 #include "Sweep.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <mutex>
@@ -36,8 +38,16 @@ std::vector<Axis> parseAxes(const std::vector<std::string>& vary) {
     if (eq == std::string::npos || eq == 0 || eq + 1 == v.size())
       throw SceneError("command line", 0, "--vary", "'" + v + "' is not path=v1,v2,...");
     Axis a{v.substr(0, eq), {}};
+    for (const Axis& other : axes)  // the later one would silently win in every point
+      if (other.path == a.path)
+        throw SceneError("command line", 0, "--vary", "'" + a.path + "' is varied twice; give its values in one --vary");
     std::istringstream in(v.substr(eq + 1));
-    for (std::string item; std::getline(in, item, ',');) a.values.push_back(item);
+    for (std::string item; std::getline(in, item, ',');) {
+      if (item.find_first_not_of(" \t") == std::string::npos)
+        throw SceneError("command line", 0, "--vary", "'" + v + "' has an empty value");
+      a.values.push_back(item);
+    }
+    if (v.back() == ',') throw SceneError("command line", 0, "--vary", "'" + v + "' has an empty value");
     axes.push_back(a);
   }
   if (axes.empty()) throw SceneError("command line", 0, "--vary", "a sweep needs at least one --vary");
@@ -58,6 +68,40 @@ std::vector<std::vector<std::string>> gridPoints(const std::vector<Axis>& axes) 
     points = next;
   }
   return points;
+}
+
+// What a value is, in a message's words (integers and floats are both numbers).
+const char* kindOf(const toml::value& v) {
+  if (v.is_integer() || v.is_floating()) return "a number";
+  if (v.is_string()) return "a string";
+  if (v.is_boolean()) return "true or false";
+  return v.is_array() ? "an array" : "a table";
+}
+
+// Refuses (exit 2, nothing run) an axis value that no point can use: a path the
+// scene lacks, a value that is not TOML, or one of another type than the
+// scene's own value there (a string for a number). A value of the right type
+// that the scene refuses (bearing.k=-5) fails its points alone, as any point can.
+void checkAxisValues(const SceneDocument& base, const Axis& axis) {
+  const toml::value* old = base.findValue(axis.path);
+  for (const std::string& value : axis.values) {
+    const std::string assignment = axis.path + "=" + value;
+    SceneDocument d = base;
+    d.applyOverride(assignment, "--vary");  // a missing path or a value that is not TOML: SceneError
+    if (old) {
+      const toml::value* now = d.findValue(axis.path);
+      if (now && std::string(kindOf(*now)) != kindOf(*old))
+        throw SceneError("command line", 0, "--vary", "'" + assignment + "': the scene's value there is " + kindOf(*old) +
+                                                          ", this is " + kindOf(*now) + "; nothing run");
+      continue;
+    }
+    try {  // a new key: is it one its table allows?
+      scene::SceneModel model(d);
+    } catch (const SceneError& e) {
+      if (e.getKey() == axis.path && e.getProblem().rfind("unknown key", 0) == 0)
+        throw SceneError("command line", 0, "--vary", "'" + assignment + "': " + e.getProblem() + "; nothing run");
+    }
+  }
 }
 
 nlohmann::json readRecord(const fs::path& path) {
@@ -89,8 +133,12 @@ std::vector<double> columnPeaks(const fs::path& csvPath, std::vector<std::string
   while (std::getline(in, line)) {
     std::istringstream cells(line);
     size_t i = 0;
-    for (std::string cell; std::getline(cells, cell, ',') && i < peaks.size(); ++i)
-      peaks[i] = std::max(peaks[i], std::abs(std::stod(cell)));
+    for (std::string cell; std::getline(cells, cell, ',') && i < peaks.size(); ++i) {
+      // A row cut short by a killed run (SIGKILL mid-write) is skipped, not a "stod" error.
+      char* end = nullptr;
+      const double x = std::strtod(cell.c_str(), &end);
+      if (end != cell.c_str()) peaks[i] = std::max(peaks[i], std::abs(x));
+    }
   }
   return peaks;
 }
@@ -125,6 +173,8 @@ void writeSummary(const fs::path& out, const std::vector<Axis>& axes,
     for (size_t k = 1; k < columns.size(); ++k) summary << ',' << (k < peaks.size() ? peaks[k] : NAN);
     summary << ',' << oneLine(r.is_object() ? r.value("failure", "") : "no record") << '\n';
   }
+  summary.flush();
+  if (!summary) throw OutputError("cannot write " + (out / "summary.csv").string() + ": " + std::strerror(errno));
 }
 
 }  // namespace
@@ -133,8 +183,10 @@ int sweepCommand(const Common& c, const SweepOptions& options, WorkQueue& queue)
   const std::vector<Axis> axes = parseAxes(options.vary);
   const auto points = gridPoints(axes);
   const SceneDocument base = loadScene(c);
+  checkOutputDirectory(c.outDir);
+  for (const Axis& a : axes) checkAxisValues(base, a);
   const fs::path out = c.outDir;
-  fs::create_directories(out);
+  makeOutputDirectory(out.string());
 
   // Every process resolves every point (cheap) so that all agree on the list.
   std::vector<SceneDocument> docs;
@@ -142,7 +194,7 @@ int sweepCommand(const Common& c, const SweepOptions& options, WorkQueue& queue)
   for (size_t i = 0; i < points.size(); ++i) {
     SceneDocument d = base;
     try {
-      for (const auto& o : points[i]) d.applyOverride(o);
+      for (const auto& o : points[i]) d.applyOverride(o, "--vary");
     } catch (const SceneError& e) {
       inputErrors[i] = e.what();
     }
@@ -151,7 +203,9 @@ int sweepCommand(const Common& c, const SweepOptions& options, WorkQueue& queue)
 
   std::mutex printing;
   auto worker = [&] {
-    for (long i = queue.next(); i < static_cast<long>(points.size()); i = queue.next()) {
+    // After SIGINT/SIGTERM no new point starts; the running ones end at their
+    // next output interval with a record marked interrupted.
+    for (long i = queue.next(); i < static_cast<long>(points.size()) && !*getInterruptFlag(); i = queue.next()) {
       const fs::path dir = out / ("point_" + std::to_string(i));
       std::string status = "done";
       if (options.resume && inputErrors[i].empty() && isComplete(dir, docs[i].toToml())) {
@@ -188,8 +242,11 @@ int sweepCommand(const Common& c, const SweepOptions& options, WorkQueue& queue)
   for (auto& t : pool) t.join();
   queue.waitForAll();
 
-  if (queue.getRank() != 0) return 0;
+  if (queue.getRank() != 0) return *getInterruptFlag() ? kExitRunFailed : 0;
   writeSummary(out, axes, points);
+  if (*getInterruptFlag())
+    std::cerr << "flexmech sweep: interrupted by signal " << getInterruptSignal()
+              << "; points not started are listed as missing\n";
   int failed = 0;
   for (size_t i = 0; i < points.size(); ++i)
     failed += isComplete(out / ("point_" + std::to_string(i)), docs[i].toToml()) ? 0 : 1;

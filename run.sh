@@ -37,8 +37,11 @@ run_main() {
   mkdir -p "$out"
   "$fm" run examples/scenes/paper_coupled.toml -o "$out/paper_coupled"
   "$fm" run examples/scenes/paper_uncoupled.toml -o "$out/paper_uncoupled"
+  # The same coupled machine with modal shafts and rod (README: speed and accuracy).
+  "$fm" run examples/scenes/paper_coupled_modal.toml -o "$out/paper_coupled_modal"
   /usr/bin/python3 examples/flexmech_plot.py timeseries "$out/tip_v_coupled_vs_uncoupled.png" \
     "$out/paper_coupled/run.csv:coupled" "$out/paper_uncoupled/run.csv:uncoupled" \
+    "$out/paper_coupled_modal/run.csv:coupled, modal bodies" \
     --y tip_v_m --y tip_v_pin_m --y tip_w_m
   echo "run.sh: results in $out/ (run.csv and record.json per scene, tip_v_coupled_vs_uncoupled.png)"
 }

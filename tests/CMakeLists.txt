@@ -67,6 +67,12 @@ add_test(NAME FlexmechCli.MalformedInputExits2NamingThePlaceAndWritesNothing
                  ${CMAKE_CURRENT_SOURCE_DIR}/scenes/malformed)
 set_tests_properties(FlexmechCli.MalformedInputExits2NamingThePlaceAndWritesNothing
                      PROPERTIES LABELS "python;cli;malformed" TIMEOUT 300)
+# Modal scenes (issue 13) against the node-body model, reduced windows.
+add_test(NAME FlexmechModal.ModalScenesAgreeWithTheNodeModelAndConverge
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_modal_scenes.py
+                 $<TARGET_FILE:flexmech_cli> ${PROJECT_SOURCE_DIR}/examples/scenes)
+set_tests_properties(FlexmechModal.ModalScenesAgreeWithTheNodeModelAndConverge PROPERTIES
+                     LABELS "python;cli;study;no-sanitize" TIMEOUT 600)
 add_test(NAME FlexmechCli.FaultsKeepRowsAndRecords
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_flexmech_faults.py
                  $<TARGET_FILE:flexmech_cli> ${PROJECT_SOURCE_DIR}/examples/scenes)

@@ -378,6 +378,22 @@ TEST(FlexibleShaft, ModalEigenvaluesMatchFullModelAtSeveralSpeeds) {
     ASSERT_GE(exact.size(), 4u);
     for (size_t i = 0; i < exact.size(); ++i) EXPECT_NEAR(reduced[i] / exact[i], 1.0, 1e-3) << speed << " mode " << i;
   }
+  // Whirl labels from the modal shaft's physical node motion (RotorModel.h) equal
+  // the full model's, for its lateral modes below the cut-off at 2000 rad/s.
+  const auto reducedModes = model.calcModes(2000.0);
+  const auto exactModes = flexmech::calcSpinningModes(full, 2000.0);
+  int labelled = 0;
+  for (size_t i = 0; i < exactModes.size() && exactModes[i].dampedFrequency < cutoff / 3; ++i) {
+    if (exactModes[i].dampedFrequency <= 1.0 || exactModes[i].whirl == flexmech::Whirl::None) continue;
+    size_t nearest = 0;  // forward and backward twins can lie within 0.1 % of each other
+    for (size_t j = 1; j < reducedModes.size(); ++j)
+      if (std::abs(reducedModes[j].dampedFrequency - exactModes[i].dampedFrequency) <
+          std::abs(reducedModes[nearest].dampedFrequency - exactModes[i].dampedFrequency))
+        nearest = j;
+    EXPECT_EQ(reducedModes[nearest].whirl, exactModes[i].whirl) << "mode at " << exactModes[i].dampedFrequency << " rad/s";
+    ++labelled;
+  }
+  EXPECT_GE(labelled, 4);
 }
 
 // Issue 13: Friswell et al. Example 5.9.1 with a modal shaft whose basis is the

@@ -333,7 +333,7 @@ int modesCommand(const Common& c, std::optional<double> speed, int count, std::o
     modes = model.getMechanismModes().calcModes(crankAngle, omega);
   } else {  // as RotorModel::calcModes, with each mode's type
     const LinearizedRotor lin = model.getRotor().linearize(omega);
-    for (const ComplexMode& m : calcStateSpaceModes(lin.M, lin.C, lin.K, lin.whirlPairs)) {
+    for (const ComplexMode& m : calcRotorModes(lin)) {
       CoupledMode cm;
       static_cast<ComplexMode&>(cm) = m;
       modes.push_back(cm);
@@ -448,7 +448,7 @@ int campbellCommand(const Common& c, const std::string& spec, int count, const s
   const auto diagram = calcCampbellDiagram(
       [&](double w) {
         const LinearizedRotor lin = model.getRotor().linearize(w);
-        std::vector<ComplexMode> modes = calcStateSpaceModes(lin.M, lin.C, lin.K, lin.whirlPairs);
+        std::vector<ComplexMode> modes = calcRotorModes(lin);
         types.emplace_back();
         for (const ComplexMode& m : modes)
           if (m.dampedFrequency > 0 && static_cast<int>(types.back().size()) < count)

@@ -122,6 +122,27 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
         }
   }
 
+  // A modal shaft's carriers and reference body: labelled by the kind of motion.
+  for (int si = 0; si < getNumShafts(); ++si) {
+    const FlexibleShaft& sh = shafts_[si].shaft;
+    if (!sh.isModal()) continue;
+    const auto& blocks = sh.getModalBlocks();
+    if (sh.getNodeLink(0).carries(Rx)) {  // the reference body: the rigid spin
+      RotorCoordinate c;
+      c.shaft = si;
+      c.dof = Rx;
+      c.mobility = {sh.getReferenceBody().getMobilizedBodyIndex(), 0, 1.0};
+      label.emplace(std::pair{int(c.mobility.body), 0}, c);
+    }
+    for (size_t b = 0; b < blocks.size(); ++b)
+      for (int k = 0; k < blocks[b].getNumCoordinates(); ++k) {
+        RotorCoordinate c;
+        c.shaft = si;
+        c.dof = blocks[b].getBasis().getModelCoordinates().front().dof == Rx ? Rx : Uy;
+        c.mobility = {blocks[b].getCarrier(k).getMobilizedBodyIndex(), 0, 1.0};
+        label.emplace(std::pair{int(c.mobility.body), 0}, c);
+      }
+  }
   LinearizedRotor lin;
   lin.speed = speed;
   std::vector<int> qIndex;
@@ -209,9 +230,38 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
     for (const ShaftEntry& e : shafts_) assemble(e.shaft.calcGyroscopicMatrices(), e.ratio * speed, false);
   }
 
+  // Modal shafts: the physical V, W of every node of the basis model (the same
+  // nodes a full model of the shaft would classify) over the linearized coordinates.
+  std::map<int, int> coordinateOfBody;
+  for (int i = 0; i < n; ++i) coordinateOfBody[int(lin.coordinates[i].mobility.body)] = i;
+  std::vector<Eigen::RowVectorXd> rows;
+  for (int si = 0; si < getNumShafts(); ++si) {
+    const FlexibleShaft& sh = shafts_[si].shaft;
+    if (!sh.isModal() || sh.getModalBlocks().empty() || !sh.carries(0, Uy)) continue;
+    const ModalCarriers& lateral = sh.getModalBlocks().front();  // the lateral block comes first
+    std::vector<int> nodes;
+    for (const NodeDof& c : lateral.getBasis().getModelCoordinates())
+      if (c.dof == Uy) nodes.push_back(c.node);
+    for (int node : nodes) {
+      for (int dof : {Uy, Uz}) {
+        Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(n);
+        for (const ModalTerm& t : lateral.calcTerms(node, dof)) {
+          auto it = coordinateOfBody.find(int(t.carrier.getMobilizedBodyIndex()));
+          if (it != coordinateOfBody.end()) r(it->second) += t.coefficient;
+        }
+        rows.push_back(r);
+      }
+      const int v = static_cast<int>(rows.size()) - 2;
+      if (shafts_[si].ratio < 0) lin.physicalPairs.emplace_back(v + 1, v);
+      else lin.physicalPairs.emplace_back(v, v + 1);
+    }
+  }
+  lin.physicalLateral.resize(static_cast<Eigen::Index>(rows.size()), n);
+  for (size_t r = 0; r < rows.size(); ++r) lin.physicalLateral.row(static_cast<Eigen::Index>(r)) = rows[r];
+
   for (int i = 0; i < n; ++i) {
     const RotorCoordinate& c = lin.coordinates[i];
-    if (c.dof != Uy) continue;
+    if (c.dof != Uy || c.node < 0) continue;
     const int w = lin.indexOf(c.shaft, c.node, Uz);
     if (w < 0) continue;
     if (shafts_[c.shaft].ratio < 0) lin.whirlPairs.emplace_back(w, i);
@@ -220,9 +270,18 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
   return lin;
 }
 
+std::vector<ComplexMode> calcRotorModes(const LinearizedRotor& lin) {
+  std::vector<ComplexMode> modes = calcStateSpaceModes(lin.M, lin.C, lin.K, lin.whirlPairs);
+  if (lin.physicalLateral.rows() == 0) return modes;
+  const Eigen::VectorXd weights = Eigen::VectorXd::Ones(lin.physicalLateral.rows());
+  for (ComplexMode& m : modes)
+    if (m.whirl == Whirl::None && m.dampedFrequency > 0)
+      m.whirl = classifyWhirl(lin.physicalLateral * m.shape, lin.physicalPairs, weights);
+  return modes;
+}
+
 std::vector<ComplexMode> RotorModel::calcModes(double speed, LinearizationMethod method) const {
-  const LinearizedRotor lin = linearize(speed, method);
-  return calcStateSpaceModes(lin.M, lin.C, lin.K, lin.whirlPairs);
+  return calcRotorModes(linearize(speed, method));
 }
 
 }  // namespace flexmech

@@ -68,9 +68,19 @@ struct LinearizedRotor {
   Matrix M, K, C;    ///< C includes the gyroscopic terms at this speed
   std::vector<RotorCoordinate> coordinates;
   LateralPairs whirlPairs;
+  /// Modal shafts (FlexibleShaft.h): their coordinates are carriers, labelled
+  /// with node -1 and the block's kind of dof (Uy lateral, Rx torsion). The
+  /// physical V and W of their nodes are these rows over the coordinates, and
+  /// whirl is classified on them (physicalPairs index the rows).
+  Matrix physicalLateral;
+  LateralPairs physicalPairs;
   /// Index of (shaft, node, dof) among the coordinates, or -1.
   int indexOf(int shaft, int node, int dof) const;
 };
+
+/// Damped modes of a linearization (ModalSolver.h), sorted by frequency; the
+/// whirl of a modal shaft's modes from its nodes' physical motion.
+std::vector<ComplexMode> calcRotorModes(const LinearizedRotor& linearization);
 
 class RotorModel {
  public:

@@ -55,5 +55,6 @@ endif()
 if(FLEXMECH_BUILD_VALIDATION AND benchmark_FOUND)
   # Cost of one evaluation and one step against element count (fit: work_precision/fit_bench.py).
   add_executable(bench_step bench/bench_step.cpp)
-  target_link_libraries(bench_step PRIVATE flexmech benchmark::benchmark)
+  target_link_libraries(bench_step PRIVATE flexmech flexmech_scene benchmark::benchmark)
+  target_compile_definitions(bench_step PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()

@@ -14,6 +14,12 @@
 //          node, FunctionBased mobilizers) on a Pin to Ground, swinging at 100 rad/s
 //   Shaft  a steel shaft, 0.284 m, r = 18.5 mm, Paper5 nodes (FunctionBased),
 //          bearings 1e6 N/m at both ends, spinning at 100 rad/s
+//   ModalRod, ModalShaft (issue 13)  the same rod and shaft as modal bodies
+//          (BeamRepresentation.h) on a 40-element basis, against the number of
+//          modes carried (static corrections at the bearings for the shaft)
+//   Scene  the paper's coupled scene from examples/scenes, node bodies
+//          (paper_coupled.toml) and modal bodies (paper_coupled_modal.toml):
+//          the whole machine, joint and all
 //
 // usage: bench_step [--benchmark_format=json --benchmark_out=FILE]
 #include <benchmark/benchmark.h>
@@ -21,6 +27,7 @@
 #include <memory>
 
 #include "flexmech/mechanism/FlexibleRod.h"
+#include "flexmech/scene/SceneModel.h"
 #include "flexmech/simbody/Bearing.h"
 #include "flexmech/simbody/FlexibleShaft.h"
 
@@ -46,20 +53,51 @@ std::unique_ptr<Model> makeRod(int n) {
   return m;
 }
 
-std::unique_ptr<Model> makeShaft(int n) {
+std::unique_ptr<Model> makeModalRod(int modes) {
+  auto m = std::make_unique<Model>();
+  flexmech::RodDescription d = flexmech::RodDescription::paper(6);
+  d.representation = flexmech::BeamRepresentation::Modal;
+  d.modal.modes = modes;
+  m->rod = std::make_unique<flexmech::FlexibleRod>(m->matter, m->forces, d, m->matter.Ground(), SimTK::Transform());
+  m->state = m->system.realizeTopology();
+  m->rod->setRootRate(m->state, 100);
+  m->rod->getModalBlocks().front().setQ(m->state, Eigen::VectorXd::Constant(m->rod->getModalBlocks().front().getNumCoordinates(), 1e-5));
+  m->system.realize(m->state, SimTK::Stage::Velocity);
+  return m;
+}
+
+std::unique_ptr<Model> makeShaft(int n, int modes = 0) {
   auto m = std::make_unique<Model>();
   const auto props = flexmech::BeamProperties::from(flexmech::Material::fromModuli(207e9, 79.5e9, 7800),
                                                     flexmech::CrossSection::solidCircle(0.0185, 0.3));
-  m->shaft = std::make_unique<flexmech::FlexibleShaft>(m->matter, m->forces,
-                                                       flexmech::ShaftDescription::uniform(0.284, n, props));
+  flexmech::ShaftDescription d = flexmech::ShaftDescription::uniform(0.284, n, props);
+  if (modes > 0) {
+    d.representation = flexmech::BeamRepresentation::Modal;
+    d.modal.modes = modes;
+    d.modalInterfaceNodes = {0, n};
+  }
+  m->shaft = std::make_unique<flexmech::FlexibleShaft>(m->matter, m->forces, d);
   flexmech::Bearing::isotropic(m->forces, *m->shaft, 0, 1e6, 0);
   flexmech::Bearing::isotropic(m->forces, *m->shaft, n, 1e6, 0);
   m->state = m->system.realizeTopology();
   m->shaft->setSpinRate(m->state, 100);
-  m->shaft->setNodeDisplacement(m->state, n / 2, flexmech::Uy, 1e-5);
+  if (modes > 0) {
+    const flexmech::ModalCarriers& lateral = m->shaft->getModalBlocks().front();
+    lateral.setQ(m->state, Eigen::VectorXd::Constant(lateral.getNumCoordinates(), 1e-6));
+  } else {
+    m->shaft->setNodeDisplacement(m->state, n / 2, flexmech::Uy, 1e-5);
+  }
   m->system.realize(m->state, SimTK::Stage::Velocity);
   return m;
 }
+
+// A scene's system and initial state, for the whole machine's costs.
+struct SceneBench {
+  std::unique_ptr<flexmech::scene::SceneModel> scene;
+  explicit SceneBench(const std::string& file)
+      : scene(std::make_unique<flexmech::scene::SceneModel>(
+            flexmech::scene::SceneDocument::load(std::string(FLEXMECH_EXAMPLE_SCENES_DIR) + "/" + file))) {}
+};
 
 void eval(benchmark::State& bs, Model& m) {
   SimTK::State s = m.state;
@@ -83,7 +121,39 @@ void step(benchmark::State& bs, Model& m) {
   bs.counters["nu"] = m.state.getNU();
 }
 
+// The whole machine: one evaluation and one constrained RK-Merson step of 1e-7 s.
+void sceneEval(benchmark::State& bs, const std::string& file) {
+  SceneBench b(file);
+  SimTK::State s = b.scene->getInitialState();
+  for (auto _ : bs) {
+    s.updQ()[0] += 1e-15;
+    b.scene->getSystem().realize(s, SimTK::Stage::Acceleration);
+    benchmark::DoNotOptimize(s.getUDot()[0]);
+  }
+  bs.counters["nu"] = s.getNU();
+}
+void sceneStep(benchmark::State& bs, const std::string& file) {
+  SceneBench b(file);
+  SimTK::RungeKuttaMersonIntegrator integ(b.scene->getSystem());
+  integ.setFixedStepSize(1e-7);
+  integ.setConstraintTolerance(1e-8);
+  integ.initialize(b.scene->getInitialState());
+  for (auto _ : bs) {
+    integ.stepTo(integ.getTime() + 1e-7);
+    benchmark::DoNotOptimize(integ.getState().getQ()[0]);
+  }
+  bs.counters["nu"] = b.scene->getInitialState().getNU();
+}
+
 void BM_RodEval(benchmark::State& bs) { eval(bs, *makeRod(static_cast<int>(bs.range(0)))); }
+void BM_ModalRodEval(benchmark::State& bs) { eval(bs, *makeModalRod(static_cast<int>(bs.range(0)))); }
+void BM_ModalRodStep(benchmark::State& bs) { step(bs, *makeModalRod(static_cast<int>(bs.range(0)))); }
+void BM_ModalShaftEval(benchmark::State& bs) { eval(bs, *makeShaft(40, static_cast<int>(bs.range(0)))); }
+void BM_ModalShaftStep(benchmark::State& bs) { step(bs, *makeShaft(40, static_cast<int>(bs.range(0)))); }
+void BM_SceneNodesEval(benchmark::State& bs) { sceneEval(bs, "paper_coupled.toml"); }
+void BM_SceneModalEval(benchmark::State& bs) { sceneEval(bs, "paper_coupled_modal.toml"); }
+void BM_SceneNodesStep(benchmark::State& bs) { sceneStep(bs, "paper_coupled.toml"); }
+void BM_SceneModalStep(benchmark::State& bs) { sceneStep(bs, "paper_coupled_modal.toml"); }
 void BM_RodStep(benchmark::State& bs) { step(bs, *makeRod(static_cast<int>(bs.range(0)))); }
 void BM_ShaftEval(benchmark::State& bs) { eval(bs, *makeShaft(static_cast<int>(bs.range(0)))); }
 void BM_ShaftStep(benchmark::State& bs) { step(bs, *makeShaft(static_cast<int>(bs.range(0)))); }
@@ -94,5 +164,13 @@ BENCHMARK(BM_RodEval)->RangeMultiplier(2)->Range(2, 64)->Unit(benchmark::kMicros
 BENCHMARK(BM_RodStep)->RangeMultiplier(2)->Range(2, 64)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ShaftEval)->RangeMultiplier(2)->Range(2, 64)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ShaftStep)->RangeMultiplier(2)->Range(2, 64)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ModalRodEval)->RangeMultiplier(2)->Range(2, 16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ModalRodStep)->RangeMultiplier(2)->Range(2, 16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ModalShaftEval)->RangeMultiplier(2)->Range(2, 16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ModalShaftStep)->RangeMultiplier(2)->Range(2, 16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SceneNodesEval)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SceneModalEval)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SceneNodesStep)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SceneModalStep)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -14,8 +14,11 @@ e = max_t |v - v_ref| / max_t |v_ref| over the 1e-4 s output rows (tip v in the
 paper's rod frame). Then, for each side, the cheapest run with e <= 1e-3 is
 taken, and the script prints CPU(Simbody) / 0.2 s and CPU(RK4) / CPU(Simbody).
 
-usage: goal_harness.py FLEXMECH REFERENCE_RUN SCENE_DIR WORKDIR REPORTDIR
-       [--candidates 'label|override;override' ...]  (default: the list below)
+With --modal the Simbody side is the modal scene (paper_coupled_modal.toml,
+issue 13), its reference the converged modal model of modal_trade.py, and the
+report goes to goal_modal.{md,json}.
+
+usage: goal_harness.py FLEXMECH REFERENCE_RUN SCENE_DIR WORKDIR REPORTDIR [--modal]
 """
 import json
 import math
@@ -41,19 +44,29 @@ CANDIDATES = [
     ("rk-merson fixed 1.2e-5", ['integrator.type="rk-merson"', "integrator.fixed_step=1.2e-5"]),
     ("rk4-fixed (runner) 1e-5", ['integrator.type="rk4-fixed"', "integrator.fixed_step=1e-5"]),
 ]
+MODAL_REFERENCE = ["mechanism.rod.modes=12", "shafts[0].cutoff_hz=10000", "shafts[1].cutoff_hz=10000",
+                   "mechanism.rod.basis_elements=80", "shafts[0].basis_elements=80", "shafts[1].basis_elements=80"]
+MODAL_CANDIDATES = [
+    ("modal scene default (rod 6 modes, shafts 3 kHz, rk-merson 1e-6)", []),
+    ("modal, rk-merson 1e-3", ["integrator.accuracy=1e-3"]),
+    ("modal, rod 8 modes, rk-merson 1e-5", ["mechanism.rod.modes=8", "integrator.accuracy=1e-5"]),
+    ("modal, rod 8 modes, rk4-fixed 1e-4", ["mechanism.rod.modes=8", 'integrator.type="rk4-fixed"',
+                                            "integrator.fixed_step=1e-4"]),
+]
 
 
 def main(argv):
     args = [a for a in argv[1:] if not a.startswith("--")]
     flexmech, reference_run, scene_dir, work, report = args[:5]
+    modal = "--modal" in argv
     os.makedirs(report, exist_ok=True)
     wp.CPU_LIMIT = 600.0
-    scene = os.path.join(scene_dir, "paper_coupled.toml")
+    scene = os.path.join(scene_dir, "paper_coupled_modal.toml" if modal else "paper_coupled.toml")
     t0 = time.time()
-    ref = wp.run_flexmech(flexmech, scene, os.path.join(work, "goal_simbody_ref"),
-                          [f"integrator.accuracy={REF_ACCURACY}"], DURATION)
+    ref = wp.run_flexmech(flexmech, scene, os.path.join(work, "goal_simbody_ref" + ("_modal" if modal else "")),
+                          (MODAL_REFERENCE if modal else []) + [f"integrator.accuracy={REF_ACCURACY}"], DURATION)
     rows = []
-    for label, ov in CANDIDATES:
+    for label, ov in (MODAL_CANDIDATES if modal else CANDIDATES):
         r = wp.run_flexmech(flexmech, scene, os.path.join(work, "goal_" + label.replace(" ", "_").replace("(", "")
                                                           .replace(")", "")), ov, DURATION)
         e = wp.rel_error(r, ref, DURATION)
@@ -92,8 +105,12 @@ def main(argv):
                   f"Cheapest hand-rolled RK4 within {TARGET:g}: {k['label']}, {k['cpu']:.2f} s CPU.",
                   f"Ratio CPU(RK4) / CPU(Simbody) = {k['cpu'] / s['cpu']:.2f} (goal: >= 20)."]
     print("\n".join(lines[-3:]))
-    json.dump(result, open(os.path.join(report, "goal.json"), "w"), indent=1, default=str)
-    open(os.path.join(report, "goal.md"), "w").write("\n".join(lines) + "\n")
+    stem = "goal_modal" if modal else "goal"
+    if modal:
+        lines[2] = "Simbody side: the modal scene; its reference the converged modal model (" + ", ".join(MODAL_REFERENCE) + \
+                   "). " + lines[2]
+    json.dump(result, open(os.path.join(report, stem + ".json"), "w"), indent=1, default=str)
+    open(os.path.join(report, stem + ".md"), "w").write("\n".join(lines) + "\n")
     return 0
 
 

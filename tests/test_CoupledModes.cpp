@@ -273,3 +273,85 @@ TEST(CoupledModes, SceneFileGivesTheSameModesAsTheAssembledModel) {
     EXPECT_EQ(a[k].location, b[k].location) << "mode " << k + 1;
   }
 }
+
+// Issue 13: the modal rod (rocker plus 6 modes and the pin's static shapes at
+// l_g, on a 40-element consistent basis) with its crank held still at several
+// crank angles, so that the pin sits at several stations s around l_g (the
+// paper's crank, l_c = 0.01 l_g), against the full consistent-mass model of the
+// same mesh held at s: in plane hinged at A and supported at s (v = 0), out of
+// plane clamped at A and at s (w = beta = 0, the rotational condition).
+//  - In plane (the rocker takes the support): the first two modes within 0.1 %
+//    at every s.
+//  - Out of plane the joint is a clamp at a moving station, which shapes at l_g
+//    represent exactly only at s = l_g: there, with the static corrections
+//    unscaled, the first out-of-plane mode within 0.1 %. Measured, and stated in
+//    FlexibleRod.h: 6 mm away it is 2.7 % stiff; the default mass scaling of the
+//    static corrections (ModalCarriers.h) moves it 0.5-0.6 % low at s = l_g. The
+//    tip v of the paper's scenes is in plane (modal_trade.md).
+TEST(CoupledModes, ModalRodMatchesTheFullModelAtSeveralPinPositions) {
+  for (bool scaled : {false, true}) {
+    fm::QuickReturnOptions o;
+    o.rod.representation = fm::BeamRepresentation::Modal;
+    o.rod.modal.modes = 6;
+    if (!scaled) o.rod.modal.staticCorrectionFrequency = 1e9;  // no mass scaling
+    const RodAlone rig(o);
+    const fm::FlexibleRod& rod = rig.mech->getRod();
+    for (double phi0 : {0.0, 1.2, 2.5}) {
+      const fm::CoupledModalAnalysis analysis(rig.system, *rig.mech);
+      const SimTK::State op = analysis.calcOperatingPoint(phi0, 0.0);
+      const double s = rig.mech->calcJointState(op).station;
+      std::vector<double> stations = rod.getNodeStations();
+      if (std::abs(s - *std::lower_bound(stations.begin(), stations.end(), s)) > 1e-9)
+        stations.insert(std::upper_bound(stations.begin(), stations.end(), s), s);
+      const fm::BeamModel model(stations, std::vector<fm::BeamProperties>(stations.size() - 1, rod.getNodeElements().front()));
+      const int at = model.findNode(s, 1e-8);
+      ASSERT_GE(at, 0);
+      // The modal model's modes split by plane: a mode is out of plane when the
+      // out-of-plane carriers hold most of its kinetic energy.
+      std::vector<double> inPlane, outOfPlane;
+      const fm::ConstrainedLinearization L = analysis.linearize(phi0, 0.0);
+      const fm::ModalCarriers& outBlock = rod.getModalBlocks().back();  // in plane first, then out of plane
+      std::vector<int> outIndex;
+      for (int k = 0; k < outBlock.getNumCoordinates(); ++k) outIndex.push_back(int(outBlock.getCarrier(k).getFirstUIndex(op)));
+      for (const fm::CoupledMode& m : analysis.calcModes(L)) {
+        if (m.dampedFrequency <= 1) continue;
+        double out = 0, all = 0;
+        for (Eigen::Index i = 0; i < m.coordinates.size(); ++i) {
+          const double e = L.M(i, i) * std::norm(m.coordinates(i));
+          all += e;
+          if (std::find(outIndex.begin(), outIndex.end(), int(i)) != outIndex.end()) out += e;
+        }
+        (out > 0.5 * all ? outOfPlane : inPlane).push_back(m.dampedFrequency);
+      }
+      std::vector<double> exactIn, exactOut;
+      for (bool plane : {true, false}) {
+        fm::BeamModel m = model;
+        if (plane) {
+          m.setCarriedDofs({fm::Uy, fm::Rz});
+          m.fix(0, fm::Uy);
+          m.fix(at, fm::Uy);
+        } else {
+          m.setCarriedDofs({fm::Uz, fm::Ry});
+          m.fix(0, {fm::Uz, fm::Ry});
+          m.fix(at, {fm::Uz, fm::Ry});
+        }
+        const fm::SystemMatrices sys = m.assemble(fm::MassRepresentation::Consistent);
+        const Eigen::VectorXd w = fm::calcUndampedModes(sys.M, sys.K).omega;
+        for (int k = 0; k < 3; ++k) (plane ? exactIn : exactOut).push_back(w(k));
+      }
+      ASSERT_GE(inPlane.size(), 2u);
+      ASSERT_GE(outOfPlane.size(), 1u);
+      for (int k = 0; k < 2; ++k) {
+        std::printf("%s, phi0 %.2f, s = %.5f m, in-plane mode %d: modal %.3f Hz, full %.3f Hz (%+.4f %%)\n",
+                    scaled ? "scaled" : "unscaled", phi0, s, k + 1, hz(inPlane[k]), hz(exactIn[k]),
+                    100 * (inPlane[k] / exactIn[k] - 1));
+        EXPECT_NEAR(inPlane[k] / exactIn[k], 1.0, 1e-3) << "phi0 " << phi0 << " in-plane mode " << k + 1;
+      }
+      std::printf("%s, phi0 %.2f, s = %.5f m, out-of-plane mode 1: modal %.3f Hz, full %.3f Hz (%+.4f %%)\n",
+                  scaled ? "scaled" : "unscaled", phi0, s, hz(outOfPlane[0]), hz(exactOut[0]),
+                  100 * (outOfPlane[0] / exactOut[0] - 1));
+      if (!scaled && std::abs(s - o.pivotDistance) < 1e-4)
+        EXPECT_NEAR(outOfPlane[0] / exactOut[0], 1.0, 1e-3) << "phi0 " << phi0;
+    }
+  }
+}

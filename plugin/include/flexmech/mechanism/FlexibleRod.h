@@ -68,6 +68,13 @@ modal rod are that model's nodes, so every station of the description is one):
                          residual static shapes of a unit force and moment at
                          l_g, where the joint holds w and beta. Carriers slide
                          along F_z at A: no coupling with the rocking.
+  measured (test_CoupledModes, crank held, paper's crank): in-plane modes
+             within 0.03 % wherever the pin sits; out of plane the joint is
+             a clamp at a moving station, which shapes at l_g represent
+             exactly only there: the first out-of-plane mode is 2.7 % stiff
+             with the pin 6 mm away, and the static corrections' mass scaling
+             (ModalCarriers.h) lowers it by 0.6 %. The paper's tip v is in
+             plane. Static shapes over the joint's range would narrow it.
   neglected: axial deflection u (the first axial mode is 7.8e3 rad/s, and the
              paper frame's tip u is a second-order frame term), torsion,
              geometric stiffening, the rotary inertia's coupling with the

@@ -29,15 +29,9 @@ add_library(flexmech
   src/simbody/PowerMeter.cpp
 )
 add_library(flexmech::flexmech ALIAS flexmech)
-# Debian's libSimTKcommon 3.7 is built without NDEBUG, and SimTK's StateImpl.h
-# changes the layout of CacheEntryInfo under NDEBUG: a translation unit that
-# instantiates State's inline functions with -DNDEBUG (any Release build) gets
-# a different layout from the library's and crashes in realizeTopology
-# (ListOfDependents::notePrerequisiteChange). So every consumer of the flexmech
-# headers (which include Simbody's) compiles with NDEBUG undefined; Eigen's
-# assertions stay off in optimized builds through EIGEN_NO_DEBUG.
-target_compile_options(flexmech PUBLIC -UNDEBUG)
-target_compile_definitions(flexmech PUBLIC $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:EIGEN_NO_DEBUG>)
+# No compile option reaches consumers: the NDEBUG layout problem of Debian's
+# Simbody is handled where flexmech includes Simbody's headers
+# (include/flexmech/simbody/SimbodyHeaders.h).
 target_include_directories(flexmech PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

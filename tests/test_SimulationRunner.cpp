@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 #include "flexmech/run/ProgressBar.h"
 #include "flexmech/run/SimulationRunner.h"
 

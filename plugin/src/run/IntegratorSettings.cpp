@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "SimTKmath.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 
 namespace flexmech {
 

@@ -10,7 +10,7 @@
 // Simbody's own accessors.
 #include <vector>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 
 namespace flexmech::detail {
 

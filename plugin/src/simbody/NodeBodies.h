@@ -2,7 +2,7 @@
 // What FlexibleShaft and FlexibleRod share in building node bodies (private to
 // the library): the rotated mobilizer frame, node inertia as Simbody mass
 // properties, and the trivial functions of FunctionBased mobilizers.
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 #include "flexmech/element/NodeMass.h"
 
 namespace flexmech::detail {

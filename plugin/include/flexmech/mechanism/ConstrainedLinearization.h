@@ -42,7 +42,7 @@ Assumptions (frozen-time linearization):
 */
 #include <Eigen/Core>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 
 namespace flexmech {
 

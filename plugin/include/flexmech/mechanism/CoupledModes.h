@@ -56,7 +56,7 @@ Measured (test_CoupledModes; validation/reports/coupled_modes for the tables):
 */
 #include <vector>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 #include "flexmech/element/ModalSolver.h"
 #include "flexmech/mechanism/ConstrainedLinearization.h"
 #include "flexmech/mechanism/QuickReturnMechanism.h"

@@ -18,7 +18,7 @@ Two ways to mount it:
           sliding joint moves the pin with the station (SlidingJoint.h) and the
           crank's inertia joins the shaft (QuickReturnMechanism.h).
 */
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 
 namespace flexmech {
 

@@ -81,7 +81,7 @@ planes together.
 #include <string>
 #include <vector>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 #include "flexmech/element/BeamModel.h"
 #include "flexmech/element/BeamProperties.h"
 #include "flexmech/element/NodeMass.h"

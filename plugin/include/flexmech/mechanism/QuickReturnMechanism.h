@@ -33,7 +33,7 @@ Probes
 */
 #include <memory>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 #include "flexmech/element/ModalSolver.h"
 #include "flexmech/mechanism/ConstrainedLinearization.h"
 #include "flexmech/mechanism/Crank.h"

@@ -77,7 +77,7 @@ body and its six slaving equations: Simbody's constrained dynamics costs about
 one O(n) pass per constraint equation. The crank then has no body of its own;
 QuickReturnMechanism.h puts its inertia on the shaft.
 */
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 #include "flexmech/mechanism/FlexibleRod.h"
 #include "flexmech/mechanism/RodCenterline.h"
 #include "flexmech/simbody/FlexibleShaft.h"

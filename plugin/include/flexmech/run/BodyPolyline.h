@@ -10,7 +10,7 @@ motion (VtkSeriesWriter, PolylineDecorations) draw these.
 #include <utility>
 #include <vector>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 
 namespace flexmech {
 

@@ -73,7 +73,7 @@ with an uncoupled mechanism needs no shafts.
 #include <string>
 #include <vector>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 #include "flexmech/run/SimulationRunner.h"
 #include "flexmech/run/VtkSeriesWriter.h"
 #include "flexmech/scene/SceneReader.h"

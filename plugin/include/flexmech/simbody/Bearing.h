@@ -30,7 +30,7 @@ Ground, and then d = (V, W) exactly.
 */
 #include <Eigen/Core>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 #include "flexmech/simbody/FlexibleShaft.h"
 #include "flexmech/simbody/LinearForce.h"
 

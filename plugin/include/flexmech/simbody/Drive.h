@@ -21,7 +21,7 @@ Units: rad/s, N m, W.
 */
 #include <vector>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 #include "flexmech/simbody/FlexibleShaft.h"
 #include "flexmech/simbody/LinearForce.h"
 

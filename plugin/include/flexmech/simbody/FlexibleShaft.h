@@ -117,7 +117,7 @@ getNodeBody throws for them.
 #include <utility>
 #include <vector>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 #include "flexmech/element/BeamModel.h"
 #include "flexmech/element/BeamProperties.h"
 #include "flexmech/element/NodeMass.h"

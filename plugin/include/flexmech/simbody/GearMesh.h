@@ -39,7 +39,7 @@ delta); small displacements.
 #include <Eigen/Core>
 #include <vector>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 #include "flexmech/simbody/FlexibleShaft.h"
 #include "flexmech/simbody/LinearForce.h"
 

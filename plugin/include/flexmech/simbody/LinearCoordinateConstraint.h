@@ -12,7 +12,7 @@ Used to slave a modal shaft's station body to its modal coordinates
 */
 #include <vector>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 
 namespace flexmech {
 

@@ -18,7 +18,7 @@ coordinate and a speed.
 #include <Eigen/Core>
 #include <vector>
 
-#include "simbody/internal/common.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 
 namespace flexmech {
 

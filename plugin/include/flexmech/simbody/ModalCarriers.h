@@ -45,7 +45,7 @@ second-order term in the deflection rates).
 #include <string>
 #include <vector>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 #include "flexmech/element/ModalBasis.h"
 #include "flexmech/simbody/BeamRepresentation.h"
 #include "flexmech/simbody/NodeLink.h"

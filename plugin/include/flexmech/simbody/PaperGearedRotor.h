@@ -31,7 +31,7 @@ Assumptions, each a gap of the paper (NOTES.md):
 #include <memory>
 #include <vector>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 #include "flexmech/simbody/Bearing.h"
 #include "flexmech/simbody/Drive.h"
 #include "flexmech/simbody/FlexibleShaft.h"

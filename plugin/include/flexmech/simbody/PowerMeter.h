@@ -15,7 +15,7 @@ Use: energy balance checks, E(0) - E(t) = E_meter(t) for the dissipated power.
 */
 #include <functional>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 
 namespace flexmech {
 

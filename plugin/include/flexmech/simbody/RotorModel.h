@@ -43,7 +43,7 @@ spin for both shafts.
 #include <functional>
 #include <vector>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 #include "flexmech/element/ModalSolver.h"
 #include "flexmech/simbody/Bearing.h"
 #include "flexmech/simbody/Drive.h"

@@ -26,7 +26,7 @@ Units: N, N m per coordinate; potential energy J. No structural damping
 #include <string>
 #include <vector>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 #include "flexmech/element/Dofs.h"
 #include "flexmech/simbody/LinearForce.h"
 #include "flexmech/simbody/NodeLink.h"

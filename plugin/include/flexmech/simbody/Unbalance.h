@@ -13,7 +13,7 @@ Used for a modal shaft's crank (QuickReturnMechanism.h), whose inertia joins
 the shaft as a disk and whose eccentric mass centre is this unbalance. Its
 power is not part of the system's mechanical energy.
 */
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 #include "flexmech/simbody/FlexibleShaft.h"
 
 namespace flexmech {

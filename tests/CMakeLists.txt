@@ -151,3 +151,6 @@ if(FLEXMECH_BUILD_VALIDATION)
   set_tests_properties(ParameterStudy.ReducedClaimsKeepTheirVerdicts PROPERTIES
                        LABELS "study;no-sanitize" TIMEOUT 900 PROCESSORS 2)
 endif()
+# Every public header under `using namespace SimTK;` and flexmech's using-directive,
+# with the API's fixed-size Eigen types used after the directive (issue 16).
+flexmech_add_simbody_test(test_PublicApiUnderUsingNamespaceSimTK flexmech_scene)

@@ -201,7 +201,7 @@ TEST(BeamModel, AssemblyEliminatesAndAddsParts) {
   EXPECT_DOUBLE_EQ(s.C(s.indexOf(4, Uz), s.indexOf(4, Uz)), 3000);
   // expandToNodes puts reduced values back on (node, dof) and zeros on eliminated dofs.
   Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(s.M.rows(), 1, s.M.rows());
-  const Matrix full = s.expandToNodes(q, 5);
+  const MatrixXd full = s.expandToNodes(q, 5);
   EXPECT_EQ(full(0, Uy), 0.0);
   EXPECT_EQ(full(3, Rx), q(s.indexOf(3, Rx)));
 }

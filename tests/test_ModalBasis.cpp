@@ -40,8 +40,8 @@ BeamModel rodModel(int elements, std::vector<double> required = {kPivot}) {
 }
 
 // Lowest generalized eigenvalues of (K, M) as frequencies [rad/s].
-Eigen::VectorXd frequencies(const Matrix& M, const Matrix& K) {
-  Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> s(K, M);
+Eigen::VectorXd frequencies(const MatrixXd& M, const MatrixXd& K) {
+  Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> s(K, M);
   return s.eigenvalues().cwiseMax(0.0).cwiseSqrt();
 }
 }  // namespace
@@ -65,9 +65,9 @@ TEST(ModalBasis, KeptModesExactAndStaticCorrectionsExact) {
   ASSERT_EQ(b.getNumCoordinates(), 5);
   EXPECT_EQ(b.getNumStaticCorrections(), 2);
   // M_r = 1, K_r = diag(omega^2), kept modes exact.
-  const Matrix& Phi = b.getShapes();
-  EXPECT_LT((Phi.transpose() * s.M * Phi - Matrix::Identity(5, 5)).norm(), 1e-10);
-  const Matrix Kr = Phi.transpose() * s.K * Phi;
+  const MatrixXd& Phi = b.getShapes();
+  EXPECT_LT((Phi.transpose() * s.M * Phi - MatrixXd::Identity(5, 5)).norm(), 1e-10);
+  const MatrixXd Kr = Phi.transpose() * s.K * Phi;
   EXPECT_LT((Kr - b.calcReducedStiffness()).norm(), 1e-9 * Kr.norm());
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(b.getFrequencies()(k) / full(k), 1.0, 1e-10) << k;
   // Static correction shapes are Rayleigh-Ritz vectors: above the kept modes.
@@ -110,7 +110,7 @@ Eigen::Vector3d movingSupportErrors(double d, int modes) {
   const ModalBasis basis(c, o);
   // Ritz vectors on the hinged model's coordinates: the rigid rotation, then the modes.
   const Eigen::Index n = h.M.rows();
-  Matrix R = Matrix::Zero(n, 1 + basis.getNumCoordinates());
+  MatrixXd R = MatrixXd::Zero(n, 1 + basis.getNumCoordinates());
   for (Eigen::Index i = 0; i < n; ++i) {
     const NodeDof& q = h.coordinates[i];
     R(i, 0) = q.dof == Uy ? hinged.getStation(q.node) : 1.0;
@@ -118,8 +118,8 @@ Eigen::Vector3d movingSupportErrors(double d, int modes) {
     if (j >= 0) R.row(i).tail(basis.getNumCoordinates()) = basis.getShapes().row(j);
   }
   // Impose v(s) = 0 through the null space of that row.
-  Eigen::FullPivLU<Matrix> lu(Matrix(R.row(h.indexOf(at, Uy))));
-  const Matrix Z = R * lu.kernel();
+  Eigen::FullPivLU<MatrixXd> lu(MatrixXd(R.row(h.indexOf(at, Uy))));
+  const MatrixXd Z = R * lu.kernel();
   const Eigen::VectorXd reduced = frequencies(Z.transpose() * h.M * Z, Z.transpose() * h.K * Z);
   BeamModel supported = hinged;
   supported.fix(at, Uy);
@@ -171,7 +171,7 @@ TEST(ModalBasis, GyroscopicRotorEigenvaluesBelowCutoff) {
   o.cutoff = cutoff;
   const ModalBasis basis(s, o);
   const Eigen::Index n = basis.getNumCoordinates();
-  const Matrix I = Matrix::Identity(n, n);
+  const MatrixXd I = MatrixXd::Identity(n, n);
     const auto full = calcSpinningModes(s, spin);
     const auto reduced = calcStateSpaceModes(I, basis.getReducedDamping() + spin * basis.getReducedGyroscopic(),
                                              basis.calcReducedStiffness());
@@ -205,8 +205,8 @@ TEST(ModalBasis, PublishedBenchmarkFriswellExample591FromItsOwnMesh) {
   const ModalBasis basis(s, o);
   EXPECT_LT(basis.getNumCoordinates(), static_cast<int>(s.M.rows()));
   const Eigen::Index n = basis.getNumCoordinates();
-  const Matrix I = Matrix::Identity(n, n);
-  const auto still = calcStateSpaceModes(I, Matrix::Zero(n, n), basis.calcReducedStiffness());
+  const MatrixXd I = MatrixXd::Identity(n, n);
+  const auto still = calcStateSpaceModes(I, MatrixXd::Zero(n, n), basis.calcReducedStiffness());
   for (int k = 0; k < 3; ++k) {
     EXPECT_NEAR(still[2 * k].dampedFrequency / B::at0rpm[k], 1.0, 1e-3) << "0 rpm mode " << k + 1;
     EXPECT_NEAR(still[2 * k + 1].dampedFrequency / B::at0rpm[k], 1.0, 1e-3) << "0 rpm mode " << k + 1;

@@ -14,7 +14,7 @@ using namespace flexmech;
 
 TEST(ModalSolver, DampedOscillator) {
   const double m = 2.0, k = 800.0, c = 8.0;
-  Matrix M(1, 1), K(1, 1), C(1, 1);
+  MatrixXd M(1, 1), K(1, 1), C(1, 1);
   M << m; K << k; C << c;
   const auto modes = calcStateSpaceModes(M, C, K);
   ASSERT_EQ(modes.size(), 1u);
@@ -25,7 +25,7 @@ TEST(ModalSolver, DampedOscillator) {
 }
 
 TEST(ModalSolver, OverdampedRootsAreReal) {
-  Matrix M(1, 1), K(1, 1), C(1, 1);
+  MatrixXd M(1, 1), K(1, 1), C(1, 1);
   M << 1; K << 1; C << 4;  // zeta = 2: roots -2 +- sqrt(3)
   const auto modes = calcStateSpaceModes(M, C, K);
   ASSERT_EQ(modes.size(), 2u);
@@ -37,14 +37,14 @@ TEST(ModalSolver, OverdampedRootsAreReal) {
 TEST(ModalSolver, TwoMassChainUndamped) {
   // Ground - k - m - k - m: omega^2 = (3 -+ sqrt5)/2 k/m.
   const double m = 1.5, k = 600;
-  Matrix M = Matrix::Identity(2, 2) * m, K(2, 2);
+  MatrixXd M = MatrixXd::Identity(2, 2) * m, K(2, 2);
   K << 2 * k, -k, -k, k;
   const UndampedModes modes = calcUndampedModes(M, K);
   EXPECT_NEAR(modes.omega(0), std::sqrt((3 - std::sqrt(5.0)) / 2 * k / m), 1e-12);
   EXPECT_NEAR(modes.omega(1), std::sqrt((3 + std::sqrt(5.0)) / 2 * k / m), 1e-12);
   // M-orthonormal shapes.
-  EXPECT_LT((modes.shapes.transpose() * M * modes.shapes - Matrix::Identity(2, 2)).norm(), 1e-12);
-  const auto complexModes = calcStateSpaceModes(M, Matrix::Zero(2, 2), K);
+  EXPECT_LT((modes.shapes.transpose() * M * modes.shapes - MatrixXd::Identity(2, 2)).norm(), 1e-12);
+  const auto complexModes = calcStateSpaceModes(M, MatrixXd::Zero(2, 2), K);
   EXPECT_NEAR(complexModes[1].dampedFrequency, modes.omega(1), 1e-10);
 }
 
@@ -53,7 +53,7 @@ TEST(ModalSolver, SpinningDiskTiltWhirl) {
   // I_D w^2 -+ I_P Omega w - k_t = 0: forward w_f = (I_P Omega + sqrt((I_P Omega)^2 + 4 I_D k_t)) / (2 I_D),
   // backward w_b = (-I_P Omega + sqrt(...)) / (2 I_D).
   const double Ip = 0.0018, Id = 0.0009, kt = 2.0e4, spin = 3000;
-  Matrix M = Matrix::Zero(2, 2), G = Matrix::Zero(2, 2), K = Matrix::Identity(2, 2) * kt;
+  MatrixXd M = MatrixXd::Zero(2, 2), G = MatrixXd::Zero(2, 2), K = MatrixXd::Identity(2, 2) * kt;
   M(0, 0) = M(1, 1) = Id;
   G(0, 1) = Ip;  // [Ry, Rz] as in RigidDisk::calcGyroscopic
   G(1, 0) = -Ip;
@@ -76,7 +76,7 @@ TEST(ModalSolver, MasslessCoordinatesAreCondensed) {
   // Ground - k1 - m - k2 - (massless point) - k3 - ground: the massless point is a
   // series spring, omega^2 = (k1 + k2 k3 / (k2 + k3)) / m.
   const double m = 3.0, k1 = 100, k2 = 200, k3 = 600;
-  Matrix M = Matrix::Zero(2, 2), K(2, 2);
+  MatrixXd M = MatrixXd::Zero(2, 2), K(2, 2);
   M(0, 0) = m;
   K << k1 + k2, -k2, -k2, k2 + k3;
   const double exact = std::sqrt((k1 + k2 * k3 / (k2 + k3)) / m);
@@ -84,18 +84,18 @@ TEST(ModalSolver, MasslessCoordinatesAreCondensed) {
   ASSERT_EQ(modes.omega.size(), 1);
   EXPECT_NEAR(modes.omega(0), exact, 1e-12 * exact);
   EXPECT_NEAR(modes.shapes(1, 0) / modes.shapes(0, 0), k2 / (k2 + k3), 1e-12);  // static relation
-  EXPECT_NEAR(calcStateSpaceModes(M, Matrix::Zero(2, 2), K)[0].dampedFrequency, exact, 1e-12 * exact);
+  EXPECT_NEAR(calcStateSpaceModes(M, MatrixXd::Zero(2, 2), K)[0].dampedFrequency, exact, 1e-12 * exact);
 }
 
 TEST(ModalSolver, RejectsMassWithoutStiffnessOrDefiniteness) {
-  Matrix M = Matrix::Zero(2, 2), K = Matrix::Zero(2, 2);
+  MatrixXd M = MatrixXd::Zero(2, 2), K = MatrixXd::Zero(2, 2);
   M(0, 0) = 1;
   K(0, 0) = 1;  // the massless coordinate has no stiffness either
   EXPECT_THROW(calcUndampedModes(M, K), std::runtime_error);
-  Matrix Msing(2, 2);
+  MatrixXd Msing(2, 2);
   Msing << 1, 1, 1, 1;  // singular but no zero row: not a massless coordinate
-  EXPECT_THROW(calcUndampedModes(Msing, Matrix::Identity(2, 2)), std::runtime_error);
-  EXPECT_THROW(calcStateSpaceModes(Msing, Matrix::Zero(2, 2), Matrix::Identity(2, 2)), std::runtime_error);
+  EXPECT_THROW(calcUndampedModes(Msing, MatrixXd::Identity(2, 2)), std::runtime_error);
+  EXPECT_THROW(calcStateSpaceModes(Msing, MatrixXd::Zero(2, 2), MatrixXd::Identity(2, 2)), std::runtime_error);
 }
 
 TEST(ModalSolver, SpinningSimplySupportedShaftWhirl) {

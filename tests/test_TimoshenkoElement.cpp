@@ -196,12 +196,12 @@ TEST(TimoshenkoElement, RigidBodyNullSpaceAndKineticEnergy) {
 TEST(TimoshenkoElement, PaperDofOrders) {
   const TimoshenkoElement e(0.0635, shaftProperties());
   const Matrix12 K = e.calcStiffness();
-  const Matrix Ks = selectElementDofs(K, kPaperShaftOrder);  // [V W B Gamma alpha] x 2
+  const MatrixXd Ks = selectElementDofs(K, kPaperShaftOrder);  // [V W B Gamma alpha] x 2
   ASSERT_EQ(Ks.rows(), 10);
   EXPECT_EQ(Ks(0, 5), K(Uy, 6 + Uy));  // V_i with V_{i+1}
   EXPECT_EQ(Ks(3, 0), K(Rz, Uy));      // Gamma_i with V_i
   EXPECT_EQ(Ks(4, 9), K(Rx, 6 + Rx));  // alpha_i with alpha_{i+1}
-  const Matrix Kr = selectElementDofs(K, kPaperRodOrder);  // [u v w beta gamma] x 2
+  const MatrixXd Kr = selectElementDofs(K, kPaperRodOrder);  // [u v w beta gamma] x 2
   EXPECT_EQ(Kr(0, 5), K(Ux, 6 + Ux));
   EXPECT_EQ(Kr(3, 2), K(Ry, Uz));
 }

@@ -14,8 +14,8 @@ int SystemMatrices::indexOf(int node, int dof) const {
   return -1;
 }
 
-Matrix SystemMatrices::expandToNodes(const Eigen::VectorXd& reduced, int numNodes) const {
-  Matrix full = Matrix::Zero(numNodes, kDofsPerNode);
+MatrixXd SystemMatrices::expandToNodes(const Eigen::VectorXd& reduced, int numNodes) const {
+  MatrixXd full = MatrixXd::Zero(numNodes, kDofsPerNode);
   for (size_t i = 0; i < coordinates.size(); ++i)
     full(coordinates[i].node, coordinates[i].dof) = reduced(static_cast<Eigen::Index>(i));
   return full;
@@ -140,7 +140,7 @@ void BeamModel::setCarriedDofs(std::vector<int> dofs) {
 SystemMatrices BeamModel::assembleFull(MassRepresentation rep) const {
   const int n = kDofsPerNode * getNumNodes();
   SystemMatrices s;
-  s.M = s.K = s.C = s.G = Matrix::Zero(n, n);
+  s.M = s.K = s.C = s.G = MatrixXd::Zero(n, n);
   for (int e = 0; e < getNumElements(); ++e) {
     const int o = kDofsPerNode * e;  // element e joins nodes e and e+1: contiguous block
     s.K.block<12, 12>(o, o) += elements_[e].calcStiffness();
@@ -176,8 +176,8 @@ SystemMatrices BeamModel::assemble(MassRepresentation rep) const {
     }
   }
   const int m = static_cast<int>(keep.size());
-  auto reduce = [&](const Matrix& A) {
-    Matrix R(m, m);
+  auto reduce = [&](const MatrixXd& A) {
+    MatrixXd R(m, m);
     for (int i = 0; i < m; ++i)
       for (int j = 0; j < m; ++j) R(i, j) = A(keep[i], keep[j]);
     return R;

@@ -11,7 +11,7 @@ std::string dofName(int dof) {
   return names[dof];
 }
 
-Matrix selectElementDofs(const Matrix12& full, const std::vector<int>& perNodeOrder) {
+MatrixXd selectElementDofs(const Matrix12& full, const std::vector<int>& perNodeOrder) {
   const int n = static_cast<int>(perNodeOrder.size());
   std::vector<int> index;
   for (int node = 0; node < 2; ++node)
@@ -21,7 +21,7 @@ Matrix selectElementDofs(const Matrix12& full, const std::vector<int>& perNodeOr
                                 " is not in 0..5");
       index.push_back(node * kDofsPerNode + dof);
     }
-  Matrix reduced(2 * n, 2 * n);
+  MatrixXd reduced(2 * n, 2 * n);
   for (int i = 0; i < 2 * n; ++i)
     for (int j = 0; j < 2 * n; ++j) reduced(i, j) = full(index[i], index[j]);
   return reduced;

@@ -21,23 +21,23 @@ double rigidModeThreshold(double omegaMax) { return 1e-6 * omegaMax; }
 namespace {
 // Columns of X made M-orthonormal and then K-diagonal among themselves; columns
 // that are (numerically) dependent are dropped. Frequencies ascending.
-void diagonalize(const Matrix& X, const Matrix& M, const Matrix& K, Matrix& shapes, Eigen::VectorXd& omega) {
+void diagonalize(const MatrixXd& X, const MatrixXd& M, const MatrixXd& K, MatrixXd& shapes, Eigen::VectorXd& omega) {
   if (X.cols() == 0) {
-    shapes = Matrix(X.rows(), 0);
+    shapes = MatrixXd(X.rows(), 0);
     omega = Eigen::VectorXd(0);
     return;
   }
-  Eigen::SelfAdjointEigenSolver<Matrix> gram(X.transpose() * M * X);
+  Eigen::SelfAdjointEigenSolver<MatrixXd> gram(X.transpose() * M * X);
   const Eigen::VectorXd& s = gram.eigenvalues();
   const double keep = 1e-9 * s.maxCoeff();
   std::vector<int> independent;
   for (Eigen::Index i = 0; i < s.size(); ++i)
     if (s(i) > keep) independent.push_back(static_cast<int>(i));
-  Matrix T(X.cols(), static_cast<Eigen::Index>(independent.size()));
+  MatrixXd T(X.cols(), static_cast<Eigen::Index>(independent.size()));
   for (size_t j = 0; j < independent.size(); ++j)
     T.col(j) = gram.eigenvectors().col(independent[j]) / std::sqrt(s(independent[j]));
-  const Matrix Y = X * T;  // M-orthonormal
-  Eigen::SelfAdjointEigenSolver<Matrix> stiff(Y.transpose() * K * Y);
+  const MatrixXd Y = X * T;  // M-orthonormal
+  Eigen::SelfAdjointEigenSolver<MatrixXd> stiff(Y.transpose() * K * Y);
   shapes = Y * stiff.eigenvectors();
   omega = stiff.eigenvalues().cwiseMax(0.0).cwiseSqrt();
 }
@@ -46,8 +46,8 @@ void diagonalize(const Matrix& X, const Matrix& M, const Matrix& K, Matrix& shap
 ModalBasis::ModalBasis(const SystemMatrices& system, const ModalBasisOptions& options)
     : coordinates_(system.coordinates) {
   options.validate();
-  const Matrix& M = system.M;
-  const Matrix& K = system.K;
+  const MatrixXd& M = system.M;
+  const MatrixXd& K = system.K;
   const UndampedModes all = calcUndampedModes(M, K);
   const Eigen::Index n = all.omega.size();
   if (n == 0) throw std::invalid_argument("modal basis: the basis model has no coordinates");
@@ -75,7 +75,7 @@ ModalBasis::ModalBasis(const SystemMatrices& system, const ModalBasisOptions& op
   numNormal_ = kept - first;
 
   // Residual static shapes of the listed unit loads, from the dropped elastic modes.
-  Matrix residual(M.rows(), static_cast<Eigen::Index>(options.staticCorrections.size()));
+  MatrixXd residual(M.rows(), static_cast<Eigen::Index>(options.staticCorrections.size()));
   for (size_t j = 0; j < options.staticCorrections.size(); ++j) {
     const NodeDof& at = options.staticCorrections[j];
     const int i = system.indexOf(at.node, at.dof);
@@ -87,7 +87,7 @@ ModalBasis::ModalBasis(const SystemMatrices& system, const ModalBasisOptions& op
       if (all.omega(k) > rigid)
         residual.col(j) += all.shapes.col(k) * (all.shapes(i, k) / (all.omega(k) * all.omega(k)));
   }
-  Matrix correction;
+  MatrixXd correction;
   Eigen::VectorXd correctionOmega;
   diagonalize(residual, M, K, correction, correctionOmega);
 
@@ -97,13 +97,13 @@ ModalBasis::ModalBasis(const SystemMatrices& system, const ModalBasisOptions& op
   omega_.resize(shapes_.cols());
   omega_.head(numNormal_) = all.omega.segment(first, numNormal_);
   omega_.tail(correction.cols()) = correctionOmega;
-  G_ = system.G.size() ? Matrix(shapes_.transpose() * system.G * shapes_) : Matrix::Zero(shapes_.cols(), shapes_.cols());
-  C_ = system.C.size() ? Matrix(shapes_.transpose() * system.C * shapes_) : Matrix::Zero(shapes_.cols(), shapes_.cols());
+  G_ = system.G.size() ? MatrixXd(shapes_.transpose() * system.G * shapes_) : MatrixXd::Zero(shapes_.cols(), shapes_.cols());
+  C_ = system.C.size() ? MatrixXd(shapes_.transpose() * system.C * shapes_) : MatrixXd::Zero(shapes_.cols(), shapes_.cols());
 }
 
 double ModalBasis::getMaxFrequency() const { return omega_.size() ? omega_.maxCoeff() : 0.0; }
 
-Matrix ModalBasis::calcReducedStiffness() const { return omega_.cwiseAbs2().asDiagonal(); }
+MatrixXd ModalBasis::calcReducedStiffness() const { return omega_.cwiseAbs2().asDiagonal(); }
 
 Eigen::RowVectorXd ModalBasis::getRow(int node, int dof) const {
   for (size_t i = 0; i < coordinates_.size(); ++i)

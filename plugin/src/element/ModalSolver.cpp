@@ -18,7 +18,7 @@ const char* toString(Whirl w) {
   return "?";
 }
 
-UndampedModes calcUndampedModes(const Matrix& M, const Matrix& K) {
+UndampedModes calcUndampedModes(const MatrixXd& M, const MatrixXd& K) {
   if (M.rows() != K.rows() || M.rows() != M.cols() || K.rows() != K.cols())
     throw std::invalid_argument("calcUndampedModes: M and K must be square and of equal size");
   // Coordinates without any inertia (rotations of an Euler-Bernoulli beam under
@@ -30,7 +30,7 @@ UndampedModes calcUndampedModes(const Matrix& M, const Matrix& K) {
     (M.row(i).cwiseAbs().maxCoeff() <= 1e-14 * scale ? massless : massive).push_back(static_cast<int>(i));
   const Eigen::Index nm = static_cast<Eigen::Index>(massive.size());
   const Eigen::Index ns = static_cast<Eigen::Index>(massless.size());
-  Matrix Mmm(nm, nm), Kmm(nm, nm), Kms(nm, ns), Kss(ns, ns);
+  MatrixXd Mmm(nm, nm), Kmm(nm, nm), Kms(nm, ns), Kss(ns, ns);
   for (Eigen::Index i = 0; i < nm; ++i) {
     for (Eigen::Index j = 0; j < nm; ++j) {
       Mmm(i, j) = M(massive[i], massive[j]);
@@ -40,27 +40,27 @@ UndampedModes calcUndampedModes(const Matrix& M, const Matrix& K) {
   }
   for (Eigen::Index i = 0; i < ns; ++i)
     for (Eigen::Index j = 0; j < ns; ++j) Kss(i, j) = K(massless[i], massless[j]);
-  Matrix condensation = Matrix::Zero(ns, nm);  // q_s = condensation * q_m
+  MatrixXd condensation = MatrixXd::Zero(ns, nm);  // q_s = condensation * q_m
   if (ns > 0) {
-    Eigen::FullPivLU<Matrix> lu(Kss);
+    Eigen::FullPivLU<MatrixXd> lu(Kss);
     if (!lu.isInvertible())
       throw std::runtime_error("calcUndampedModes: massless coordinates without stiffness "
                                "(a carried dof has neither inertia nor support)");
     condensation = -lu.solve(Kms.transpose());
     Kmm += Kms * condensation;
   }
-  if (Eigen::LLT<Matrix>(Mmm).info() != Eigen::Success)
+  if (Eigen::LLT<MatrixXd>(Mmm).info() != Eigen::Success)
     throw std::runtime_error("calcUndampedModes: the mass matrix is not positive definite "
                              "(a carried dof has no inertia of its own)");
-  Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> solver(0.5 * (Kmm + Kmm.transpose()), Mmm);
+  Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> solver(0.5 * (Kmm + Kmm.transpose()), Mmm);
   if (solver.info() != Eigen::Success)
     throw std::runtime_error("calcUndampedModes: the eigensolver did not converge");
   UndampedModes modes;
   // Rigid-body modes come out as tiny eigenvalues of either sign: clamp at 0.
   modes.omega = solver.eigenvalues().cwiseMax(0.0).cwiseSqrt();
-  modes.shapes = Matrix::Zero(M.rows(), nm);
-  const Matrix& phi = solver.eigenvectors();
-  const Matrix phiS = condensation * phi;
+  modes.shapes = MatrixXd::Zero(M.rows(), nm);
+  const MatrixXd& phi = solver.eigenvectors();
+  const MatrixXd phiS = condensation * phi;
   for (Eigen::Index i = 0; i < nm; ++i) modes.shapes.row(massive[i]) = phi.row(i);
   for (Eigen::Index i = 0; i < ns; ++i) modes.shapes.row(massless[i]) = phiS.row(i);
   return modes;
@@ -95,7 +95,7 @@ Whirl classifyWhirl(const Eigen::VectorXcd& shape, const LateralPairs& pairs, co
   return sense < 0 ? Whirl::Forward : Whirl::Backward;
 }
 
-std::vector<ComplexMode> calcStateSpaceModes(const Matrix& M, const Matrix& C, const Matrix& K,
+std::vector<ComplexMode> calcStateSpaceModes(const MatrixXd& M, const MatrixXd& C, const MatrixXd& K,
                                              const LateralPairs& pairs) {
   if (C.rows() != M.rows() || C.cols() != M.cols())
     throw std::invalid_argument("calcStateSpaceModes: C must have the size of M");
@@ -105,20 +105,20 @@ std::vector<ComplexMode> calcStateSpaceModes(const Matrix& M, const Matrix& C, c
   // whose eigenvalues the QR algorithm finds accurately even when the frequencies span
   // many decades (the plain [q; q.] form loses the low modes' damping to rounding).
   const UndampedModes undamped = calcUndampedModes(M, 0.5 * (K + K.transpose()));
-  const Matrix& Phi = undamped.shapes;
+  const MatrixXd& Phi = undamped.shapes;
   const Eigen::VectorXd massDiagonal = M.diagonal().cwiseAbs();
   const Eigen::Index n = Phi.cols();
-  const Matrix Kr = Phi.transpose() * K * Phi;
-  const Matrix Cr = Phi.transpose() * C * Phi;
+  const MatrixXd Kr = Phi.transpose() * K * Phi;
+  const MatrixXd Cr = Phi.transpose() * C * Phi;
   const double top = undamped.omega.size() ? undamped.omega.maxCoeff() : 0.0;
   Eigen::VectorXd w(n);
   for (Eigen::Index i = 0; i < n; ++i)
     w(i) = undamped.omega(i) > 1e-9 * top ? undamped.omega(i) : 1.0;  // rigid modes: unscaled
-  Matrix A = Matrix::Zero(2 * n, 2 * n);
+  MatrixXd A = MatrixXd::Zero(2 * n, 2 * n);
   A.topRightCorner(n, n) = w.asDiagonal();
   A.bottomLeftCorner(n, n) = -Kr * w.cwiseInverse().asDiagonal();
   A.bottomRightCorner(n, n) = -Cr;
-  Eigen::EigenSolver<Matrix> solver(A);
+  Eigen::EigenSolver<MatrixXd> solver(A);
   if (solver.info() != Eigen::Success)
     throw std::runtime_error("calcStateSpaceModes: the eigensolver did not converge");
   const Eigen::VectorXcd lambda = solver.eigenvalues();

@@ -462,8 +462,8 @@ void FlexibleShaft::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gen
         const int j = t.indexOf(mesh.nodeOf[node], Rx);
         if (dof == Rx && j >= 0) t.M(j, j) -= take[dof];
       }
-      if (Eigen::LLT<Matrix>(l.M).info() == Eigen::Success && Eigen::LLT<Matrix>(f.M).info() == Eigen::Success &&
-          Eigen::LLT<Matrix>(t.M).info() == Eigen::Success) {
+      if (Eigen::LLT<MatrixXd>(l.M).info() == Eigen::Success && Eigen::LLT<MatrixXd>(f.M).info() == Eigen::Success &&
+          Eigen::LLT<MatrixXd>(t.M).info() == Eigen::Success) {
         lat = std::move(l);
         tor = std::move(t);
         spin = std::move(f);

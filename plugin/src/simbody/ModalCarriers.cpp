@@ -136,7 +136,7 @@ class ModalElasticForce::Impl : public SimTK::Force::Custom::Implementation {
   struct Block {
     std::vector<SimTK::MobilizedBody> carriers;
     Eigen::VectorXd stiffness;  // omega^2
-    Matrix C, G;
+    MatrixXd C, G;
     bool gyroscopic = false;
   };
   Impl(std::vector<Block> blocks, SimTK::MobilizedBody spin, int mobility)

@@ -161,8 +161,8 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
     for (int j = 0; j < n; ++j)
       lin.M(i, j) = S(i) * S(j) * Mfull(lin.coordinates[i].uIndex, lin.coordinates[j].uIndex);
 
-  lin.K = Matrix::Zero(n, n);
-  lin.C = Matrix::Zero(n, n);
+  lin.K = MatrixXd::Zero(n, n);
+  lin.C = MatrixXd::Zero(n, n);
   if (method == LinearizationMethod::FiniteDifference) {
     double maxSpin = 1;
     for (const ShaftEntry& e : shafts_) maxSpin = std::max(maxSpin, std::abs(e.ratio * speed));
@@ -179,7 +179,7 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
           sm.updU()[lin.coordinates[j].uIndex] -= h;
         }
         const SimTK::Vector rp = residual(system_, sp), rm = residual(system_, sm);
-        Matrix& A = level == 0 ? lin.K : lin.C;
+        MatrixXd& A = level == 0 ? lin.K : lin.C;
         for (int i = 0; i < n; ++i)
           A(i, j) = S(i) * S(j) * (rp[lin.coordinates[i].uIndex] - rm[lin.coordinates[i].uIndex]) / (2 * h);
       }

@@ -34,12 +34,12 @@ struct NodeDof {
 };
 
 struct SystemMatrices {
-  Matrix M, K, C, G;              ///< reduced to the retained coordinates
+  MatrixXd M, K, C, G;              ///< reduced to the retained coordinates
   std::vector<NodeDof> coordinates;
   /// Index of (node, dof) among the retained coordinates, or -1.
   int indexOf(int node, int dof) const;
   /// Expand a reduced vector to all 6 dofs of all nodes (eliminated dofs zero).
-  Matrix expandToNodes(const Eigen::VectorXd& reduced, int numNodes) const;
+  MatrixXd expandToNodes(const Eigen::VectorXd& reduced, int numNodes) const;
 };
 
 class BeamModel {

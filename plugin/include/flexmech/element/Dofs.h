@@ -30,10 +30,33 @@ paper's 10x10 by selectElementDofs().
 
 namespace flexmech {
 
-using Vector = Eigen::VectorXd;
-using Matrix = Eigen::MatrixXd;
+// Eigen-style names on purpose: plain Vector/Matrix would be ambiguous with
+// SimTK::Vector/Matrix for a user with both using-directives.
+using VectorXd = Eigen::VectorXd;
+using MatrixXd = Eigen::MatrixXd;
 using Matrix12 = Eigen::Matrix<double, 12, 12>;
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
+
+namespace detail {
+// Simbody users write `using namespace SimTK;` at global scope. SimTKcommon then
+// makes its unconstrained `template<class L, class R> bool operator!=(const L&, const R&)`
+// (common.h) visible from everywhere, and GCC resolves the `SizeAtCompileTime != 2`
+// in the declarations of Eigen's PlainObjectBase (a constant expression) where a
+// matrix class is first instantiated: the template beats the built-in comparison of
+// an enum with int, is not constexpr, and the user sees an error deep in Eigen.
+// A class template is instantiated once per translation unit, so instantiating here,
+// before any user code, every Eigen matrix type that flexmech's API takes or returns
+// makes that API usable under the directive (test_PublicApiUnderUsingNamespaceSimTK).
+// A new Eigen type in a public signature belongs in this list. Eigen types a user
+// introduces after the directive are still subject to the clash.
+template <class... T>
+constexpr bool allComplete = ((sizeof(T) > 0) && ...);
+static_assert(allComplete<Eigen::VectorXd, Eigen::MatrixXd, Eigen::RowVectorXd, Eigen::VectorXcd,
+                          Eigen::MatrixXcd, Eigen::Vector2d, Eigen::Matrix2d, Eigen::Vector3d,
+                          Eigen::Matrix3d, Eigen::Matrix<double, 6, 1>, Matrix6,
+                          Eigen::Matrix<double, 12, 1>, Matrix12>,
+              "instantiates the Eigen types of flexmech's API before any using-directive");
+}  // namespace detail
 
 enum Dof : int { Ux = 0, Uy = 1, Uz = 2, Rx = 3, Ry = 4, Rz = 5 };
 constexpr int kDofsPerNode = 6;
@@ -50,6 +73,6 @@ inline const std::vector<int> kAllDofs{Ux, Uy, Uz, Rx, Ry, Rz};
 
 /// Reduce a 12x12 two-node element matrix to the listed per-node dofs (in that
 /// order), node 1 first: the result is (2n)x(2n) for n listed dofs.
-Matrix selectElementDofs(const Matrix12& full, const std::vector<int>& perNodeOrder);
+MatrixXd selectElementDofs(const Matrix12& full, const std::vector<int>& perNodeOrder);
 
 }  // namespace flexmech

@@ -75,12 +75,12 @@ class ModalBasis {
   const Eigen::VectorXd& getFrequencies() const { return omega_; }
   double getMaxFrequency() const;
   /// Phi: model coordinates x reduced coordinates.
-  const Matrix& getShapes() const { return shapes_; }
+  const MatrixXd& getShapes() const { return shapes_; }
   const std::vector<NodeDof>& getModelCoordinates() const { return coordinates_; }
   /// Reduced matrices: M_r = 1 and K_r = diag(omega^2) by construction.
-  Matrix calcReducedStiffness() const;
-  const Matrix& getReducedGyroscopic() const { return G_; }
-  const Matrix& getReducedDamping() const { return C_; }
+  MatrixXd calcReducedStiffness() const;
+  const MatrixXd& getReducedGyroscopic() const { return G_; }
+  const MatrixXd& getReducedDamping() const { return C_; }
   /// Row of Phi for (node, dof): the dof's displacement per unit of each
   /// reduced coordinate; zero if the model eliminated the dof.
   Eigen::RowVectorXd getRow(int node, int dof) const;
@@ -89,7 +89,7 @@ class ModalBasis {
   Eigen::VectorXd calcStaticResponse(const Eigen::VectorXd& f) const;
 
  private:
-  Matrix shapes_, G_, C_;
+  MatrixXd shapes_, G_, C_;
   Eigen::VectorXd omega_;
   std::vector<NodeDof> coordinates_;
   int numNormal_ = 0;

@@ -46,7 +46,7 @@ struct UndampedModes {
 
 /// Throws std::runtime_error if the massive part of M is not positive definite,
 /// a massless coordinate has no stiffness, or the solver fails.
-UndampedModes calcUndampedModes(const Matrix& M, const Matrix& K);
+UndampedModes calcUndampedModes(const MatrixXd& M, const MatrixXd& K);
 
 enum class Whirl { Forward, Backward, None };
 const char* toString(Whirl whirl);
@@ -73,7 +73,7 @@ Whirl classifyWhirl(const Eigen::VectorXcd& shape, const LateralPairs& pairs, co
 
 /// Modes sorted by damped frequency, one per conjugate pair (real roots last,
 /// by magnitude). Throws std::runtime_error as calcUndampedModes does.
-std::vector<ComplexMode> calcStateSpaceModes(const Matrix& M, const Matrix& C, const Matrix& K,
+std::vector<ComplexMode> calcStateSpaceModes(const MatrixXd& M, const MatrixXd& C, const MatrixXd& K,
                                              const LateralPairs& pairs = {});
 
 /// Convenience: C + spin G from an assembled system.

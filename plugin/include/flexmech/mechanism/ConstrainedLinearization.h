@@ -43,6 +43,7 @@ Assumptions (frozen-time linearization):
 #include <Eigen/Core>
 
 #include "flexmech/simbody/SimbodyHeaders.h"
+#include "flexmech/element/Dofs.h"  // instantiates the Eigen types before a user's using-directive
 
 namespace flexmech {
 

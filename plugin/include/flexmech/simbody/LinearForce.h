@@ -19,6 +19,7 @@ coordinate and a speed.
 #include <vector>
 
 #include "flexmech/simbody/SimbodyHeaders.h"
+#include "flexmech/element/Dofs.h"  // instantiates the Eigen types before a user's using-directive
 
 namespace flexmech {
 

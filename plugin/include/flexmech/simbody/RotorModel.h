@@ -65,7 +65,7 @@ struct RotorCoordinate {
 
 struct LinearizedRotor {
   double speed = 0;  ///< reference speed Omega [rad/s]
-  Matrix M, K, C;    ///< C includes the gyroscopic terms at this speed
+  MatrixXd M, K, C;    ///< C includes the gyroscopic terms at this speed
   std::vector<RotorCoordinate> coordinates;
   LateralPairs whirlPairs;
   /// Index of (shaft, node, dof) among the coordinates, or -1.

@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
       xs.push_back(model.getStation(e) + a * model.getElement(e).getLength());
       std::array<double, 3> v{};
       for (int k = 0; k < 3; ++k) {
-        const fm::Matrix nodal = s.expandToNodes(m.shapes.col(k), model.getNumNodes());
+        const fm::MatrixXd nodal = s.expandToNodes(m.shapes.col(k), model.getNumNodes());
         Eigen::Matrix<double, 12, 1> q;
         q << nodal.row(e).transpose(), nodal.row(e + 1).transpose();
         v[k] = model.getElement(e).interpolate(a, q).v;

@@ -1,9 +1,12 @@
-# The flexmech library. The element layer (src/element) is pure Eigen and never
-# includes Simbody headers, so it compiles fast and can be tested alone.
+# The flexmech libraries: flexmech::element (src/element, pure Eigen), flexmech::flexmech
+# (the Simbody parts, mechanism, runner) and flexmech::scene (TOML scenes).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-add_library(flexmech
+# The element layer: pure Eigen, no Simbody. A target of its own so that the build
+# enforces that promise (tests/check_no_simbody.cmake) and users of the finite
+# elements alone need no Simbody.
+add_library(flexmech_element
   src/element/Dofs.cpp
   src/element/Material.cpp
   src/element/CrossSection.cpp
@@ -15,6 +18,23 @@ add_library(flexmech
   src/element/BeamModel.cpp
   src/element/ModalSolver.cpp
   src/element/ModalBasis.cpp
+)
+add_library(flexmech::element ALIAS flexmech_element)
+target_include_directories(flexmech_element PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(flexmech_element PUBLIC Eigen3::Eigen)
+target_compile_options(flexmech_element PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_features(flexmech_element PUBLIC cxx_std_17)
+set_target_properties(flexmech_element PROPERTIES EXPORT_NAME element
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  POSITION_INDEPENDENT_CODE ON)
+
+# The Simbody parts. No compile option reaches consumers: the NDEBUG layout problem
+# of Debian's Simbody is handled where flexmech includes Simbody's headers
+# (include/flexmech/simbody/SimbodyHeaders.h).
+add_library(flexmech
   src/simbody/ModalCarriers.cpp
   src/simbody/Unbalance.cpp
   src/simbody/LinearCoordinateConstraint.cpp
@@ -29,25 +49,21 @@ add_library(flexmech
   src/simbody/PowerMeter.cpp
 )
 add_library(flexmech::flexmech ALIAS flexmech)
-# No compile option reaches consumers: the NDEBUG layout problem of Debian's
-# Simbody is handled where flexmech includes Simbody's headers
-# (include/flexmech/simbody/SimbodyHeaders.h).
-target_include_directories(flexmech PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(flexmech PUBLIC Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon)
+target_link_libraries(flexmech PUBLIC flexmech_element SimTKsimbody SimTKmath SimTKcommon)
 target_compile_options(flexmech PRIVATE -Wall -Wextra -Wpedantic)
-target_compile_features(flexmech PUBLIC cxx_std_17)
 set_target_properties(flexmech PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   POSITION_INDEPENDENT_CODE ON)
 
 configure_file(include/flexmech/Version.h.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/flexmech/Version.h @ONLY)
-target_include_directories(flexmech PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 
-install(TARGETS flexmech EXPORT flexmechTargets
+add_subdirectory(src/scene)
+add_subdirectory(src/mechanism)
+add_subdirectory(src/run)
+add_subdirectory(cli)
+
+install(TARGETS flexmech_element flexmech flexmech_scene EXPORT flexmechTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
@@ -66,8 +82,3 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/flexmechConfigVersi
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/flexmechConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/flexmechConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexmech)
-
-add_subdirectory(src/scene)
-add_subdirectory(src/mechanism)
-add_subdirectory(src/run)
-add_subdirectory(cli)

@@ -30,8 +30,16 @@ add_test(NAME InstallConsumer.FindPackageBuildAndRun
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                 -DSCENE=${PROJECT_SOURCE_DIR}/examples/scenes/paper_geared_rotor.toml
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
 set_tests_properties(InstallConsumer.FindPackageBuildAndRun PROPERTIES LABELS "install;no-sanitize" TIMEOUT 600)
+
+# The element layer's promise, no Simbody, checked on the built library (issue 16).
+add_test(NAME ElementLayer.BuiltLibraryHasNoSimbody
+         COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:flexmech_element>
+                 "-DLINKS=$<JOIN:$<TARGET_PROPERTY:flexmech_element,INTERFACE_LINK_LIBRARIES>,|>"
+                 -DNM=${CMAKE_NM} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_simbody.cmake)
+set_tests_properties(ElementLayer.BuiltLibraryHasNoSimbody PROPERTIES LABELS "element;install")
 
 flexmech_add_simbody_test(test_FlexibleShaft)
 flexmech_add_test(test_SceneReader flexmech_scene)

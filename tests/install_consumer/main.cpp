@@ -1,10 +1,14 @@
-// Uses the installed headers and library: the first frequency of a pinned-pinned
+// Uses the installed element layer alone (flexmech::element, no Simbody): the first frequency of a pinned-pinned
 // Euler-Bernoulli beam must be pi^2 sqrt(EI / (rho A L^4)) to 1e-4 with 16 elements.
 #include <cmath>
 #include <cstdio>
 
 #include "flexmech/Version.h"
 #include "flexmech/element/Element.h"
+
+#if defined(FLEXMECH_CONSUMER_RELEASE) && !defined(NDEBUG)
+#error "a Release build of the consumer lost NDEBUG through flexmech's headers or targets"
+#endif
 
 int main() {
   using namespace flexmech;

@@ -1,4 +1,4 @@
-# cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -P run.cmake
+# cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DSCENE=... -P run.cmake
 # Installs the build tree into a scratch prefix, then configures, builds and runs
 # the consumer project against it with find_package(flexmech).
 file(REMOVE_RECURSE ${WORK_DIR})
@@ -17,7 +17,9 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/build RESULT_VARIAB
 if(rc)
   message(FATAL_ERROR "building the consumer failed (${rc})")
 endif()
-execute_process(COMMAND ${WORK_DIR}/build/app RESULT_VARIABLE rc)
-if(rc)
-  message(FATAL_ERROR "the consumer ran but failed (${rc})")
-endif()
+foreach(program app machine)
+  execute_process(COMMAND ${WORK_DIR}/build/${program} ${SCENE} RESULT_VARIABLE rc)
+  if(rc)
+    message(FATAL_ERROR "the consumer's ${program} ran but failed (${rc})")
+  endif()
+endforeach()

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 
 #include "published/FriswellExample591.h"
 #include "flexmech/element/BeamModel.h"
@@ -454,5 +456,28 @@ TEST(RotorModal, PublishedBenchmarkFriswellExample591) {
     EXPECT_NEAR(spinning[k] / B::at4000rpm[k], 1.0, 0.01) << "4000 rpm mode " << k + 1;
     std::printf("Friswell 5.9.1 at 4000 rpm, mode %d: %.3f rad/s (published %.3f, %+.3f %%)\n", k + 1, spinning[k],
                 B::at4000rpm[k], 100 * (spinning[k] / B::at4000rpm[k] - 1));
+  }
+}
+
+// A constraint of the user's own is refused, and the message names the linearizer
+// that handles it (issue 16: a user must not have to find linearizeConstrained alone).
+TEST(RotorModal, UserConstraintIsRefusedNamingLinearizeConstrained) {
+  const BeamProperties p = BeamProperties::from(flexmech::Material::fromModuli(207e9, 79.5e9, 7800),
+                                                flexmech::CrossSection::solidCircle(0.015, 0.3));
+  Rig rig;
+  FlexibleShaft shaft(rig.matter, rig.forces, ShaftDescription::uniform(0.5, 4, p));
+  auto b0 = flexmech::Bearing::isotropic(rig.forces, shaft, 0, 5e6, 200);
+  auto b4 = flexmech::Bearing::isotropic(rig.forces, shaft, 4, 5e6, 200);
+  SimTK::Constraint::ConstantSpeed hold(shaft.updNodeBody(2), SimTK::MobilizerUIndex(0), 0.0);
+  flexmech::RotorModel model(rig.system);
+  model.addShaft(shaft);
+  model.addBearing(b0);
+  model.addBearing(b4);
+  try {
+    model.linearize(100.0);
+    FAIL() << "a user constraint was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("linearizeConstrained"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("1 enabled constraints"), std::string::npos) << e.what();
   }
 }

@@ -104,7 +104,9 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
     throw std::invalid_argument("RotorModel::linearize: the system has " + std::to_string(enabled) +
                                 " enabled constraints but the model accounts for " +
                                 std::to_string(known) +
-                                " (locked axial coordinates and a prescribed-speed drive)");
+                                " (locked axial coordinates and a prescribed-speed drive); "
+                                "linearize a machine with its own constraints with "
+                                "linearizeConstrained (flexmech/mechanism/ConstrainedLinearization.h)");
 
   // Physical labels of shaft coordinates, keyed by (body, mobility).
   std::map<std::pair<int, int>, RotorCoordinate> label;

@@ -29,7 +29,9 @@ Free coordinates: all mobilities of the system minus those held by
 constraints that the model knows of: a prescribed-speed drive's spin (its
 perturbation is zero: row and column removed) and axial coordinates locked by
 Constraint::ConstantCoordinate. Other constraints are not handled (throws if
-the system has constraints the model was not told about).
+the system has constraints the model was not told about, pointing to
+linearizeConstrained of flexmech/mechanism/ConstrainedLinearization.h, which
+linearizes any constrained system).
 
 Physical coordinates: a shaft coordinate is the element-layer dof (V, W,
 phi, B, Gamma, u) of its node, sign-corrected from the Simbody coordinate;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -204,4 +205,39 @@ TEST(SceneModel, RigidShaftSceneReproducesTheUncoupledMechanism) {
   }
   EXPECT_GT(peak, 1e-4);
   EXPECT_LT(difference, 0.02 * peak);
+}
+
+// A scene extended from C++ (issue 16): a slider of the user's own on a spring, beside
+// the geared rotor read from its file, runs with the project's runner; the slider
+// oscillates as x0 cos(omega t), and the scene's probes still write their columns.
+TEST(SceneModel, SceneExtendedWithUserBodyAndForceRunsWithTheRunner) {
+  SceneModel scene(SceneDocument::load((kExamples / "paper_geared_rotor.toml").string()));
+  const double mass = 2.0, k = 2e4, x0 = 1e-3;  // omega = 100 rad/s
+  SimTK::MobilizedBody::Slider slider(scene.updMatterSubsystem().Ground(), SimTK::Transform(SimTK::Vec3(0, 1, 0)),
+                                      SimTK::Body::Rigid(SimTK::MassProperties(mass, SimTK::Vec3(0), SimTK::Inertia(1))),
+                                      SimTK::Transform());
+  SimTK::Force::MobilityLinearSpring spring(scene.updForceSubsystem(), slider, SimTK::MobilizerQIndex(0), k, 0);
+  scene.addProbe({"slider_x_m", [slider](const SimTK::State& s) { return slider.getOneQ(s, SimTK::MobilizerQIndex(0)); }});
+  const int sceneProbes = static_cast<int>(scene.getProbes().size()) - 1;
+  scene.rebuildInitialState();
+  slider.setOneQ(scene.updInitialState(), SimTK::MobilizerQIndex(0), x0);
+  EXPECT_EQ(scene.getInitialState().getNQ(), scene.getSystem().getDefaultState().getNQ());
+
+  RunSettings settings = scene.getRunSettings();
+  settings.duration = 0.005;
+  settings.outputInterval = 0.001;
+  settings.showProgress = false;
+  std::ostringstream csv;
+  const RunResult r = runSimulation(scene.getSystem(), scene.getInitialState(), scene.getProbes(), settings, csv);
+  ASSERT_TRUE(r.completed) << r.failure;
+  ASSERT_EQ(r.rowsWritten, 6);
+  std::istringstream in(csv.str());
+  std::string header, line, last;
+  std::getline(in, header);
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), sceneProbes + 1) << header;
+  EXPECT_EQ(header.substr(header.rfind(',') + 1), "slider_x_m");
+  while (std::getline(in, line)) last = line;
+  const double x = std::stod(last.substr(last.rfind(',') + 1));
+  const double omega = std::sqrt(k / mass);
+  EXPECT_NEAR(x, x0 * std::cos(omega * 0.005), 1e-3 * x0) << last;
 }

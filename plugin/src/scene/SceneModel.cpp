@@ -255,18 +255,29 @@ SceneModel::SceneModel(const SceneDocument& document) : matter_(system_), forces
     for (const Bearing& b : bearings_) rotor_->addBearing(b);
     for (const GearMesh& m : meshes_) rotor_->addGearMesh(m);
     if (driveShaft_ >= 0) rotor_->setDrive(drive_, shafts_[driveShaft_].speedRatio);
-    initial_ = rotor_->calcSteadySpinState(speed_);
-  } else {
-    initial_ = system_.realizeTopology();
   }
+  makeInitialState();
   if (mechanism_) {
-    mechanism_->initialize(initial_);
-    system_.realize(initial_, SimTK::Stage::Velocity);
     mechanismModes_ = mechanism_->getCrank().isDriven()
                           ? std::make_unique<CoupledModalAnalysis>(system_, *mechanism_)
                           : std::make_unique<CoupledModalAnalysis>(*rotor_, *mechanism_);
   }
   buildProbes(root);
+}
+
+void SceneModel::makeInitialState() {
+  initial_ = rotor_ ? rotor_->calcSteadySpinState(speed_) : system_.realizeTopology();
+  if (mechanism_) {
+    mechanism_->initialize(initial_);
+    system_.realize(initial_, SimTK::Stage::Velocity);
+  }
+}
+
+void SceneModel::rebuildInitialState() {
+  // Parts added since construction invalidated the topology; realize it again so
+  // that the new state has their coordinates.
+  system_.realizeTopology();
+  makeInitialState();
 }
 
 void SceneModel::buildShafts(const SceneTable& root) {

@@ -111,6 +111,24 @@ class SceneModel {
 
   const std::string& getName() const { return name_; }
   const SimTK::MultibodySystem& getSystem() const { return system_; }
+  /// To extend a scene from C++ with one's own Simbody parts (bodies, possibly on a
+  /// shaft's node bodies through updShaft(i).updNodeBody(n), forces, constraints,
+  /// probes), then run it with runSimulation. After adding parts, call
+  /// rebuildInitialState(): the initial state made at construction belongs to the
+  /// system as read. getRotor() and getMechanismModes() linearize the parts the
+  /// scene built and know nothing of the additions (RotorModel refuses a user
+  /// constraint).
+  SimTK::MultibodySystem& updSystem() { return system_; }
+  SimTK::SimbodyMatterSubsystem& updMatterSubsystem() { return matter_; }
+  SimTK::GeneralForceSubsystem& updForceSubsystem() { return forces_; }
+  FlexibleShaft& updShaft(int i) { return *shafts_.at(i).shaft; }
+  void addProbe(Probe probe) { probes_.push_back(std::move(probe)); }
+  /// Realizes the extended system's topology and makes the initial state again as
+  /// the constructor did (shafts at their nominal spin, the mechanism assembled);
+  /// the user's own coordinates start at their default values (set them in
+  /// updInitialState()).
+  void rebuildInitialState();
+  SimTK::State& updInitialState() { return initial_; }
   const RunSettings& getRunSettings() const { return run_; }
   const std::vector<Probe>& getProbes() const { return probes_; }
   /// Undeformed, spinning at the nominal speeds, realized to Stage::Velocity.
@@ -148,6 +166,7 @@ class SceneModel {
   void checkLateralShaftsDoNotSpin(const SceneTable& root) const;
   void buildMechanism(const SceneTable& root);
   void buildProbes(const SceneTable& root);
+  void makeInitialState();
   int findShaft(const SceneTable& table, const std::string& key) const;
   int findNode(const SceneTable& table, int shaft, const std::string& key) const;
 

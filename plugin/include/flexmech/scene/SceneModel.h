@@ -115,9 +115,9 @@ class SceneModel {
   /// shaft's node bodies through updShaft(i).updNodeBody(n), forces, constraints,
   /// probes), then run it with runSimulation. After adding parts, call
   /// rebuildInitialState(): the initial state made at construction belongs to the
-  /// system as read. getRotor() and getMechanismModes() linearize the parts the
-  /// scene built and know nothing of the additions (RotorModel refuses a user
-  /// constraint).
+  /// system as read. getRotor() linearizes the extended system by finite
+  /// differences (the user's bodies at rest at the steady spin, RotorModel.h) and
+  /// refuses a user constraint; getMechanismModes() was set up for the scene as read.
   SimTK::MultibodySystem& updSystem() { return system_; }
   SimTK::SimbodyMatterSubsystem& updMatterSubsystem() { return matter_; }
   SimTK::GeneralForceSubsystem& updForceSubsystem() { return forces_; }

@@ -266,7 +266,12 @@ SceneModel::SceneModel(const SceneDocument& document) : matter_(system_), forces
 }
 
 void SceneModel::makeInitialState() {
-  initial_ = rotor_ ? rotor_->calcSteadySpinState(speed_) : system_.realizeTopology();
+  // Moved, not copied (a conditional expression here would yield a const State and
+  // copy it): a copied State's cache entries with prerequisites are out of date.
+  if (rotor_)
+    initial_ = rotor_->calcSteadySpinState(speed_);
+  else
+    initial_ = system_.realizeTopology();
   if (mechanism_) {
     mechanism_->initialize(initial_);
     system_.realize(initial_, SimTK::Stage::Velocity);

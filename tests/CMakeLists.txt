@@ -162,3 +162,13 @@ endif()
 # Every public header under `using namespace SimTK;` and flexmech's using-directive,
 # with the API's fixed-size Eigen types used after the directive (issue 16).
 flexmech_add_simbody_test(test_PublicApiUnderUsingNamespaceSimTK flexmech_scene)
+# Simbody's headers included with NDEBUG before flexmech's are refused at compile time
+# (SimbodyHeaders.h), not left to crash in State's inline functions.
+add_executable(compile_fail_simbody_before_flexmech EXCLUDE_FROM_ALL compile_fail/simbody_before_flexmech.cpp)
+target_link_libraries(compile_fail_simbody_before_flexmech PRIVATE flexmech)
+target_compile_definitions(compile_fail_simbody_before_flexmech PRIVATE NDEBUG)
+add_test(NAME SimbodyHeaders.IncludedWithNdebugBeforeFlexmechIsRefused
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target compile_fail_simbody_before_flexmech)
+set_tests_properties(SimbodyHeaders.IncludedWithNdebugBeforeFlexmechIsRefused PROPERTIES
+  LABELS "simbody;no-sanitize" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "Simbody's headers were included with NDEBUG before flexmech's")

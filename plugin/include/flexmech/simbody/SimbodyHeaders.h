@@ -15,8 +15,14 @@ Caveat: include guards make this effective only if it is the first inclusion of
 Simbody's headers in the translation unit. A file that includes Simbody.h (or any
 SimTK header) itself with NDEBUG defined before flexmech's headers gets the NDEBUG
 layout again; include flexmech's headers (or this one) first, or compile that file
-with -UNDEBUG.
+with -UNDEBUG. That case is refused below at compile time rather than left to crash
+at run time; define FLEXMECH_ALLOW_EARLIER_SIMBODY_INCLUDE if the earlier inclusion
+was itself made with NDEBUG undefined.
 */
+#if defined(NDEBUG) && defined(SimTK_SimTKCOMMON_STATE_IMPL_H_) && \
+    !defined(FLEXMECH_ALLOW_EARLIER_SIMBODY_INCLUDE)
+#error "Simbody's headers were included with NDEBUG before flexmech's: State's layout then differs from Debian's libSimTKcommon (built without NDEBUG) and the program crashes. Include flexmech's headers first (flexmech/simbody/SimbodyHeaders.h)."
+#endif
 #pragma push_macro("NDEBUG")
 #undef NDEBUG
 #include "SimTKsimbody.h"

@@ -30,8 +30,16 @@ add_test(NAME InstallConsumer.FindPackageBuildAndRun
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                 -DSCENE=${PROJECT_SOURCE_DIR}/examples/scenes/paper_geared_rotor.toml
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
 set_tests_properties(InstallConsumer.FindPackageBuildAndRun PROPERTIES LABELS "install;no-sanitize" TIMEOUT 600)
+
+# The element layer's promise, no Simbody, checked on the built library (issue 16).
+add_test(NAME ElementLayer.BuiltLibraryHasNoSimbody
+         COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:flexmech_element>
+                 "-DLINKS=$<JOIN:$<TARGET_PROPERTY:flexmech_element,INTERFACE_LINK_LIBRARIES>,|>"
+                 -DNM=${CMAKE_NM} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_simbody.cmake)
+set_tests_properties(ElementLayer.BuiltLibraryHasNoSimbody PROPERTIES LABELS "element;install")
 
 flexmech_add_simbody_test(test_FlexibleShaft)
 flexmech_add_test(test_SceneReader flexmech_scene)
@@ -151,3 +159,16 @@ if(FLEXMECH_BUILD_VALIDATION)
   set_tests_properties(ParameterStudy.ReducedClaimsKeepTheirVerdicts PROPERTIES
                        LABELS "study;no-sanitize" TIMEOUT 900 PROCESSORS 2)
 endif()
+# Every public header under `using namespace SimTK;` and flexmech's using-directive,
+# with the API's fixed-size Eigen types used after the directive (issue 16).
+flexmech_add_simbody_test(test_PublicApiUnderUsingNamespaceSimTK flexmech_scene)
+# Simbody's headers included with NDEBUG before flexmech's are refused at compile time
+# (SimbodyHeaders.h), not left to crash in State's inline functions.
+add_executable(compile_fail_simbody_before_flexmech EXCLUDE_FROM_ALL compile_fail/simbody_before_flexmech.cpp)
+target_link_libraries(compile_fail_simbody_before_flexmech PRIVATE flexmech)
+target_compile_definitions(compile_fail_simbody_before_flexmech PRIVATE NDEBUG)
+add_test(NAME SimbodyHeaders.IncludedWithNdebugBeforeFlexmechIsRefused
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target compile_fail_simbody_before_flexmech)
+set_tests_properties(SimbodyHeaders.IncludedWithNdebugBeforeFlexmechIsRefused PROPERTIES
+  LABELS "simbody;no-sanitize" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "Simbody's headers were included with NDEBUG before flexmech's")

@@ -42,7 +42,8 @@ Assumptions (frozen-time linearization):
 */
 #include <Eigen/Core>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
+#include "flexmech/element/Dofs.h"  // instantiates the Eigen types before a user's using-directive
 
 namespace flexmech {
 

@@ -18,7 +18,8 @@ coordinate and a speed.
 #include <Eigen/Core>
 #include <vector>
 
-#include "simbody/internal/common.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
+#include "flexmech/element/Dofs.h"  // instantiates the Eigen types before a user's using-directive
 
 namespace flexmech {
 

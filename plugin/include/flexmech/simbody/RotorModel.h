@@ -29,7 +29,9 @@ Free coordinates: all mobilities of the system minus those held by
 constraints that the model knows of: a prescribed-speed drive's spin (its
 perturbation is zero: row and column removed) and axial coordinates locked by
 Constraint::ConstantCoordinate. Other constraints are not handled (throws if
-the system has constraints the model was not told about).
+the system has constraints the model was not told about, pointing to
+linearizeConstrained of flexmech/mechanism/ConstrainedLinearization.h, which
+linearizes any constrained system).
 
 Physical coordinates: a shaft coordinate is the element-layer dof (V, W,
 phi, B, Gamma, u) of its node, sign-corrected from the Simbody coordinate;
@@ -43,7 +45,7 @@ spin for both shafts.
 #include <functional>
 #include <vector>
 
-#include "SimTKsimbody.h"
+#include "flexmech/simbody/SimbodyHeaders.h"
 #include "flexmech/element/ModalSolver.h"
 #include "flexmech/simbody/Bearing.h"
 #include "flexmech/simbody/Drive.h"
@@ -65,7 +67,7 @@ struct RotorCoordinate {
 
 struct LinearizedRotor {
   double speed = 0;  ///< reference speed Omega [rad/s]
-  Matrix M, K, C;    ///< C includes the gyroscopic terms at this speed
+  MatrixXd M, K, C;    ///< C includes the gyroscopic terms at this speed
   std::vector<RotorCoordinate> coordinates;
   LateralPairs whirlPairs;
   /// Modal shafts (FlexibleShaft.h): their coordinates are carriers, labelled

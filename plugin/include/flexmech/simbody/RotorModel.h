@@ -74,7 +74,7 @@ struct LinearizedRotor {
   /// with node -1 and the block's kind of dof (Uy lateral, Rx torsion). The
   /// physical V and W of their nodes are these rows over the coordinates, and
   /// whirl is classified on them (physicalPairs index the rows).
-  Matrix physicalLateral;
+  MatrixXd physicalLateral;
   LateralPairs physicalPairs;
   /// Index of (shaft, node, dof) among the coordinates, or -1.
   int indexOf(int shaft, int node, int dof) const;

@@ -15,7 +15,7 @@
 #include "flexmech/element/Material.h"
 #include "flexmech/element/ModalBasis.h"
 #include "flexmech/element/ModalSolver.h"
-#include "published/FriswellExample591.h"
+#include "published/Friswell591Model.h"
 
 using namespace flexmech;
 
@@ -189,17 +189,7 @@ TEST(ModalBasis, PublishedBenchmarkFriswellExample591FromItsOwnMesh) {
   // reduced to the modes below 2500 rad/s: the six published frequencies at
   // 4000 rev/min and the three double roots at rest within 0.1 %.
   using B = published::Friswell591;
-  const Material m = Material::fromModuli(B::E, B::G, B::density);
-  const BeamProperties p = BeamProperties::from(m, CrossSection::solidCircle(B::diameter / 2, m.calcPoissonRatio()));
-  BeamModel rotor = BeamModel::uniform(B::length, 6, p);
-  rotor.setCarriedDofs({Uy, Uz, Ry, Rz});
-  for (int i = 0; i < 2; ++i) {
-    RigidDisk disk;
-    B::diskInertia(i, disk.mass, disk.polarInertia, disk.diametralInertia);
-    rotor.addDisk(rotor.findNode(B::diskStation[i]), disk);
-  }
-  for (int node : {0, 6}) rotor.addBearing(node, Eigen::Matrix2d::Identity() * B::bearingStiffness, Eigen::Matrix2d::Zero());
-  const SystemMatrices s = rotor.assemble(MassRepresentation::Consistent);
+  const SystemMatrices s = published::assembleFriswell591();
   ModalBasisOptions o;
   o.cutoff = 2500;
   const ModalBasis basis(s, o);

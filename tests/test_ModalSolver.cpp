@@ -8,7 +8,7 @@
 #include "flexmech/element/BeamModel.h"
 #include "flexmech/element/ModalSolver.h"
 #include "flexmech_analytic/ExactBeam.h"
-#include "published/FriswellExample591.h"
+#include "published/Friswell591Model.h"
 
 using namespace flexmech;
 
@@ -141,17 +141,7 @@ TEST(ModalSolver, PublishedBenchmarkFriswellExample591) {
   // Timoshenko elements, Cowper's shear factor) against the published frequencies at
   // 0 and 4000 rev/min, with forward/backward labels rising/falling with speed.
   using B = published::Friswell591;
-  const Material m = Material::fromModuli(B::E, B::G, B::density);
-  const BeamProperties p = BeamProperties::from(m, CrossSection::solidCircle(B::diameter / 2, m.calcPoissonRatio()));
-  BeamModel rotor = BeamModel::uniform(B::length, 6, p);
-  rotor.setCarriedDofs({Uy, Uz, Ry, Rz});
-  for (int i = 0; i < 2; ++i) {
-    RigidDisk disk;
-    B::diskInertia(i, disk.mass, disk.polarInertia, disk.diametralInertia);
-    rotor.addDisk(rotor.findNode(B::diskStation[i]), disk);
-  }
-  for (int node : {0, 6}) rotor.addBearing(node, Eigen::Matrix2d::Identity() * B::bearingStiffness, Eigen::Matrix2d::Zero());
-  const SystemMatrices s = rotor.assemble(MassRepresentation::Consistent);
+  const SystemMatrices s = published::assembleFriswell591();
   const auto still = calcSpinningModes(s, 0.0);
   for (int k = 0; k < 3; ++k) {
     EXPECT_NEAR(still[2 * k].dampedFrequency / B::at0rpm[k], 1.0, 1e-6) << "0 rpm mode " << k + 1;

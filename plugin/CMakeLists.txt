@@ -39,6 +39,7 @@ add_library(flexmech
   src/simbody/Unbalance.cpp
   src/simbody/LinearCoordinateConstraint.cpp
   src/simbody/ShaftElasticForce.cpp
+  src/simbody/FlexibleBeam.cpp
   src/simbody/FlexibleShaft.cpp
   src/simbody/Bearing.cpp
   src/simbody/GearMesh.cpp

@@ -312,7 +312,10 @@ TEST(CoupledModes, ModalRodMatchesTheFullModelAtSeveralPinPositions) {
       const fm::ConstrainedLinearization L = analysis.linearize(phi0, 0.0);
       const fm::ModalCarriers& outBlock = rod.getModalBlocks().back();  // in plane first, then out of plane
       std::vector<int> outIndex;
-      for (int k = 0; k < outBlock.getNumCoordinates(); ++k) outIndex.push_back(int(outBlock.getCarrier(k).getFirstUIndex(op)));
+      for (int k = 0; k < outBlock.getNumCoordinates(); ++k) {
+        const fm::CarrierCoordinate& c = outBlock.getCoordinate(k);
+        outIndex.push_back(int(c.body.getFirstUIndex(op)) + c.mobility);
+      }
       for (const fm::CoupledMode& m : analysis.calcModes(L)) {
         if (m.dampedFrequency <= 1) continue;
         double out = 0, all = 0;

@@ -304,45 +304,56 @@ flexmech::SystemMatrices fullModel(const ShaftDescription& d, double k, double c
 // model's at every station, because the basis carries the static corrections.
 TEST(FlexibleShaft, ModalStaticDeflectionEqualsFullModel) {
   const double k = 1e6;
-  const ShaftDescription d = paperDrivenShaft(2 * M_PI * 3000);
-  Rig rig;
-  FlexibleShaft shaft(rig.matter, rig.forces, d);
-  std::vector<flexmech::Bearing> bearings;
-  for (int node : {0, 4}) bearings.push_back(flexmech::Bearing::isotropic(rig.forces, shaft, node, k, 0.0));
-  flexmech::RotorModel model(rig.system);
-  model.addShaft(shaft);
-  for (const auto& b : bearings) model.addBearing(b);
-  const flexmech::LinearizedRotor lin = model.linearize(0.0);
-  // The lateral carriers among the linearized coordinates.
-  const flexmech::ModalCarriers& lateral = shaft.getModalBlocks().at(0);
-  std::vector<int> index;
-  for (int j = 0; j < lateral.getNumCoordinates(); ++j)
-    for (size_t i = 0; i < lin.coordinates.size(); ++i)
-      if (lin.coordinates[i].mobility.body == lateral.getCarrier(j).getMobilizedBodyIndex()) index.push_back(int(i));
-  ASSERT_EQ(index.size(), size_t(lateral.getNumCoordinates()));
-  Eigen::MatrixXd K(index.size(), index.size());
-  for (size_t a = 0; a < index.size(); ++a)
-    for (size_t b = 0; b < index.size(); ++b) K(a, b) = lin.K(index[a], index[b]);
+  ShaftDescription withModes = paperDrivenShaft(2 * M_PI * 3000), staticOnly = withModes;
+  staticOnly.modal.cutoff = 0;  // modes = 0: rigid modes and static corrections only
+  staticOnly.modal.modes = 0;
+  for (const ShaftDescription& d : {withModes, staticOnly}) {
+    SCOPED_TRACE(d.modal.modes == 0 ? "modes = 0" : "cutoff 3 kHz");
+    Rig rig;
+    FlexibleShaft shaft(rig.matter, rig.forces, d);
+    std::vector<flexmech::Bearing> bearings;
+    for (int node : {0, 4}) bearings.push_back(flexmech::Bearing::isotropic(rig.forces, shaft, node, k, 0.0));
+    flexmech::RotorModel model(rig.system);
+    model.addShaft(shaft);
+    for (const auto& b : bearings) model.addBearing(b);
+    const flexmech::LinearizedRotor lin = model.linearize(0.0);
+    // The lateral carriers among the linearized coordinates.
+    const flexmech::ModalCarriers& lateral = shaft.getModalBlocks().at(0);
+    std::vector<int> index;
+    for (int j = 0; j < lateral.getNumCoordinates(); ++j)
+      for (size_t i = 0; i < lin.coordinates.size(); ++i)
+        if (lin.coordinates[i].mobility.body == lateral.getCoordinate(j).body.getMobilizedBodyIndex() &&
+            lin.coordinates[i].mobility.mobility == lateral.getCoordinate(j).mobility)
+          index.push_back(int(i));
+    ASSERT_EQ(index.size(), size_t(lateral.getNumCoordinates()));
+    Eigen::MatrixXd K(index.size(), index.size());
+    for (size_t a = 0; a < index.size(); ++a)
+      for (size_t b = 0; b < index.size(); ++b) K(a, b) = lin.K(index[a], index[b]);
 
-  const flexmech::SystemMatrices full = fullModel(d, k, 0, {flexmech::Uy, flexmech::Uz, flexmech::Ry, flexmech::Rz});
-  const flexmech::BasisMesh mesh = flexmech::makeBasisMesh(d.stations, d.elements, d.modal.basisElements);
-  for (int loaded : {5, 2}) {
-    Eigen::VectorXd f = Eigen::VectorXd::Zero(index.size());  // generalized force of a unit V force
-    for (const flexmech::ModalTerm& t : shaft.getNodeLink(loaded).modal[flexmech::Uy])
-      for (size_t a = 0; a < index.size(); ++a)
-        if (lateral.getCarrier(int(a)).getMobilizedBodyIndex() == t.carrier.getMobilizedBodyIndex()) f(a) += t.coefficient;
-    const Eigen::VectorXd eta = K.fullPivLu().solve(f);
-    Eigen::VectorXd F = Eigen::VectorXd::Zero(full.M.rows());
-    F(full.indexOf(mesh.nodeOf[loaded], flexmech::Uy)) = 1;
-    const Eigen::VectorXd exact = full.K.ldlt().solve(F);
-    for (int node = 0; node < shaft.getNumNodes(); ++node) {
-      double v = 0;
-      for (const flexmech::ModalTerm& t : shaft.getNodeLink(node).modal[flexmech::Uy])
+    const flexmech::SystemMatrices full = fullModel(d, k, 0, {flexmech::Uy, flexmech::Uz, flexmech::Ry, flexmech::Rz});
+    const flexmech::BasisMesh mesh = flexmech::makeBasisMesh(d.stations, d.elements, d.modal.basisElements);
+    auto isCoordinate = [&](size_t a, const flexmech::ModalTerm& t) {
+      const flexmech::CarrierCoordinate& c = lateral.getCoordinate(int(a));
+      return c.body.getMobilizedBodyIndex() == t.carrier.getMobilizedBodyIndex() && c.mobility == t.mobility;
+    };
+    for (int loaded : {5, 2}) {
+      Eigen::VectorXd f = Eigen::VectorXd::Zero(index.size());  // generalized force of a unit V force
+      for (const flexmech::ModalTerm& t : shaft.getNodeLink(loaded).modal[flexmech::Uy])
         for (size_t a = 0; a < index.size(); ++a)
-          if (lateral.getCarrier(int(a)).getMobilizedBodyIndex() == t.carrier.getMobilizedBodyIndex()) v += t.coefficient * eta(a);
-      const double expected = exact(full.indexOf(mesh.nodeOf[node], flexmech::Uy));
-      EXPECT_NEAR(v, expected, 1e-6 * std::abs(exact(full.indexOf(mesh.nodeOf[loaded], flexmech::Uy))))
-          << "load at node " << loaded << ", deflection at node " << node;
+          if (isCoordinate(a, t)) f(a) += t.coefficient;
+      const Eigen::VectorXd q = K.fullPivLu().solve(f);
+      Eigen::VectorXd F = Eigen::VectorXd::Zero(full.M.rows());
+      F(full.indexOf(mesh.nodeOf[loaded], flexmech::Uy)) = 1;
+      const Eigen::VectorXd exact = full.K.ldlt().solve(F);
+      for (int node = 0; node < shaft.getNumNodes(); ++node) {
+        double v = 0;
+        for (const flexmech::ModalTerm& t : shaft.getNodeLink(node).modal[flexmech::Uy])
+          for (size_t a = 0; a < index.size(); ++a)
+            if (isCoordinate(a, t)) v += t.coefficient * q(a);
+        const double expected = exact(full.indexOf(mesh.nodeOf[node], flexmech::Uy));
+        EXPECT_NEAR(v, expected, 1e-6 * std::abs(exact(full.indexOf(mesh.nodeOf[loaded], flexmech::Uy))))
+            << "load at node " << loaded << ", deflection at node " << node;
+      }
     }
   }
 }

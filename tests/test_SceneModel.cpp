@@ -241,3 +241,30 @@ TEST(SceneModel, SceneExtendedWithUserBodyAndForceRunsWithTheRunner) {
   const double omega = std::sqrt(k / mass);
   EXPECT_NEAR(x, x0 * std::cos(omega * 0.005), 1e-3 * x0) << last;
 }
+
+// Issue 13: a time run raises the modal mass of static corrections stiffer than
+// the body's limit (so none holds the explicit step); an analysis keeps every
+// coordinate at unit modal mass, so modes and Campbell diagrams see the basis
+// exactly. The same document gives both, and the Ground carriers hold three
+// coordinates per body.
+TEST(SceneModel, AnalysisKeepsStaticCorrectionsAtTheirTrueMass) {
+  const SceneDocument doc = SceneDocument::load((kExamples / "paper_coupled_modal.toml").string());
+  const SceneModel run(doc), analysis(doc, ScenePurpose::Analysis);
+  for (int i = 0; i < run.getNumShafts(); ++i) {
+    const std::vector<ModalCarriers>& scaled = run.getShaft(i).getModalBlocks();
+    const std::vector<ModalCarriers>& exact = analysis.getShaft(i).getModalBlocks();
+    ASSERT_EQ(scaled.size(), exact.size());
+    double largest = 0;
+    for (size_t b = 0; b < scaled.size(); ++b) {
+      ASSERT_EQ(scaled[b].getNumCoordinates(), exact[b].getNumCoordinates());
+      largest = std::max(largest, scaled[b].getModalMass().maxCoeff());
+      for (int k = 0; k < exact[b].getNumCoordinates(); ++k) EXPECT_EQ(exact[b].getModalMass()(k), 1.0);
+      // Frequencies the carriers vibrate at: the basis's own in an analysis, none
+      // above the limit in a run (the kept mode's frequency, scene modes = 1).
+      EXPECT_NEAR(exact[b].calcCarrierFrequencies().maxCoeff(), exact[b].getBasis().getFrequencies().maxCoeff(), 1e-6);
+      const int n = scaled[b].getNumCoordinates();
+      EXPECT_EQ(int(scaled[b].getCarrierBodies().size()), n / 3 + n % 3) << "three coordinates per Translation";
+    }
+    EXPECT_GT(largest, 10.0) << "shaft " << i << ": the scene's stiff static corrections are scaled in a run";
+  }
+}

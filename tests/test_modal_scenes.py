@@ -70,6 +70,23 @@ def main(argv):
     assert abs(peak / peak_ref - 1) < 0.01 and rms < 0.01, (peak, peak_ref, rms)
     assert rec_modal["cpu_time_s"] < rec_nodes["cpu_time_s"], (rec_modal["cpu_time_s"], rec_nodes["cpu_time_s"])
     assert os.path.exists(os.path.join(work, "coupled_modal", "vtk", "frame.pvd"))
+
+    # `modes` on the coupled modal scene: the reduced model's own linearization,
+    # whirl read through the carriers. The node scene's 6 lumped rod elements
+    # differ by discretisation (about 1 % here), so the check is 2 % and equal
+    # labels over the first six modes.
+    def modes(scene, name):
+        out = os.path.join(work, name)
+        p = subprocess.run([flexmech, "modes", scene, "-o", out, "--count", "6"], capture_output=True, text=True)
+        assert p.returncode == 0, p.stderr
+        return list(csv.DictReader(open(os.path.join(out, "modes.csv"))))
+    m_modal, m_nodes = modes(cpl_modal, "modes_modal"), modes(cpl_nodes, "modes_nodes")
+    assert len(m_modal) == len(m_nodes) == 6, (len(m_modal), len(m_nodes))
+    for a, b in zip(m_modal, m_nodes):
+        fa, fb = float(a["damped_frequency_hz"]), float(b["damped_frequency_hz"])
+        print(f"mode {a['mode']}: modal {fa:.4g} Hz {a['whirl']} {a['location']}, nodes {fb:.4g} Hz {b['whirl']} {b['location']}")
+        assert abs(fa / fb - 1) < 0.02, (a, b)
+        assert (a["whirl"], a["location"]) == (b["whirl"], b["location"]), (a, b)
     print("1 passed, 0 failed")
     return 0
 

@@ -315,7 +315,7 @@ int modesCommand(const Common& c, std::optional<double> speed, int count, std::o
                      "must be a finite angle within +-3600 degrees (got " + formatNumber(*crankAngleDeg) + ")");
   const SceneDocument doc = loadScene(c);
   checkOutputDirectory(c.outDir);
-  const SceneModel model(doc);
+  const SceneModel model(doc, scene::ScenePurpose::Analysis);
   const bool mechanism = model.hasMechanism();
   if (!mechanism && crankAngleDeg)
     throw SceneError(c.scene, 0, "--crank-angle", "the scene has no [mechanism]: no crank to place");
@@ -439,7 +439,7 @@ int campbellCommand(const Common& c, const std::string& spec, int count, const s
   const std::vector<double> orders = parseOrders(ordersSpec);
   const SceneDocument doc = loadScene(c);
   checkOutputDirectory(c.outDir);
-  const SceneModel model(doc);
+  const SceneModel model(doc, scene::ScenePurpose::Analysis);
   // Everything is computed before the first file is written: a refusal leaves none.
   checkShaftsCanSpin(model, std::max(std::abs(speeds.front()), std::abs(speeds.back())), "--speeds");
   // As RotorModel::calcModes, keeping each oscillating mode's type in the order

@@ -44,14 +44,18 @@ CANDIDATES = [
     ("rk-merson fixed 1.2e-5", ['integrator.type="rk-merson"', "integrator.fixed_step=1.2e-5"]),
     ("rk4-fixed (runner) 1e-5", ['integrator.type="rk4-fixed"', "integrator.fixed_step=1e-5"]),
 ]
-MODAL_REFERENCE = ["mechanism.rod.modes=12", "shafts[0].cutoff_hz=10000", "shafts[1].cutoff_hz=10000",
-                   "mechanism.rod.basis_elements=80", "shafts[0].basis_elements=80", "shafts[1].basis_elements=80"]
+MODAL_REFERENCE = ["mechanism.rod.modes=12", "shafts[0].modes=6", "shafts[1].modes=6",
+                   "mechanism.rod.basis_elements=80", "shafts[0].basis_elements=80", "shafts[1].basis_elements=80",
+                   "run.output_interval=1e-4"]
 MODAL_CANDIDATES = [
-    ("modal scene default (rod 6 modes, shafts 3 kHz, rk-merson 1e-6)", []),
+    ("modal scene default (rod 6 modes, shafts 1 mode, rk-merson 1e-6, rows every 2e-4 s)", []),
     ("modal, rk-merson 1e-3", ["integrator.accuracy=1e-3"]),
+    ("modal, shafts 0 modes, rk-merson 1e-3", ["shafts[0].modes=0", "shafts[1].modes=0", "integrator.accuracy=1e-3"]),
+    ("modal, rod 4 modes, shafts 0 modes, rk-merson 1e-3", ["mechanism.rod.modes=4", "shafts[0].modes=0",
+                                                            "shafts[1].modes=0", "integrator.accuracy=1e-3"]),
     ("modal, rod 8 modes, rk-merson 1e-5", ["mechanism.rod.modes=8", "integrator.accuracy=1e-5"]),
-    ("modal, rod 8 modes, rk4-fixed 1e-4", ["mechanism.rod.modes=8", 'integrator.type="rk4-fixed"',
-                                            "integrator.fixed_step=1e-4"]),
+    ("modal, rod 8 modes, rk4-fixed 1.5e-4", ["mechanism.rod.modes=8", 'integrator.type="rk4-fixed"',
+                                              "integrator.fixed_step=1.5e-4", "run.output_interval=1.5e-4"]),
 ]
 
 

@@ -3,16 +3,18 @@
 paper's coupled scene over the full 0.2 s, against converged solutions.
 
 Each point is one `flexmech run` of examples/scenes/paper_coupled_modal.toml with
-overrides: rod modes carried, the shafts' cut-off, the basis mesh, static
-corrections on or off, the integrator. Its tip v (paper frame, `tip_v_m`) is
+overrides: rod modes carried, the shafts' modes (0: rigid modes and static
+corrections only), the basis mesh, static corrections on or off, the output
+interval (each output point ends a step) and the integrator and its tolerance. Its tip v (paper frame, `tip_v_m`) is
 compared with two converged solutions computed in the same run of this script:
 
-  e_modal  against the modal model itself, converged: rod 12 modes, shafts up to
-           10 kHz, 80-element bases, rk-merson at 1e-9;
+  e_modal  against the modal model itself, converged: rod 12 modes, shafts 6
+           modes each (to beyond 10 kHz), 80-element bases, rk-merson at 1e-9;
   e_nodes  against the node-body model with 12 rod elements at rk-merson 1e-9
            (the lumped-mass mesh of paper_coupled.toml refined; the shafts keep
            the paper's 9 elements).
-e = max_t |v - v_ref| / max_t |v_ref|, rows every 1e-4 s. Points, both fronts
+e = max_t |v - v_ref| / max_t |v_ref| over each run's rows (the references'
+rows are every 1e-4 s and interpolated). Points, both fronts
 (CPU against e_modal and against e_nodes), and the node model's own scene default
 are written to REPORTDIR/modal_trade.{csv,json,md}.
 
@@ -29,34 +31,42 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import work_precision as wp  # noqa: E402
 
 DURATION = 0.2
-CONVERGED_MODAL = ["mechanism.rod.modes=12", "shafts[0].cutoff_hz=10000", "shafts[1].cutoff_hz=10000",
+CONVERGED_MODAL = ["mechanism.rod.modes=12", "shafts[0].modes=6", "shafts[1].modes=6",
                    "mechanism.rod.basis_elements=80", "shafts[0].basis_elements=80", "shafts[1].basis_elements=80",
-                   "integrator.accuracy=1e-9"]
+                   "integrator.accuracy=1e-9", "run.output_interval=1e-4"]
 CONVERGED_NODES = ["mechanism.rod.elements=12", "integrator.accuracy=1e-9"]
 INTEGRATORS = [
     ("rk-merson 1e-3", ['integrator.type="rk-merson"', "integrator.accuracy=1e-3"]),
     ("rk-merson 1e-5", ['integrator.type="rk-merson"', "integrator.accuracy=1e-5"]),
-    ("rk4-fixed 1e-4", ['integrator.type="rk4-fixed"', "integrator.fixed_step=1e-4"]),
+    ("rk4-fixed 1.5e-4", ['integrator.type="rk4-fixed"', "integrator.fixed_step=1.5e-4", "run.output_interval=1.5e-4"]),
 ]
 
 
 def grid():
     for rod in (3, 4, 6, 8):
-        for cutoff in (1500, 3000, 6000):
+        for shaft in (0, 1, 3):
             for label, integ in INTEGRATORS:
-                yield (f"rod {rod} modes, shafts {cutoff} Hz, {label}",
-                       [f"mechanism.rod.modes={rod}", f"shafts[0].cutoff_hz={cutoff}", f"shafts[1].cutoff_hz={cutoff}"] + integ,
-                       {"rod_modes": rod, "shaft_cutoff_hz": cutoff, "integrator": label, "static_corrections": True})
-    base = ["mechanism.rod.modes=6", "shafts[0].cutoff_hz=3000", "shafts[1].cutoff_hz=3000"]
-    yield ("rod 6 modes, shafts 3000 Hz, no static corrections, rk-merson 1e-5",
+                yield (f"rod {rod} modes, shafts {shaft} modes, {label}",
+                       [f"mechanism.rod.modes={rod}", f"shafts[0].modes={shaft}", f"shafts[1].modes={shaft}"] + integ,
+                       {"rod_modes": rod, "shaft_modes": shaft, "integrator": label, "static_corrections": True})
+    base = ["mechanism.rod.modes=6", "shafts[0].modes=1", "shafts[1].modes=1"]
+    yield ("rod 6 modes, shafts 1 mode, no static corrections, rk-merson 1e-5",
            base + ["mechanism.rod.static_corrections=false", "shafts[0].static_corrections=false",
                    "shafts[1].static_corrections=false"] + INTEGRATORS[1][1],
-           {"rod_modes": 6, "shaft_cutoff_hz": 3000, "integrator": "rk-merson 1e-5", "static_corrections": False})
-    yield ("rod 6 modes, shafts 3000 Hz, 20-element bases, rk-merson 1e-5",
+           {"rod_modes": 6, "shaft_modes": 1, "integrator": "rk-merson 1e-5", "static_corrections": False})
+    yield ("rod 6 modes, shafts 1 mode, 20-element bases, rk-merson 1e-5",
            base + ["mechanism.rod.basis_elements=20", "shafts[0].basis_elements=20", "shafts[1].basis_elements=20"]
            + INTEGRATORS[1][1],
-           {"rod_modes": 6, "shaft_cutoff_hz": 3000, "integrator": "rk-merson 1e-5", "static_corrections": True,
+           {"rod_modes": 6, "shaft_modes": 1, "integrator": "rk-merson 1e-5", "static_corrections": True,
             "basis_elements": 20})
+    yield ("rod 6 modes, shafts 1 mode, output every 1e-4 s, rk-merson 1e-5", base + ["run.output_interval=1e-4"]
+           + INTEGRATORS[1][1], {"rod_modes": 6, "shaft_modes": 1, "integrator": "rk-merson 1e-5", "static_corrections": True})
+    # The accurate end of the trade: the reference's own coordinates at looser tolerances.
+    for accuracy in (1e-6, 1e-7):
+        yield (f"rod 12 modes, shafts 6 modes, 80-element bases, rk-merson {accuracy:g}",
+               CONVERGED_MODAL[:6] + [f"integrator.accuracy={accuracy}"],
+               {"rod_modes": 12, "shaft_modes": 6, "integrator": f"rk-merson {accuracy:g}", "static_corrections": True,
+                "basis_elements": 80})
 
 
 def main(argv):
@@ -96,7 +106,7 @@ def main(argv):
         "wall_s": time.time() - t0}
     json.dump(result, open(os.path.join(report, "modal_trade.json"), "w"), indent=1, default=str)
     with open(os.path.join(report, "modal_trade.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=["label", "rod_modes", "shaft_cutoff_hz", "integrator", "static_corrections",
+        w = csv.DictWriter(f, fieldnames=["label", "rod_modes", "shaft_modes", "integrator", "static_corrections",
                                           "basis_elements", "cpu", "steps", "status", "e_modal", "e_nodes"])
         w.writeheader()
         for p in points:

@@ -31,22 +31,31 @@ void CoupledModalAnalysis::findCoordinates() const {
   for (const SimTK::MobilizedBody& b : rod.getBodies()) {
     for (int k = 0; k < b.getNumU(s); ++k) rod_.push_back(int(b.getFirstUIndex(s)) + k);
   }
-  whirlPairs_.clear();
-  signs_.clear();
+  physicalRows_.clear();
+  physicalPairs_.clear();
+  lateralMobilities_.clear();
   if (rotor_) {
+    // Each shaft node's physical V and W as a row over u: one signed mobility
+    // (node bodies) or a combination of carriers (modal shafts, NodeLink.h).
     const SimTK::SimbodyMatterSubsystem& matter = system_.getMatterSubsystem();
-    auto uIndex = [&](const MobilityRef& m) {
-      return int(matter.getMobilizedBody(m.body).getFirstUIndex(s)) + m.mobility;
+    auto uIndex = [&](const SimTK::MobilizedBody& b, int mobility) {
+      return int(matter.getMobilizedBody(b.getMobilizedBodyIndex()).getFirstUIndex(s)) + mobility;
     };
     for (int i = 0; i < rotor_->getNumShafts(); ++i) {
       const FlexibleShaft& shaft = rotor_->getShaft(i);
       for (int n = 0; n < shaft.getNumNodes(); ++n) {
         if (!shaft.carries(n, Uy) || !shaft.carries(n, Uz)) continue;
-        const MobilityRef v = shaft.getMobility(n, Uy), w = shaft.getMobility(n, Uz);
-        signs_.emplace_back(uIndex(v), v.sign);
-        signs_.emplace_back(uIndex(w), w.sign);
-        if (rotor_->getSpeedRatio(i) < 0) whirlPairs_.emplace_back(uIndex(w), uIndex(v));
-        else whirlPairs_.emplace_back(uIndex(v), uIndex(w));
+        const NodeLink& link = shaft.getNodeLink(n);
+        for (int dof : {Uy, Uz}) {
+          std::vector<std::pair<int, double>> row;
+          if (link.mobility[dof] >= 0) row.emplace_back(uIndex(link.body, link.mobility[dof]), link.sign[dof]);
+          for (const ModalTerm& t : link.modal[dof]) row.emplace_back(uIndex(t.carrier, t.mobility), t.coefficient);
+          for (const auto& [u, c] : row) lateralMobilities_.insert(u);
+          physicalRows_.push_back(std::move(row));
+        }
+        const int v = static_cast<int>(physicalRows_.size()) - 2;
+        if (rotor_->getSpeedRatio(i) < 0) physicalPairs_.emplace_back(v + 1, v);
+        else physicalPairs_.emplace_back(v, v + 1);
       }
     }
   }
@@ -76,6 +85,10 @@ SimTK::State CoupledModalAnalysis::calcOperatingPoint(double phi0, double speed)
     auto crankAngleAt = [&](double theta) {
       for (int i = 0; i < rotor_->getNumShafts(); ++i) {
         const FlexibleShaft& shaft = rotor_->getShaft(i);
+        if (shaft.isModal()) {  // the reference body carries the spin; the modes stay at rest
+          if (shaft.carries(0, Rx)) shaft.setSpinAngle(s, rotor_->getSpeedRatio(i) * theta);
+          continue;
+        }
         for (int n = 0; n < shaft.getNumNodes(); ++n)
           if (shaft.carries(n, Rx)) shaft.setNodeDisplacement(s, n, Rx, rotor_->getSpeedRatio(i) * theta);
       }
@@ -155,9 +168,18 @@ std::vector<CoupledMode> CoupledModalAnalysis::calcModes(const ConstrainedLinear
     }
     c.rodEnergyShare = energy > 0 ? std::clamp(rodEnergy / energy, 0.0, 1.0) : 0.0;
     c.location = c.rodEnergyShare > 0.5 ? ModeLocation::Rod : ModeLocation::Rotor;
-    Eigen::VectorXcd physical = x;
-    for (const auto& [i, sign] : signs_) physical(i) *= sign;
-    c.whirl = m.dampedFrequency > 0 ? classifyWhirl(physical, whirlPairs_, massDiagonal) : Whirl::None;
+    // Whirl from the shafts' physical (V, W), for modes whose lateral
+    // coordinates hold more than a trace of the kinetic energy.
+    Eigen::VectorXcd physical = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(physicalRows_.size()));
+    for (size_t r = 0; r < physicalRows_.size(); ++r)
+      for (const auto& [u, coefficient] : physicalRows_[r]) physical(static_cast<Eigen::Index>(r)) += coefficient * x(u);
+    double lateralEnergy = 0;
+    for (int u : lateralMobilities_) lateralEnergy += massDiagonal(u) * std::norm(x(u));
+    double totalEnergy = 0;
+    for (Eigen::Index i = 0; i < x.size(); ++i) totalEnergy += massDiagonal(i) * std::norm(x(i));
+    c.whirl = m.dampedFrequency > 0 && lateralEnergy > 1e-6 * totalEnergy
+                  ? classifyWhirl(physical, physicalPairs_, Eigen::VectorXd::Ones(physical.size()))
+                  : Whirl::None;
     c.coordinates = x;
     out.push_back(std::move(c));
   }

@@ -133,7 +133,7 @@ BeamModel RodDescription::toBeamModel() const {
 FlexibleRod::FlexibleRod(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
                          const RodDescription& d, const SimTK::MobilizedBody& parent,
                          const SimTK::Transform& X_PA, RodRoot root)
-    : description_(d), root_(root) {
+    : FlexibleBeam("rod", d.name, d.representation), description_(d), root_(root) {
   description_.validate();
   if (isModal())
     buildModal(matter, forces, parent, X_PA);
@@ -322,7 +322,7 @@ std::vector<SimTK::MobilizedBody> FlexibleRod::getBodies() const {
   }
   bodies.push_back(links_[0].body);
   for (const ModalCarriers& b : blocks_)
-    for (int k = 0; k < b.getNumCoordinates(); ++k) bodies.push_back(b.getCarrier(k));
+    for (const SimTK::MobilizedBody& c : b.getCarrierBodies()) bodies.push_back(c);
   return bodies;
 }
 
@@ -357,36 +357,6 @@ void FlexibleRod::setRootAngle(SimTK::State& s, double a) const {
 void FlexibleRod::setRootRate(SimTK::State& s, double r) const {
   if (root_ != RodRoot::Pin) throw std::logic_error("FlexibleRod::setRootRate: the root is welded");
   links_[0].body.setOneU(s, SimTK::MobilizerUIndex(0), r);
-}
-
-double FlexibleRod::getNodeDisplacement(const SimTK::State& s, int node, int dof) const {
-  return links_.at(node).getQ(s, dof);
-}
-double FlexibleRod::getNodeVelocity(const SimTK::State& s, int node, int dof) const {
-  return links_.at(node).getU(s, dof);
-}
-void FlexibleRod::setNodeDisplacement(SimTK::State& s, int node, int dof, double v) const {
-  const NodeLink& l = links_.at(node);
-  if (!l.isSingleCoordinate(dof))
-    throw std::invalid_argument("rod '" + description_.name + "': node " + std::to_string(node) +
-                                " does not carry " + dofName(dof) + " as a coordinate of its own" +
-                                (isModal() ? " (a modal rod's deflection is set through its modal blocks)" : ""));
-  l.body.setOneQ(s, SimTK::MobilizerQIndex(l.mobility[dof]), l.sign[dof] * v);
-}
-void FlexibleRod::setNodeVelocity(SimTK::State& s, int node, int dof, double v) const {
-  const NodeLink& l = links_.at(node);
-  if (!l.isSingleCoordinate(dof))
-    throw std::invalid_argument("rod '" + description_.name + "': node " + std::to_string(node) +
-                                " does not carry " + dofName(dof) + " as a coordinate of its own" +
-                                (isModal() ? " (a modal rod's deflection is set through its modal blocks)" : ""));
-  l.body.setOneU(s, SimTK::MobilizerUIndex(l.mobility[dof]), l.sign[dof] * v);
-}
-
-Eigen::MatrixXd FlexibleRod::getNodeDisplacements(const SimTK::State& s) const {
-  Eigen::MatrixXd q = Eigen::MatrixXd::Zero(getNumNodes(), 6);
-  for (int i = 0; i < getNumNodes(); ++i)
-    for (int dof = 0; dof < 6; ++dof) q(i, dof) = links_[i].getQ(s, dof);
-  return q;
 }
 
 double FlexibleRod::calcPotentialEnergy(const SimTK::State& s) const {

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace flexmech {
 namespace {
@@ -37,28 +38,39 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
       x_ = shaft->getStation(node);
       R_BC_ = R_BC;
     }
-    // Every coordinate a node dof reads (node mobilizers or modal carriers,
-    // NodeLink.h) is a constrained mobilizer, each added once.
-    std::map<int, SimTK::ConstrainedMobilizerIndex> added;
-    std::map<std::pair<int, int>, int> coordinateOf;
-    auto coordinate = [&](const SimTK::MobilizedBody& b, int q) {
+    // Every coordinate a node dof reads (NodeLink.h) is added once: the q of a
+    // constrained mobilizer (node bodies, the rocker's carriers), or, for a
+    // carrier along a Ground axis, that coordinate of a constrained body.
+    std::map<int, SimTK::ConstrainedMobilizerIndex> mobilizers;
+    std::map<int, SimTK::ConstrainedBodyIndex> bodies;
+    std::map<std::tuple<int, int, bool>, int> coordinateOf;
+    auto coordinate = [&](const SimTK::MobilizedBody& b, int q, bool alongGroundAxis) {
       const int index = b.getMobilizedBodyIndex();
-      auto it = added.find(index);
-      if (it == added.end()) {
-        it = added.emplace(index, addConstrainedMobilizer(b)).first;
-        layout_.add(b);
+      auto c = coordinateOf.find({index, q, alongGroundAxis});
+      if (c != coordinateOf.end()) return c->second;
+      Coordinate added;
+      if (alongGroundAxis) {
+        auto it = bodies.find(index);
+        if (it == bodies.end()) it = bodies.emplace(index, addConstrainedBody(b)).first;
+        added.body = it->second;
+        added.axis = q;
+      } else {
+        auto it = mobilizers.find(index);
+        if (it == mobilizers.end()) {
+          it = mobilizers.emplace(index, addConstrainedMobilizer(b)).first;
+          layout_.add(b);
+        }
+        added.mobilizer = it->second;
+        added.q = SimTK::MobilizerQIndex(q);
       }
-      auto c = coordinateOf.find({index, q});
-      if (c == coordinateOf.end()) {
-        c = coordinateOf.emplace(std::pair{index, q}, static_cast<int>(coordinates_.size())).first;
-        coordinates_.push_back({it->second, SimTK::MobilizerQIndex(q)});
-      }
-      return c->second;
+      coordinates_.push_back(added);
+      return coordinateOf[{index, q, alongGroundAxis}] = static_cast<int>(coordinates_.size()) - 1;
     };
     auto mapLink = [&](const NodeLink& l, std::array<std::vector<Term>, 6>& out, std::initializer_list<int> dofs) {
       for (int dof : dofs) {
-        if (l.mobility[dof] >= 0) out[dof].push_back({coordinate(l.body, l.mobility[dof]), l.sign[dof]});
-        for (const ModalTerm& t : l.modal[dof]) out[dof].push_back({coordinate(t.carrier, 0), t.coefficient});
+        if (l.mobility[dof] >= 0) out[dof].push_back({coordinate(l.body, l.mobility[dof], false), l.sign[dof]});
+        for (const ModalTerm& t : l.modal[dof])
+          out[dof].push_back({coordinate(t.carrier, t.mobility, t.alongGroundAxis), t.coefficient});
       }
     };
     terms_.resize(n_);
@@ -69,19 +81,53 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
 
   // ---- node values -------------------------------------------------------
   // A node dof is a combination of the rod's coordinates (NodeLink.h): each
-  // coordinate is read from the State once, then combined.
+  // coordinate is read once, then combined. A body coordinate (axis >= 0) is
+  // the Ground coordinate `axis` of a carrier's origin (A is Ground whenever
+  // one exists: the carrier is Ground's child); its rates and accelerations
+  // are those of the origin, and a force on it is a body force along the axis.
   struct Coordinate {
     SimTK::ConstrainedMobilizerIndex mobilizer;
     SimTK::MobilizerQIndex q;
+    SimTK::ConstrainedBodyIndex body;
+    int axis = -1;
   };
   struct Term {
     int coordinate = 0;
     double c = 0;
   };
+  static double originCoordinate(const SimTK::Transform& X_AB, int axis) { return X_AB.p()[axis]; }
+  static double originCoordinate(const SimTK::SpatialVec& V_AB, int axis) { return V_AB[1][axis]; }
+  // Reads coordinates from one of Simbody's pairs of arrays: (X_AB, q),
+  // (V_AB, qdot) or (A_AB, qdotdot).
+  template <class BodyArray>
+  auto reader(const SimTK::State& s, const BodyArray& bodies,
+              const SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& x) const {
+    const std::vector<int>& offset = layout_.getOffsets(getMatterSubsystem(), s);
+    return [&bodies, &x, &offset](const Coordinate& c) {
+      return c.axis >= 0 ? originCoordinate(bodies[c.body], c.axis) : x[SimTK::ConstrainedQIndex(offset[c.mobilizer] + c.q)];
+    };
+  }
+  auto positionReader(const SimTK::State& s) const {
+    return [this, &s](const Coordinate& c) {
+      return c.axis >= 0 ? getBodyTransformFromState(s, c.body).p()[c.axis] : getOneQFromState(s, c.mobilizer, c.q);
+    };
+  }
+  auto rateReader(const SimTK::State& s) const {
+    return [this, &s](const Coordinate& c) {
+      return c.axis >= 0 ? getBodyVelocityFromState(s, c.body)[1][c.axis] : getOneQDotFromState(s, c.mobilizer, c.q);
+    };
+  }
+  // The generalized force f conjugate to coordinate c.
+  static void addInForce(const Coordinate& c, double f, const std::vector<int>& offset,
+                         SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>& bodyForcesInA,
+                         SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& qForces) {
+    if (c.axis >= 0) bodyForcesInA[c.body][1][c.axis] += f;
+    else qForces[SimTK::ConstrainedQIndex(offset[c.mobilizer] + c.q)] += f;
+  }
   template <class Get>
   Eigen::MatrixXd nodes(Get get) const {
     Eigen::VectorXd x(coordinates_.size());
-    for (size_t j = 0; j < coordinates_.size(); ++j) x(j) = get(coordinates_[j].mobilizer, coordinates_[j].q);
+    for (size_t j = 0; j < coordinates_.size(); ++j) x(j) = get(coordinates_[j]);
     Eigen::MatrixXd q = Eigen::MatrixXd::Zero(n_, 6);
     for (int i = 0; i < n_; ++i)
       for (int dof : kRodDofs)
@@ -106,16 +152,10 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
   StationDofs stationDofs(Get get) const {
     auto value = [&](int dof) {
       double v = 0;
-      for (const Term& t : stationTerms_[dof]) v += t.c * get(coordinates_[t.coordinate].mobilizer, coordinates_[t.coordinate].q);
+      for (const Term& t : stationTerms_[dof]) v += t.c * get(coordinates_[t.coordinate]);
       return v;
     };
     return {value(Uy), value(Uz), value(Rx), value(Ry), value(Rz)};
-  }
-  StationDofs stationDofs(const SimTK::State& s, const SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& x) const {
-    const std::vector<int>& offset = layout_.getOffsets(getMatterSubsystem(), s);
-    return stationDofs([&](SimTK::ConstrainedMobilizerIndex m, SimTK::MobilizerQIndex k) {
-      return x[SimTK::ConstrainedQIndex(offset[m] + k)];
-    });
   }
   struct StationAxes {
     SimTK::Rotation R_SB;
@@ -148,30 +188,15 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
   }
   void addInStationGeneralizedForces(const StationDofs& d, const SimTK::Vec3& T, const SimTK::Vec3& Fo,
                                      const std::vector<int>& offset,
+                                     SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>& bodyForcesInA,
                                      SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& qForces) const {
     const StationAxes a = axes(d);
     const SimTK::Rotation& R = X_GS_.R();
     const double Q[6] = {0, ~Fo * (R * SimTK::Vec3(0, 1, 0)), ~Fo * (R * a.z), ~T * (R * a.x2), ~T * (R * a.y1), ~T * (R * a.z)};
     for (int dof : {Uy, Uz, Rx, Ry, Rz})
-      for (const Term& t : stationTerms_[dof]) {
-        const Coordinate& c = coordinates_[t.coordinate];
-        qForces[SimTK::ConstrainedQIndex(offset[c.mobilizer] + c.q)] += t.c * Q[dof];
-      }
+      for (const Term& t : stationTerms_[dof]) addInForce(coordinates_[t.coordinate], t.c * Q[dof], offset, bodyForcesInA, qForces);
   }
 
-  // Node values from one of Simbody's constrained-q arrays (q, qdot, qdotdot).
-  Eigen::MatrixXd nodes(const SimTK::State& s, const SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& x) const {
-    const std::vector<int>& offset = layout_.getOffsets(getMatterSubsystem(), s);
-    return nodes([&](SimTK::ConstrainedMobilizerIndex m, SimTK::MobilizerQIndex k) {
-      return x[SimTK::ConstrainedQIndex(offset[m] + k)];
-    });
-  }
-  Eigen::MatrixXd qFromState(const SimTK::State& s) const {
-    return nodes([&](SimTK::ConstrainedMobilizerIndex m, SimTK::MobilizerQIndex k) { return getOneQFromState(s, m, k); });
-  }
-  Eigen::MatrixXd qdotFromState(const SimTK::State& s) const {
-    return nodes([&](SimTK::ConstrainedMobilizerIndex m, SimTK::MobilizerQIndex k) { return getOneQDotFromState(s, m, k); });
-  }
   static double f(const CenterlineSample& smp, int field, const Eigen::MatrixXd& q, int order) {
     return RodCenterline::value(smp.terms[field], q, order);
   }
@@ -234,11 +259,9 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     const SimTK::SimbodyMatterSubsystem& matter = getMatterSubsystem();
     if (!matter.isCacheValueRealized(s, rateCache_)) {
       Rates& r = SimTK::Value<Rates>::updDowncast(matter.updCacheEntry(s, rateCache_)).upd();
-      r.qd = qdotFromState(s);
+      r.qd = nodes(rateReader(s));
       if (station_) {
-        const StationDofs rd = stationDofs([&](SimTK::ConstrainedMobilizerIndex m, SimTK::MobilizerQIndex k) {
-          return getOneQDotFromState(s, m, k);
-        });
+        const StationDofs rd = stationDofs(rateReader(s));
         r.V_AC = stationVelocity(positionFromState(s).pin, rd);
         r.pinRates = rd;
       } else {
@@ -257,13 +280,11 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     if (!matter.isCacheValueRealized(s, positionCache_)) {
       Pos& P = SimTK::Value<Pos>::updDowncast(matter.updCacheEntry(s, positionCache_)).upd();
       if (station_) {
-        const StationDofs d = stationDofs([&](SimTK::ConstrainedMobilizerIndex m, SimTK::MobilizerQIndex k) {
-          return getOneQFromState(s, m, k);
-        });
-        P = position(getBodyTransformFromState(s, root_), stationTransform(d), qFromState(s));
+        const StationDofs d = stationDofs(positionReader(s));
+        P = position(getBodyTransformFromState(s, root_), stationTransform(d), nodes(positionReader(s)));
         P.pin = d;
       } else {
-        P = position(getBodyTransformFromState(s, root_), getBodyTransformFromState(s, pin_), qFromState(s));
+        P = position(getBodyTransformFromState(s, root_), getBodyTransformFromState(s, pin_), nodes(positionReader(s)));
       }
       matter.markCacheValueRealized(s, positionCache_);
     }
@@ -277,7 +298,8 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
   void calcPositionErrors(const SimTK::State& s, const SimTK::Array_<SimTK::Transform, SimTK::ConstrainedBodyIndex>& X_AB,
                           const SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& cq,
                           SimTK::Array_<SimTK::Real>& perr) const override {
-    const Pos P = position(X_AB[root_], station_ ? stationTransform(stationDofs(s, cq)) : X_AB[pin_], nodes(s, cq));
+    const auto read = reader(s, X_AB, cq);
+    const Pos P = position(X_AB[root_], station_ ? stationTransform(stationDofs(read)) : X_AB[pin_], nodes(read));
     perr[0] = f(P.smp, F::V, P.q, 0) - P.X[1];
     perr[1] = f(P.smp, F::W, P.q, 0) - P.X[2];
     if (rotational_) perr[2] = f(P.smp, F::Beta, P.q, 0) - (~P.R * P.z)[0];
@@ -288,10 +310,11 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
                              SimTK::Array_<SimTK::Real>& pverr) const override {
     const Pos& P = positionFromState(s);
     const SimTK::Vec3& wF = V_AB[root_][0];
-    const SimTK::SpatialVec V_AC = station_ ? stationVelocity(P.pin, stationDofs(s, cqd)) : V_AB[pin_];
+    const auto read = reader(s, V_AB, cqd);
+    const SimTK::SpatialVec V_AC = station_ ? stationVelocity(P.pin, stationDofs(read)) : V_AB[pin_];
     const SimTK::Vec3 dd = pinPointVelocity(P, V_AC) - V_AB[root_][1];
     const SimTK::Vec3 Xd = ~P.R * (dd - wF % P.d);
-    const Eigen::MatrixXd qd = nodes(s, cqd);
+    const Eigen::MatrixXd qd = nodes(read);
     const double sd = (Xd[0] - f(P.smp, F::U, qd, 0)) / (1 + f(P.smp, F::U, P.q, 1));
     pverr[0] = f(P.smp, F::V, P.q, 1) * sd + f(P.smp, F::V, qd, 0) - Xd[1];
     pverr[1] = f(P.smp, F::W, P.q, 1) * sd + f(P.smp, F::W, qd, 0) - Xd[2];
@@ -308,8 +331,8 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     const SimTK::SpatialVec& VF = getBodyVelocityFromState(s, root_);
     const Rates& rates = ratesFromCache(s);
     const SimTK::SpatialVec& VC = rates.V_AC;
-    const SimTK::SpatialVec A_AC =
-        station_ ? stationAcceleration(P.pin, rates.pinRates, stationDofs(s, cqdd)) : A_AB[pin_];
+    const auto read = reader(s, A_AB, cqdd);
+    const SimTK::SpatialVec A_AC = station_ ? stationAcceleration(P.pin, rates.pinRates, stationDofs(read)) : A_AB[pin_];
     const SimTK::Vec3& wF = VF[0];
     const SimTK::Vec3& alF = A_AB[root_][0];
     const SimTK::Vec3 r = P.X_AC.R() * p_;
@@ -318,7 +341,7 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     const SimTK::Vec3 Xd = ~P.R * (dd - wF % P.d);
     const SimTK::Vec3 Xdd = ~P.R * (ddd - alF % P.d - 2 * (wF % dd) + wF % (wF % P.d));
     const Eigen::MatrixXd& qd = rates.qd;
-    const Eigen::MatrixXd qdd = nodes(s, cqdd);
+    const Eigen::MatrixXd qdd = nodes(read);
     const double us = f(P.smp, F::U, P.q, 1);
     const double sd = (Xd[0] - f(P.smp, F::U, qd, 0)) / (1 + us);
     const double sdd = (Xdd[0] - f(P.smp, F::U, qdd, 0) - f(P.smp, F::U, P.q, 2) * sd * sd -
@@ -358,7 +381,7 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     if (rotational_) addInBodyTorque(s, root_, lambda[2] * t, bodyForcesInA);
     if (station_) {
       const SimTK::Vec3 T = (P.X_AC.R() * p_) % fA - (rotational_ ? lambda[2] : 0.0) * t;
-      addInStationGeneralizedForces(P.pin, T, fA, offset, qForces);
+      addInStationGeneralizedForces(P.pin, T, fA, offset, bodyForcesInA, qForces);
     } else {
       addInStationForce(s, pin_, p_, fA, bodyForcesInA);
       if (rotational_) addInBodyTorque(s, pin_, -lambda[2] * t, bodyForcesInA);
@@ -372,10 +395,7 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     for (int i = 0; i < n_; ++i)
       for (int dof : kRodDofs)
         if (coef(i, dof) != 0)
-          for (const Term& t : terms_[i][dof]) {
-            const Coordinate& c = coordinates_[t.coordinate];
-            qForces[SimTK::ConstrainedQIndex(offset[c.mobilizer] + c.q)] += t.c * coef(i, dof);
-          }
+          for (const Term& t : terms_[i][dof]) addInForce(coordinates_[t.coordinate], t.c * coef(i, dof), offset, bodyForcesInA, qForces);
   }
 
   SlidingJointState calcState(const SimTK::State& s) const {

@@ -161,7 +161,7 @@ void readRepresentation(const SceneTable& t, BeamRepresentation& representation,
   if (t.has("modes") == t.has("cutoff_hz"))
     throw t.makeError(t.has("modes") ? "cutoff_hz" : "modes",
                       "a modal body needs exactly one of modes (how many) and cutoff_hz (up to which frequency)");
-  if (t.has("modes")) modal.modes = t.getInteger("modes", 1, 1);
+  if (t.has("modes")) modal.modes = t.getInteger("modes", 0, 1);  // 0: rigid modes and static corrections only
   if (t.has("cutoff_hz")) modal.cutoff = 2 * kPi * t.getPositive("cutoff_hz");
   modal.basisElements = t.getInteger("basis_elements", 1, 40);
   modal.staticCorrections = t.getBool("static_corrections", true);
@@ -197,7 +197,8 @@ int SceneModel::findNode(const SceneTable& t, int shaft, const std::string& key)
                              " shaft '" + shafts_[shaft].name + "' (nodes at " + stations + " m)");
 }
 
-SceneModel::SceneModel(const SceneDocument& document) : matter_(system_), forces_(system_) {
+SceneModel::SceneModel(const SceneDocument& document, ScenePurpose purpose)
+    : purpose_(purpose), matter_(system_), forces_(system_) {
   // Pictures (run --visualize) draw the shafts and the rod through their nodes
   // (PolylineDecorations); Simbody's default frame on every node body hides them.
   matter_.setShowDefaultGeometry(false);
@@ -356,6 +357,7 @@ void SceneModel::buildShafts(const SceneTable& root) {
     d.mass = massRepresentationFromString(
         t.getChoice("mass", {"rigid-half-elements", "row-sum", "hrz"}, toString(kDefaultNodeMass)));
     readRepresentation(t, d.representation, d.modal);
+    d.modal.scaleStaticCorrections = purpose_ == ScenePurpose::TimeRun;
     withContext(t, "stations", [&] { d.validate(); });
     if (t.has("origin")) {
       const std::vector<double> o = t.getNumbers("origin");
@@ -668,6 +670,7 @@ void SceneModel::buildMechanism(const SceneTable& root) {
       rod.getChoice("mass", {"rigid-half-elements", "row-sum", "hrz"}, toString(kDefaultNodeMass)));
   o.rod.torsion = rod.getBool("torsion", false);
   readRepresentation(rod, o.rod.representation, o.rod.modal);
+  o.rod.modal.scaleStaticCorrections = purpose_ == ScenePurpose::TimeRun;
   if (o.rod.torsion && o.rod.representation == BeamRepresentation::Modal)
     throw rod.makeError("torsion", "a modal rod carries no torsion (torsion = true needs representation = \"nodes\")");
   // Here, not in FlexibleRod: the mechanism's own errors are reported against the crank.

@@ -143,14 +143,14 @@ BeamModel ShaftDescription::toBeamModel() const {
 FlexibleShaft::FlexibleShaft(SimTK::SimbodyMatterSubsystem& matter,
                              SimTK::GeneralForceSubsystem& forces, const ShaftDescription& d,
                              const SimTK::MobilizedBody& parent, const SimTK::Transform& X_PS)
-    : description_(d), X_PS_(X_PS) {
+    : FlexibleBeam("shaft", d.name, d.representation), description_(d), X_PS_(X_PS) {
   build(matter, forces, parent);
 }
 
 FlexibleShaft::FlexibleShaft(SimTK::SimbodyMatterSubsystem& matter,
                              SimTK::GeneralForceSubsystem& forces, const ShaftDescription& d,
                              const SimTK::Transform& X_GS)
-    : description_(d), X_PS_(X_GS) {
+    : FlexibleBeam("shaft", d.name, d.representation), description_(d), X_PS_(X_GS) {
   build(matter, forces, matter.Ground());
 }
 
@@ -264,11 +264,6 @@ double FlexibleShaft::getStation(int node) const {
   return description_.stations[node];
 }
 
-const NodeLink& FlexibleShaft::getNodeLink(int node) const {
-  getStation(node);  // range check
-  return links_[node];
-}
-
 const SimTK::MobilizedBody& FlexibleShaft::getNodeBody(int node) const {
   getStation(node);
   if (!isModal()) return links_[node].body;
@@ -297,7 +292,7 @@ std::vector<SimTK::MobilizedBody> FlexibleShaft::getBodies() const {
   }
   if (!reference_.isEmptyHandle()) bodies.push_back(reference_);
   for (const ModalCarriers& b : blocks_)
-    for (int k = 0; k < b.getNumCoordinates(); ++k) bodies.push_back(b.getCarrier(k));
+    for (const SimTK::MobilizedBody& c : b.getCarrierBodies()) bodies.push_back(c);
   for (const auto& nb : stationBodies_) bodies.push_back(nb.second);
   return bodies;
 }
@@ -310,13 +305,6 @@ NodeCoordinates FlexibleShaft::getNodeCoordinates(int node) const {
 const NodeInertia& FlexibleShaft::getNodeInertia(int node) const {
   getStation(node);
   return inertias_[node];
-}
-
-bool FlexibleShaft::carries(int node, int dof) const {
-  if (dof < 0 || dof >= kDofsPerNode)
-    throw std::out_of_range("shaft '" + getName() + "': dof must be 0..5 (got " +
-                            std::to_string(dof) + ")");
-  return getNodeLink(node).carries(dof);
 }
 
 MobilityRef FlexibleShaft::getMobility(int node, int dof) const {
@@ -332,26 +320,6 @@ MobilityRef FlexibleShaft::getMobility(int node, int dof) const {
 }
 
 std::vector<MobilityRef> FlexibleShaft::getLockedMobilities() const { return locked_; }
-
-double FlexibleShaft::getNodeDisplacement(const SimTK::State& s, int node, int dof) const {
-  carries(node, dof);
-  return links_[node].getQ(s, dof);
-}
-
-double FlexibleShaft::getNodeVelocity(const SimTK::State& s, int node, int dof) const {
-  carries(node, dof);
-  return links_[node].getU(s, dof);
-}
-
-void FlexibleShaft::setNodeDisplacement(SimTK::State& s, int node, int dof, double v) const {
-  const MobilityRef m = getMobility(node, dof);
-  links_[node].body.setOneQ(s, SimTK::MobilizerQIndex(m.mobility), m.sign * v);
-}
-
-void FlexibleShaft::setNodeVelocity(SimTK::State& s, int node, int dof, double v) const {
-  const MobilityRef m = getMobility(node, dof);
-  links_[node].body.setOneU(s, SimTK::MobilizerUIndex(m.mobility), m.sign * v);
-}
 
 void FlexibleShaft::setSpinRate(SimTK::State& s, double omega) const {
   if (!isModal()) {
@@ -381,11 +349,6 @@ void FlexibleShaft::setSpinAngle(SimTK::State& s, double angle) const {
     for (int k = 0; k < 6; ++k) nb.second.setOneQ(s, SimTK::MobilizerQIndex(k), 0);
     nb.second.setOneQ(s, SimTK::MobilizerQIndex(2), angle);
   }
-}
-
-void FlexibleShaft::addInNodeForce(const SimTK::State& s, int node, int dof, double f,
-                                   SimTK::Vector& mobilityForces) const {
-  getNodeLink(node).addForce(s, dof, f, mobilityForces);
 }
 
 const ShaftElasticForce& FlexibleShaft::getElasticForce() const {
@@ -566,7 +529,7 @@ void FlexibleShaft::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gen
       const auto [dof, sign] = table[k];
       std::vector<LinearCoordinateConstraint::Term> eq{{b, k, sign}};  // sign * q_k - dof(modal) = 0
       if (l.mobility[dof] >= 0) eq.push_back({l.body, l.mobility[dof], -l.sign[dof]});
-      for (const ModalTerm& t : l.modal[dof]) eq.push_back({t.carrier, 0, -t.coefficient});
+      for (const ModalTerm& t : l.modal[dof]) eq.push_back({t.carrier, t.mobility, -t.coefficient});
       equations.push_back(std::move(eq));
     }
     LinearCoordinateConstraint(matter, equations);

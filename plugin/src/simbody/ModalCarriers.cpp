@@ -81,14 +81,29 @@ ModalCarriers::ModalCarriers(SimTK::SimbodyMatterSubsystem&, ModalBasis basis, c
     const double w = basis_.getFrequencies()(k);
     if (limit > 0 && w > limit) mass_(k) = (w / limit) * (w / limit);
   }
-  for (int k = 0; k < n; ++k)
-    carriers_.push_back(SimTK::MobilizedBody::Slider(
-        parent, X_PF(k), SimTK::Body::Rigid(SimTK::MassProperties(mass_(k), SimTK::Vec3(0), SimTK::Inertia(0))),
-        SimTK::Transform()));
+  auto pointMass = [](double m) { return SimTK::Body::Rigid(SimTK::MassProperties(m, SimTK::Vec3(0), SimTK::Inertia(0))); };
+  if (parent.isGround()) {
+    // Mass-normalised coordinates on unit-mass bodies at Ground's origin.
+    for (int k = 0; k < n;) {
+      const int share = n - k >= 3 ? 3 : 1;
+      SimTK::MobilizedBody body = share == 3 ? SimTK::MobilizedBody(SimTK::MobilizedBody::Translation(parent, pointMass(1)))
+                                             : SimTK::MobilizedBody(SimTK::MobilizedBody::Slider(parent, pointMass(1)));
+      for (int j = 0; j < share; ++j) coordinates_.push_back({body, j, 1 / std::sqrt(mass_(k + j)), true});
+      bodies_.push_back(body);
+      k += share;
+    }
+  } else {
+    for (int k = 0; k < n; ++k) {
+      SimTK::MobilizedBody body = SimTK::MobilizedBody::Slider(parent, X_PF(k), pointMass(mass_(k)), SimTK::Transform());
+      coordinates_.push_back({body, 0, 1.0, false});
+      bodies_.push_back(body);
+    }
+  }
 }
 
 double calcStaticCorrectionLimit(const std::vector<Eigen::VectorXd>& w, const std::vector<int>& counts,
                                  const ModalOptions& o) {
+  if (!o.scaleStaticCorrections) return 0;  // ModalCarriers: 0 means no scaling
   if (o.staticCorrectionFrequency > 0) return o.staticCorrectionFrequency;
   double highest = o.cutoff, lowest = INFINITY;
   for (size_t b = 0; b < w.size(); ++b) {
@@ -107,34 +122,50 @@ std::vector<ModalTerm> ModalCarriers::calcTerms(int basisNode, int dof) const {
   const Eigen::RowVectorXd row = basis_.getRow(basisNode, dof);
   const double scale = row.cwiseAbs().maxCoeff();
   for (int k = 0; k < row.size(); ++k)
-    if (row(k) != 0 && std::abs(row(k)) > 1e-14 * scale) terms.push_back({carriers_[k], row(k)});
+    if (row(k) != 0 && std::abs(row(k)) > 1e-14 * scale) {
+      const CarrierCoordinate& c = coordinates_[k];
+      terms.push_back({c.body, c.mobility, row(k) * c.scale, c.alongGroundAxis});
+    }
   return terms;
 }
 
 Eigen::VectorXd ModalCarriers::getQ(const SimTK::State& s) const {
-  Eigen::VectorXd q(carriers_.size());
-  for (size_t k = 0; k < carriers_.size(); ++k) q(k) = carriers_[k].getOneQ(s, SimTK::MobilizerQIndex(0));
-  return q;
+  Eigen::VectorXd eta(coordinates_.size());
+  for (size_t k = 0; k < coordinates_.size(); ++k) {
+    const CarrierCoordinate& c = coordinates_[k];
+    eta(k) = c.scale * c.body.getOneQ(s, SimTK::MobilizerQIndex(c.mobility));
+  }
+  return eta;
 }
 
 Eigen::VectorXd ModalCarriers::getU(const SimTK::State& s) const {
-  Eigen::VectorXd u(carriers_.size());
-  for (size_t k = 0; k < carriers_.size(); ++k) u(k) = carriers_[k].getOneU(s, SimTK::MobilizerUIndex(0));
-  return u;
+  Eigen::VectorXd etaDot(coordinates_.size());
+  for (size_t k = 0; k < coordinates_.size(); ++k) {
+    const CarrierCoordinate& c = coordinates_[k];
+    etaDot(k) = c.scale * c.body.getOneU(s, SimTK::MobilizerUIndex(c.mobility));
+  }
+  return etaDot;
 }
 
 void ModalCarriers::setQ(SimTK::State& s, const Eigen::VectorXd& eta) const {
-  for (size_t k = 0; k < carriers_.size(); ++k) carriers_[k].setOneQ(s, SimTK::MobilizerQIndex(0), eta(k));
+  for (size_t k = 0; k < coordinates_.size(); ++k) {
+    const CarrierCoordinate& c = coordinates_[k];
+    c.body.setOneQ(s, SimTK::MobilizerQIndex(c.mobility), eta(k) / c.scale);
+  }
 }
 
 void ModalCarriers::setU(SimTK::State& s, const Eigen::VectorXd& etaDot) const {
-  for (size_t k = 0; k < carriers_.size(); ++k) carriers_[k].setOneU(s, SimTK::MobilizerUIndex(0), etaDot(k));
+  for (size_t k = 0; k < coordinates_.size(); ++k) {
+    const CarrierCoordinate& c = coordinates_[k];
+    c.body.setOneU(s, SimTK::MobilizerUIndex(c.mobility), etaDot(k) / c.scale);
+  }
 }
 
 class ModalElasticForce::Impl : public SimTK::Force::Custom::Implementation {
  public:
+  // Forces on eta map to the carriers' q by the transpose of eta = scale q.
   struct Block {
-    std::vector<SimTK::MobilizedBody> carriers;
+    std::vector<CarrierCoordinate> carriers;
     Eigen::VectorXd stiffness;  // omega^2
     MatrixXd C, G;
     bool gyroscopic = false;
@@ -148,7 +179,8 @@ class ModalElasticForce::Impl : public SimTK::Force::Custom::Implementation {
   static Eigen::VectorXd read(const SimTK::State& s, const Block& b, bool rates) {
     Eigen::VectorXd x(b.carriers.size());
     for (size_t k = 0; k < b.carriers.size(); ++k)
-      x(k) = rates ? b.carriers[k].getOneU(s, SimTK::MobilizerUIndex(0)) : b.carriers[k].getOneQ(s, SimTK::MobilizerQIndex(0));
+      x(k) = b.carriers[k].scale * (rates ? b.carriers[k].body.getOneU(s, SimTK::MobilizerUIndex(b.carriers[k].mobility))
+                                          : b.carriers[k].body.getOneQ(s, SimTK::MobilizerQIndex(b.carriers[k].mobility)));
     return x;
   }
 
@@ -160,7 +192,8 @@ class ModalElasticForce::Impl : public SimTK::Force::Custom::Implementation {
       Eigen::VectorXd f = -b.stiffness.cwiseProduct(q) - b.C * u;
       if (b.gyroscopic && omega != 0) f -= omega * (b.G * u);
       for (size_t k = 0; k < b.carriers.size(); ++k)
-        b.carriers[k].applyOneMobilityForce(s, SimTK::MobilizerUIndex(0), f(k), mobilityForces);
+        b.carriers[k].body.applyOneMobilityForce(s, SimTK::MobilizerUIndex(b.carriers[k].mobility),
+                                                 b.carriers[k].scale * f(k), mobilityForces);
     }
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override {
@@ -194,7 +227,7 @@ ModalElasticForce::ModalElasticForce(SimTK::GeneralForceSubsystem& forces, std::
         std::vector<Impl::Block> bs;
         for (size_t i = 0; i < blocks.size(); ++i) {
           Impl::Block b;
-          for (int k = 0; k < blocks[i]->getNumCoordinates(); ++k) b.carriers.push_back(blocks[i]->getCarrier(k));
+          for (int k = 0; k < blocks[i]->getNumCoordinates(); ++k) b.carriers.push_back(blocks[i]->getCoordinate(k));
           b.stiffness = blocks[i]->getBasis().getFrequencies().cwiseAbs2();
           b.C = blocks[i]->getBasis().getReducedDamping();
           b.G = blocks[i]->getBasis().getReducedGyroscopic();

@@ -141,8 +141,9 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
         RotorCoordinate c;
         c.shaft = si;
         c.dof = blocks[b].getBasis().getModelCoordinates().front().dof == Rx ? Rx : Uy;
-        c.mobility = {blocks[b].getCarrier(k).getMobilizedBodyIndex(), 0, 1.0};
-        label.emplace(std::pair{int(c.mobility.body), 0}, c);
+        const CarrierCoordinate& carrier = blocks[b].getCoordinate(k);
+        c.mobility = {carrier.body.getMobilizedBodyIndex(), carrier.mobility, 1.0};
+        label.emplace(std::pair{int(c.mobility.body), carrier.mobility}, c);
       }
   }
   LinearizedRotor lin;
@@ -234,8 +235,9 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
 
   // Modal shafts: the physical V, W of every node of the basis model (the same
   // nodes a full model of the shaft would classify) over the linearized coordinates.
-  std::map<int, int> coordinateOfBody;
-  for (int i = 0; i < n; ++i) coordinateOfBody[int(lin.coordinates[i].mobility.body)] = i;
+  std::map<std::pair<int, int>, int> coordinateOfMobility;
+  for (int i = 0; i < n; ++i)
+    coordinateOfMobility[{int(lin.coordinates[i].mobility.body), lin.coordinates[i].mobility.mobility}] = i;
   std::vector<Eigen::RowVectorXd> rows;
   for (int si = 0; si < getNumShafts(); ++si) {
     const FlexibleShaft& sh = shafts_[si].shaft;
@@ -248,8 +250,8 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
       for (int dof : {Uy, Uz}) {
         Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(n);
         for (const ModalTerm& t : lateral.calcTerms(node, dof)) {
-          auto it = coordinateOfBody.find(int(t.carrier.getMobilizedBodyIndex()));
-          if (it != coordinateOfBody.end()) r(it->second) += t.coefficient;
+          auto it = coordinateOfMobility.find({int(t.carrier.getMobilizedBodyIndex()), t.mobility});
+          if (it != coordinateOfMobility.end()) r(it->second) += t.coefficient;
         }
         rows.push_back(r);
       }

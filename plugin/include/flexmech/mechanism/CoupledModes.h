@@ -37,8 +37,11 @@ mobilities, T_rod = x_rod^H M x_rod / 2 over the rod's mobilities (pin at A and
 rod nodes; the rod and the rotor are separate trees of mobilizers, so M has no
 coupling block between them and the shares add up to one). A mode is Rod when
 T_rod / T > 1/2, else Rotor (the crank is part of the rotor). Whirl
-(ModalSolver.h classifyWhirl) is taken from the shafts' (V, W) pairs of x in
-physical signs, pair swapped for a shaft turning in the negative sense.
+(ModalSolver.h classifyWhirl) is taken from the shafts' physical (V, W) at each
+node, read from x through the node maps (NodeLink.h: one signed mobility for
+node bodies, a combination of carriers for modal shafts), pair swapped for a
+shaft turning in the negative sense; a mode whose shaft lateral coordinates
+hold less than 1e-6 of its kinetic energy has no whirl.
 
 Measured (test_CoupledModes; validation/reports/coupled_modes for the tables):
  - rotor (bearings, mesh, shafts) s times stiffer, s = 1e2, 1e4, 1e6: the largest
@@ -54,6 +57,7 @@ Measured (test_CoupledModes; validation/reports/coupled_modes for the tables):
  - undamped bearings and mesh at rest: |Re lambda| / |lambda| <= 3e-15;
  - the operating loads move the paper system's frequencies by at most 3e-5.
 */
+#include <set>
 #include <vector>
 
 #include "flexmech/simbody/SimbodyHeaders.h"
@@ -106,8 +110,12 @@ class CoupledModalAnalysis {
   ConstrainedLinearizationOptions options_;
   mutable bool found_ = false;
   mutable std::vector<int> rod_;
-  mutable LateralPairs whirlPairs_;     ///< (V, W) u indices of shaft nodes
-  mutable std::vector<std::pair<int, double>> signs_;  ///< shaft u index, physical sign
+  // Found once from the topology (not State data): each shaft node's V and W
+  // as (u index, coefficient) rows, the (V, W) row pairs, and the u indices
+  // that carry them.
+  mutable std::vector<std::vector<std::pair<int, double>>> physicalRows_;
+  mutable LateralPairs physicalPairs_;
+  mutable std::set<int> lateralMobilities_;
 };
 
 }  // namespace flexmech

@@ -93,6 +93,7 @@ planes together.
 #include "flexmech/element/BeamProperties.h"
 #include "flexmech/element/NodeMass.h"
 #include "flexmech/simbody/BeamRepresentation.h"
+#include "flexmech/simbody/FlexibleBeam.h"
 #include "flexmech/simbody/ModalCarriers.h"
 #include "flexmech/simbody/NodeLink.h"
 
@@ -125,14 +126,13 @@ struct RodDescription {
 
 enum class RodRoot { Pin, Weld };
 
-class FlexibleRod {
+class FlexibleRod : public FlexibleBeam {
  public:
   FlexibleRod(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
               const RodDescription& description, const SimTK::MobilizedBody& parent,
               const SimTK::Transform& X_PA, RodRoot root = RodRoot::Pin);
 
   const RodDescription& getDescription() const { return description_; }
-  bool isModal() const { return description_.representation == BeamRepresentation::Modal; }
   /// Nodes: the description's nodes, or a modal rod's basis-model nodes.
   int getNumNodes() const { return static_cast<int>(nodeStations_.size()); }
   double getStation(int node) const { return nodeStations_.at(node); }
@@ -144,11 +144,9 @@ class FlexibleRod {
   const SimTK::MobilizedBody& getNodeBody(int node) const;
   /// Every body of the rod: node bodies, or the rocker and the carriers.
   std::vector<SimTK::MobilizedBody> getBodies() const;
-  const NodeLink& getNodeLink(int node) const { return links_.at(node); }
   const NodeInertia& getNodeInertia(int node) const;
   RodRoot getRoot() const { return root_; }
-  /// Modal rod: the blocks of modal coordinates (in plane, then out of plane).
-  const std::vector<ModalCarriers>& getModalBlocks() const { return blocks_; }
+  // Modal rod: getModalBlocks() (FlexibleBeam.h) holds in plane, then out of plane.
   /// Zero deflection and deflection rate relative to F (either representation).
   void setUndeformed(SimTK::State& state) const;
 
@@ -158,14 +156,9 @@ class FlexibleRod {
   void setRootAngle(SimTK::State& state, double angle) const;
   void setRootRate(SimTK::State& state, double rate) const;
 
-  /// Node displacement / rate relative to F in Dofs.h numbering (0 for node 0
-  /// and for Rx, which is not carried). Set: node representation only.
-  double getNodeDisplacement(const SimTK::State& state, int node, int dof) const;
-  double getNodeVelocity(const SimTK::State& state, int node, int dof) const;
-  void setNodeDisplacement(SimTK::State& state, int node, int dof, double value) const;
-  void setNodeVelocity(SimTK::State& state, int node, int dof, double value) const;
-  /// All node displacements, numNodes x 6 (Dofs.h columns).
-  Eigen::MatrixXd getNodeDisplacements(const SimTK::State& state) const;
+  // Node dofs relative to F (0 for node 0 and for Rx, which is not carried):
+  // getNodeLink, carries, get/setNodeDisplacement(s), get/setNodeVelocity,
+  // addInNodeForce in FlexibleBeam.h; set works on node bodies only.
 
   /// Strain energy [J] and power dissipated by the stiffness damping [W].
   double calcPotentialEnergy(const SimTK::State& state) const;
@@ -182,12 +175,10 @@ class FlexibleRod {
   RodRoot root_;
   std::vector<double> nodeStations_;
   std::vector<BeamProperties> nodeElements_;
-  std::vector<NodeLink> links_;
   std::vector<NodeInertia> inertias_;
   std::vector<Matrix12> stiffness_;
   SimTK::Force::Custom elastic_;
   const SimTK::Force::Custom::Implementation* elasticImpl_ = nullptr;  // owned by elastic_
-  std::vector<ModalCarriers> blocks_;
   ModalElasticForce modalForce_;
 };
 

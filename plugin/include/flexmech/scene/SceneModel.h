@@ -23,11 +23,14 @@ says _deg). Keys not listed are errors.
                    shaft of a gear pair: placed at the centre distance),
                    representation = "nodes" | "modal" and, for "modal"
                    (BeamRepresentation.h, FlexibleShaft.h): modes (the
-                   lowest N elastic modes) or cutoff_hz (every mode up to it),
+                   lowest N elastic modes; 0: rigid modes and static
+                   corrections only) or cutoff_hz (every mode up to it),
                    basis_elements (40), static_corrections (true; at
                    bearings, gears, the drive and the crank), static_correction_hz
                    (the highest frequency a static-correction coordinate may
-                   keep; default: the highest kept mode)
+                   keep in a time run; default: the highest kept mode, or
+                   the first dropped one for modes = 0; modes and campbell
+                   keep their true mass, ScenePurpose)
     [[disks]]      shaft, station, mass, polar_inertia, diametral_inertia
     [bearing]      defaults for every bearing: k, c (isotropic) or kyy, kzz,
                    kyz, kzy, cyy, czz, cyz, czy
@@ -102,10 +105,17 @@ constexpr double kMaxDuration = 1e5;            ///< [s] run.duration
 constexpr double kMaxRows = 1e7;                ///< run.duration / run.output_interval
 constexpr double kMaxSteps = 1e9;               ///< run.duration / fixed_step (or max_step)
 
+/// What a scene is built for. A time run raises the modal mass of stiff static
+/// corrections so that none holds the explicit step (selective mass scaling,
+/// ModalCarriers.h); an analysis (modes, Campbell diagrams, statics) keeps them at
+/// their true mass, since it takes no step and the scaling would shift the modes
+/// near its limit. Node bodies are built the same either way.
+enum class ScenePurpose { TimeRun, Analysis };
+
 class SceneModel {
  public:
   /// Builds everything; throws SceneError naming the file, line and key.
-  explicit SceneModel(const SceneDocument& document);
+  explicit SceneModel(const SceneDocument& document, ScenePurpose purpose = ScenePurpose::TimeRun);
   SceneModel(const SceneModel&) = delete;
   SceneModel& operator=(const SceneModel&) = delete;
 
@@ -170,6 +180,7 @@ class SceneModel {
   int findShaft(const SceneTable& table, const std::string& key) const;
   int findNode(const SceneTable& table, int shaft, const std::string& key) const;
 
+  ScenePurpose purpose_;
   std::string name_;
   SimTK::MultibodySystem system_;
   SimTK::SimbodyMatterSubsystem matter_;

@@ -123,6 +123,7 @@ getNodeBody throws for them.
 #include "flexmech/element/NodeMass.h"
 #include "flexmech/element/RigidDisk.h"
 #include "flexmech/simbody/BeamRepresentation.h"
+#include "flexmech/simbody/FlexibleBeam.h"
 #include "flexmech/simbody/LinearForce.h"
 #include "flexmech/simbody/ModalCarriers.h"
 #include "flexmech/simbody/NodeLink.h"
@@ -172,7 +173,7 @@ struct ShaftDescription {
   BeamModel toBeamModel() const;
 };
 
-class FlexibleShaft {
+class FlexibleShaft : public FlexibleBeam {
  public:
   /// Builds the node bodies as children of `parent`, with S at X_PS in the
   /// parent's body frame, and the elastic force. Throws std::invalid_argument
@@ -193,7 +194,6 @@ class FlexibleShaft {
   const SimTK::Transform& getX_PS() const { return X_PS_; }
   SimTK::MobilizedBodyIndex getParentIndex() const { return parentIndex_; }
 
-  bool isModal() const { return description_.representation == BeamRepresentation::Modal; }
   /// The node's mobilized body: weld a crank, a coupling or an impeller to it.
   /// A modal shaft has bodies only at its modalStationBodies (throws otherwise).
   const SimTK::MobilizedBody& getNodeBody(int node) const;
@@ -203,15 +203,13 @@ class FlexibleShaft {
   std::vector<SimTK::MobilizedBody> getBodies() const;
   /// Modal shaft: the reference body (spin) and the blocks (lateral, torsion).
   const SimTK::MobilizedBody& getReferenceBody() const;
-  const std::vector<ModalCarriers>& getModalBlocks() const { return blocks_; }
   NodeCoordinates getNodeCoordinates(int node) const;
   /// Inertia of node body `node` in its own frame (elements and disks).
   const NodeInertia& getNodeInertia(int node) const;
 
-  /// The node's dof map (NodeLink.h), for forces that act on nodes.
-  const NodeLink& getNodeLink(int node) const;
-  /// Does the node carry element dof `dof` (Ux..Rz of Dofs.h)?
-  bool carries(int node, int dof) const;
+  // getNodeLink, carries, get/setNodeDisplacement, get/setNodeVelocity,
+  // addInNodeForce, getModalBlocks: FlexibleBeam.h.
+
   /// The node's mobility carrying `dof` and its sign (dof = sign * q).
   /// Throws std::invalid_argument if the node does not carry it.
   MobilityRef getMobility(int node, int dof) const;
@@ -219,21 +217,10 @@ class FlexibleShaft {
   /// built as BushingWithLockedAxial): not free coordinates.
   std::vector<MobilityRef> getLockedMobilities() const;
 
-  /// Node displacement (V, W, B, Gamma, phi or u by dof) and its rate; zero
-  /// for a dof the node does not carry. Requires Stage::Position / Velocity.
-  double getNodeDisplacement(const SimTK::State& state, int node, int dof) const;
-  double getNodeVelocity(const SimTK::State& state, int node, int dof) const;
-  /// Throws if the node does not carry the dof.
-  void setNodeDisplacement(SimTK::State& state, int node, int dof, double value) const;
-  void setNodeVelocity(SimTK::State& state, int node, int dof, double value) const;
   /// Sets the spin rate (phi dot) of every node that carries phi, no deflection rate.
   void setSpinRate(SimTK::State& state, double omega) const;
   /// Sets the rigid spin angle of every node that carries phi, no deflection.
   void setSpinAngle(SimTK::State& state, double angle) const;
-  /// Adds a generalized force conjugate to the node's physical dof.
-  void addInNodeForce(const SimTK::State& state, int node, int dof, double force,
-                      SimTK::Vector& mobilityForces) const;
-
   const ShaftElasticForce& getElasticForce() const;
 
   /// Gyroscopic matrix per unit spin rate on all carried Ry, Rz dofs of
@@ -247,7 +234,6 @@ class FlexibleShaft {
   ShaftDescription description_;
   SimTK::Transform X_PS_;
   SimTK::MobilizedBodyIndex parentIndex_;
-  std::vector<NodeLink> links_;
   std::vector<NodeInertia> inertias_;
   std::vector<MobilityRef> locked_;
   ShaftElasticForce elastic_;
@@ -255,7 +241,6 @@ class FlexibleShaft {
   void buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
                   const SimTK::MobilizedBody& parent);
   SimTK::MobilizedBody reference_;
-  std::vector<ModalCarriers> blocks_;
   ModalElasticForce modalForce_;
   std::vector<std::pair<int, SimTK::MobilizedBody>> stationBodies_;
 };

@@ -11,13 +11,28 @@ which is what an M-orthonormal basis gives (Phi^T M Phi = 1). Where the carrier
 sits decides how the mode couples with its parent's motion (ModalBasis is
 linear about the parent's frame):
 
-  carrier on Ground (a shaft's lateral and torsion modes, in the non-rotating
-  frame S): no coupling;
+  carriers on Ground (a shaft's lateral and torsion modes, in the non-rotating
+  frame S): no coupling. They are abstract coordinates, so three share one
+  unit-mass MobilizedBody::Translation at Ground's origin (q = the body's
+  position in Ground; a remainder of one or two rides on Sliders along Ground
+  x): Simbody's cost grows with bodies and constrained mobilizers, not with
+  coordinates, and a constraint reads such a q from the body's kinematics
+  (ModalTerm::alongGroundAxis) without the per-mobilizer q-force conversion
+  (measured with bench_step, the modal scene's evaluation against the node
+  scene's in the same run: 0.84 with one Slider per coordinate read as
+  constrained q, 0.37 with this layout);
   carrier on a rotating parent (the rod's rocker), sliding along the parent's
   y axis at x = L_k: T = 1/2 [eta.^2 + 2 L_k theta. eta. + theta.^2 (L_k^2 + eta^2)],
   which is the floating-frame kinetic energy of a planar bending mode with
   L_k = r^T M phi_k (r the rigid rotation), provided the parent's own inertia
   is reduced by sum L_k^2 (FlexibleRod.h).
+
+A carrier body has one mass for all its mobilities, so a Ground carrier's q is
+the mass-normalised coordinate q_k = sqrt(m_k) eta_k (m_k its modal mass,
+below): eta_k = scale_k q_k with scale_k = 1/sqrt(m_k), and unit mass gives
+T = 1/2 m_k eta.^2 as required. A Slider on a moving parent keeps q = eta and
+mass m_k. Either way ModalTerm coefficients include the scale, so a node dof is
+sum_k c_k q_k.
 
 Equations (per block, eta = the carriers' q, Omega from an optional spin
 coordinate, e.g. a modal shaft's reference body):
@@ -52,25 +67,39 @@ second-order term in the deflection rates).
 
 namespace flexmech {
 
+/// Where reduced coordinate k lives: eta_k = scale * q, q the mobility
+/// `mobility` of `body`.
+struct CarrierCoordinate {
+  SimTK::MobilizedBody body;
+  int mobility = 0;
+  double scale = 1;
+  bool alongGroundAxis = false;  ///< see ModalTerm
+};
+
 class ModalCarriers {
  public:
   ModalCarriers() = default;
-  /// One unit-mass MobilizedBody::Slider per reduced coordinate, child of
-  /// `parent`; carrier k slides along the x axis of the frame X_PF(k) in the
-  /// parent.
+  /// The carriers of every reduced coordinate, children of `parent`: on Ground,
+  /// grouped three to a Translation (X_PF unused: the coordinates are
+  /// abstract); on any other parent, one Slider per coordinate along the x axis
+  /// of the frame X_PF(k) in the parent.
   /// staticCorrectionFrequency: omega_s of the file comment (0: no scaling).
   ModalCarriers(SimTK::SimbodyMatterSubsystem& matter, ModalBasis basis, const SimTK::MobilizedBody& parent,
                 const std::function<SimTK::Transform(int)>& X_PF, double staticCorrectionFrequency = 0);
 
-  int getNumCoordinates() const { return static_cast<int>(carriers_.size()); }
+  int getNumCoordinates() const { return static_cast<int>(coordinates_.size()); }
   const ModalBasis& getBasis() const { return basis_; }
-  const SimTK::MobilizedBody& getCarrier(int k) const { return carriers_.at(k); }
+  const CarrierCoordinate& getCoordinate(int k) const { return coordinates_.at(k); }
+  /// The distinct carrier bodies, in order of their first coordinate.
+  const std::vector<SimTK::MobilizedBody>& getCarrierBodies() const { return bodies_; }
   /// Modal mass of each coordinate (1, or raised for a stiff static correction).
   const Eigen::VectorXd& getModalMass() const { return mass_; }
   /// Frequencies the carriers vibrate at: sqrt(K_r / M_r) [rad/s].
   Eigen::VectorXd calcCarrierFrequencies() const;
-  /// The nonzero terms of (basis node, dof): dof = sum_k c_k eta_k.
+  /// The nonzero terms of (basis node, dof): dof = sum_k c_k q_k (the carriers'
+  /// coordinates, scale included).
   std::vector<ModalTerm> calcTerms(int basisNode, int dof) const;
+  /// The modal coordinates eta (not the carriers' q) and their rates.
   Eigen::VectorXd getQ(const SimTK::State& state) const;
   Eigen::VectorXd getU(const SimTK::State& state) const;
   void setQ(SimTK::State& state, const Eigen::VectorXd& eta) const;
@@ -79,7 +108,8 @@ class ModalCarriers {
  private:
   ModalBasis basis_;
   Eigen::VectorXd mass_;
-  std::vector<SimTK::MobilizedBody> carriers_;
+  std::vector<CarrierCoordinate> coordinates_;
+  std::vector<SimTK::MobilizedBody> bodies_;
 };
 
 /// A basis model's mesh over a beam's stations: basisElements elements with a
@@ -103,7 +133,8 @@ std::vector<int> selectModeCounts(const std::vector<Eigen::VectorXd>& elasticFre
                                   const std::string& where);
 
 /// omega_s for a body's static corrections: the option, or else the highest
-/// kept elastic mode over all blocks (at least the cut-off).
+/// kept elastic mode over all blocks (at least the cut-off); 0 (no scaling) when
+/// options.scaleStaticCorrections is false.
 double calcStaticCorrectionLimit(const std::vector<Eigen::VectorXd>& elasticFrequencies,
                                  const std::vector<int>& counts, const ModalOptions& options);
 

@@ -9,7 +9,7 @@ Two representations of a flexible beam (FlexibleShaft.h, FlexibleRod.h) use it:
   node bodies  the dof is one coordinate of the node's own mobilizer,
                    d = sign[d] * q[mobility[d]]      (mobility[d] = -1: none);
   modal        the dof is a combination of modal coordinates, each the q of a
-               one-dof carrier body (ModalCarriers.h), plus at most one
+               mobility of a carrier body (ModalCarriers.h), plus at most one
                coordinate of a reference body (a modal shaft's spin):
                    d = sign[d] * q_body[mobility[d]] + sum_k c_k q_k.
 
@@ -24,10 +24,16 @@ carries forces.
 
 namespace flexmech {
 
-/// One modal coordinate's share of a node dof: dof += coefficient * q (carrier).
+/// One modal coordinate's share of a node dof: dof += coefficient * q, q the
+/// mobility `mobility` of a carrier body (ModalCarriers.h).
 struct ModalTerm {
-  SimTK::MobilizedBody carrier;  ///< a one-dof carrier body (its q is the coordinate)
+  SimTK::MobilizedBody carrier;
+  int mobility = 0;
   double coefficient = 0;
+  /// The carrier moves on Ground along Ground's axis `mobility` from Ground's
+  /// origin (q = that coordinate of its origin), so a constraint can read q, its
+  /// rates and its force from the body's kinematics instead of its mobilizer.
+  bool alongGroundAxis = false;
 };
 
 struct NodeLink {
@@ -47,12 +53,12 @@ struct NodeLink {
   /// Displacement of dof (0 if not carried). Stage::Position not needed: reads q.
   double getQ(const SimTK::State& s, int dof) const {
     double v = mobility[dof] >= 0 ? sign[dof] * body.getOneQ(s, SimTK::MobilizerQIndex(mobility[dof])) : 0.0;
-    for (const ModalTerm& t : modal[dof]) v += t.coefficient * t.carrier.getOneQ(s, SimTK::MobilizerQIndex(0));
+    for (const ModalTerm& t : modal[dof]) v += t.coefficient * t.carrier.getOneQ(s, SimTK::MobilizerQIndex(t.mobility));
     return v;
   }
   double getU(const SimTK::State& s, int dof) const {
     double v = mobility[dof] >= 0 ? sign[dof] * body.getOneU(s, SimTK::MobilizerUIndex(mobility[dof])) : 0.0;
-    for (const ModalTerm& t : modal[dof]) v += t.coefficient * t.carrier.getOneU(s, SimTK::MobilizerUIndex(0));
+    for (const ModalTerm& t : modal[dof]) v += t.coefficient * t.carrier.getOneU(s, SimTK::MobilizerUIndex(t.mobility));
     return v;
   }
   /// Adds generalized force f conjugate to dof (ignored if not carried).
@@ -60,7 +66,7 @@ struct NodeLink {
     if (mobility[dof] >= 0)
       body.applyOneMobilityForce(s, SimTK::MobilizerUIndex(mobility[dof]), sign[dof] * f, mobilityForces);
     for (const ModalTerm& t : modal[dof])
-      t.carrier.applyOneMobilityForce(s, SimTK::MobilizerUIndex(0), t.coefficient * f, mobilityForces);
+      t.carrier.applyOneMobilityForce(s, SimTK::MobilizerUIndex(t.mobility), t.coefficient * f, mobilityForces);
   }
 };
 

@@ -122,6 +122,14 @@ set_tests_properties(ParameterStudy.ClaimMetricsOnSyntheticSignals PROPERTIES LA
 # The reference formulation reads the Simbody model's scene files (issue 6).
 flexmech_add_simbody_test(test_ReferenceScene flexmech_reference_scene)
 target_compile_definitions(test_ReferenceScene PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+# The scene schema against both readers (issue 15): every documented key accepted,
+# unknown keys refused naming file:line:key.
+flexmech_add_simbody_test(test_SceneSchema flexmech_scene flexmech_reference_scene)
+target_compile_definitions(test_SceneSchema PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+# `flexmech keys` prints every key of the schema.
+flexmech_add_labelled_test(cli test_FlexmechKeys flexmech_scene)
+target_compile_definitions(test_FlexmechKeys PRIVATE FLEXMECH_CLI_EXE="$<TARGET_FILE:flexmech_cli>")
+add_dependencies(test_FlexmechKeys flexmech_cli)
 if(FLEXMECH_BUILD_VALIDATION)
   # Reduced refinement study: Simbody model against the reference (issue 6).
   add_executable(test_ReferenceComparison test_ReferenceComparison.cpp)

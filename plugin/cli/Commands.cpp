@@ -19,6 +19,7 @@
 #include "Visualize.h"
 #include "flexmech/run/VtkSeriesWriter.h"
 #include "flexmech/scene/SceneModel.h"
+#include "flexmech/scene/SceneSchema.h"
 #include "flexmech/simbody/Campbell.h"
 
 namespace flexmech::cli {
@@ -157,6 +158,19 @@ void writeJson(const fs::path& path, const nlohmann::json& j) {
   if (out) out << j.dump(2) << '\n';
   if (out) out.flush();
   if (!out) throw OutputError("cannot write " + path.string() + ": " + std::strerror(errno));
+}
+
+int keysCommand(const std::string& outFile) {
+  const std::string text = scene::getSceneSchema().toMarkdown();
+  if (outFile.empty()) {
+    std::cout << text;
+    return std::cout ? 0 : kExitRunFailed;
+  }
+  std::ofstream out(outFile);
+  if (out) out << text;
+  if (out) out.flush();
+  if (!out) throw OutputError("cannot write " + outFile + ": " + std::strerror(errno));
+  return 0;
 }
 
 int runCommand(const Common& c) {

@@ -61,6 +61,9 @@ void writeJson(const std::filesystem::path& path, const nlohmann::json& j);
 RunResult runScene(const Common& c, const scene::SceneDocument& doc, const std::string& outDir);
 
 int runCommand(const Common& c);
+/// The scene format's documentation (SceneSchema.h) in Markdown, to `outFile`
+/// (OutputError if it cannot be written) or, when empty, the standard output.
+int keysCommand(const std::string& outFile);
 /// speed, crankAngleDeg: std::nullopt for the scene's nominal speed and crank angle 0.
 int modesCommand(const Common& c, std::optional<double> speed, int count, std::optional<double> crankAngleDeg);
 /// Critical speeds of modes whose damping ratio exceeds maxDampingRatio are left out.

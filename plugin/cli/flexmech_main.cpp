@@ -5,6 +5,7 @@
 //   flexmech campbell SCENE --speeds A:B:N [--count N] [--orders 1,28] [-o DIR]
 //   flexmech sweep SCENE --vary path=v1,v2,... [--vary ...] [--jobs N] [--resume] [-o DIR]
 //   mpirun -np 4 flexmech sweep ...      (the same sweep across MPI ranks)
+//   flexmech keys [--format md] [-o FILE]  (every scene key, from the scene schema)
 //
 // SCENE is a TOML scene file (SceneModel.h) or the record.json of an earlier run,
 // whose resolved scene is run again unchanged.
@@ -90,6 +91,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024));
   sweep->add_flag("--resume", sweepOptions.resume, "skip points whose records are complete");
 
+  CLI::App* keys = app.add_subcommand("keys", "every table and key of the scene format (Markdown, from the schema)");
+  std::string keysFormat = "md", keysOut;
+  keys->add_option("--format", keysFormat, "output format")->check(CLI::IsMember({"md"}))->capture_default_str();
+  keys->add_option("-o,--out", keysOut, "write to this file instead of the standard output");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -99,6 +105,7 @@ int main(int argc, char** argv) {
   // action, so that Ctrl-C ends them at once.
   if (*run || *sweep) installInterruptHandlers();
   try {
+    if (*keys) return keysCommand(keysOut);
     if (*run) return runCommand(common);
     // Given or not is the option's count: a NaN given on the command line is an error, not "not given".
     if (*modes)

@@ -9,9 +9,16 @@
 
 #include "flexmech/element/BeamProperties.h"
 #include "flexmech/scene/SceneMaterials.h"
+#include "flexmech/scene/SceneSchema.h"
 
 namespace flexmech::scene {
 namespace {
+
+// The keys a table may have, from the scene schema (SceneSchema.cpp).
+std::vector<std::string> keysOf(const std::string& path) { return getSceneSchema().getKeyNames(path); }
+std::vector<std::string> keysOf(const std::string& path, const std::string& variant) {
+  return getSceneSchema().getVariant(path, variant).getKeyNames();
+}
 
 using Eval = std::function<double(const SimTK::State&)>;
 constexpr double kPi = 3.14159265358979323846;
@@ -95,7 +102,7 @@ void checkRunSize(const SceneTable& integrator, const SceneTable& run, const Run
 }  // namespace
 
 Material readMaterial(const SceneTable& t, const std::string& name) {
-  t.requireOnly({"E", "G", "nu", "density"});
+  t.requireOnly(keysOf("materials.NAME"));
   const double E = t.getPositive("E");
   const double rho = t.getPositive("density");
   if (t.has("G") == t.has("nu")) throw t.makeError(t.has("G") ? "nu" : "G", "give exactly one of G and nu");
@@ -109,20 +116,20 @@ CrossSection readSection(const SceneTable& t, const std::string& name, double nu
   const std::string shape = t.getChoice("shape", {"solid-circle", "hollow-circle", "rectangle", "general"});
   CrossSection s;
   if (shape == "solid-circle") {
-    t.requireOnly({"shape", "radius", "shear_factor"});
+    t.requireOnly(keysOf("sections.NAME", shape));
     s = withContext(t, "radius", [&] { return CrossSection::solidCircle(t.getPositive("radius"), nu, name); });
   } else if (shape == "hollow-circle") {
-    t.requireOnly({"shape", "outer_radius", "inner_radius", "shear_factor"});
+    t.requireOnly(keysOf("sections.NAME", shape));
     s = withContext(t, "inner_radius", [&] {
       return CrossSection::hollowCircle(t.getPositive("outer_radius"), t.getPositive("inner_radius"), nu, name);
     });
   } else if (shape == "rectangle") {
-    t.requireOnly({"shape", "width", "height", "shear_factor"});
+    t.requireOnly(keysOf("sections.NAME", shape));
     s = withContext(t, "width", [&] {
       return CrossSection::rectangle(t.getPositive("width"), t.getPositive("height"), nu, name);
     });
   } else {
-    t.requireOnly({"shape", "area", "Iy", "Iz", "J", "shear_factor"});
+    t.requireOnly(keysOf("sections.NAME", shape));
     if (!t.has("shear_factor")) throw t.makeError("shear_factor", "missing (a general section has no default)");
     s = CrossSection::general(t.getPositive("area"), t.getPositive("Iy"), t.getPositive("Iz"), t.getPositive("J"),
                               t.getPositive("shear_factor"), name);
@@ -202,11 +209,10 @@ SceneModel::SceneModel(const SceneDocument& document) : matter_(system_), forces
   // (PolylineDecorations); Simbody's default frame on every node body hides them.
   matter_.setShowDefaultGeometry(false);
   const SceneTable root = document.getRoot();
-  root.requireOnly({"scene", "materials", "sections", "shafts", "disks", "bearing", "bearings", "gear_pairs",
-                    "drive", "mechanism", "integrator", "run", "probes"});
+  root.requireOnly(keysOf(""));
   file_ = document.getFile();
   if (const auto scene = root.findTable("scene")) {
-    scene->requireOnly({"name", "description"});
+    scene->requireOnly(keysOf("scene"));
     name_ = scene->getString("name", "");
   }
   buildShafts(root);
@@ -217,7 +223,7 @@ SceneModel::SceneModel(const SceneDocument& document) : matter_(system_), forces
   buildMechanism(root);
 
   const SceneTable integrator = root.getTable("integrator");
-  integrator.requireOnly({"type", "accuracy", "constraint_tolerance", "fixed_step", "max_step", "order_limit"});
+  integrator.requireOnly(keysOf("integrator"));
   IntegratorSettings& integ = run_.integrator;
   integ.type = integrator.getChoice("type", IntegratorSettings::getTypeNames(), "rk-merson");
   integ.accuracy = integrator.getPositive("accuracy", 1e-6);
@@ -241,7 +247,7 @@ SceneModel::SceneModel(const SceneDocument& document) : matter_(system_), forces
     throw integrator.makeError("fixed_step", "missing: type 'rk4-fixed' needs a positive fixed_step [s]");
   withContext(integrator, "type", [&] { integ.validate(); });
   const SceneTable run = root.getTable("run");
-  run.requireOnly({"duration", "output_interval", "cpu_limit"});
+  run.requireOnly(keysOf("run"));
   run_.duration = run.getPositive("duration");
   run_.cpuLimit = run.getNonNegative("cpu_limit", 0);
   run_.outputInterval = run.getPositive("output_interval");
@@ -263,6 +269,10 @@ SceneModel::SceneModel(const SceneDocument& document) : matter_(system_), forces
                           : std::make_unique<CoupledModalAnalysis>(*rotor_, *mechanism_);
   }
   buildProbes(root);
+  // Last, so that every table the builders read is checked first, in their order
+  // (their messages are the documented ones); this catches the rest, such as a
+  // section or a material that no body uses.
+  checkSceneKeys(root);
 }
 
 void SceneModel::makeInitialState() {
@@ -298,9 +308,7 @@ void SceneModel::buildShafts(const SceneTable& root) {
   // Read every description first: the gear pairs decide where unplaced shafts go.
   std::vector<ShaftDescription> descriptions;
   for (const SceneTable& t : shafts) {
-    t.requireOnly({"name", "stations", "material", "section", "sections", "coordinates", "theory", "mass", "origin",
-                   "representation", "modes", "cutoff_hz", "basis_elements", "static_corrections",
-                   "static_correction_hz"});
+    t.requireOnly(keysOf("shafts[]"));
     ShaftEntry entry;
     entry.name = t.getString("name");
     for (const auto& e : shafts_)
@@ -376,7 +384,7 @@ void SceneModel::buildShafts(const SceneTable& root) {
 
   // Disks need node indices: resolve them from a temporary BeamModel of each description.
   for (const SceneTable& t : root.getTableArray("disks")) {
-    t.requireOnly({"shaft", "station", "mass", "polar_inertia", "diametral_inertia"});
+    t.requireOnly(keysOf("disks[]"));
     const std::string name = t.getString("shaft");
     int shaft = -1;
     for (size_t i = 0; i < shafts_.size(); ++i)
@@ -503,13 +511,10 @@ void SceneModel::checkLateralShaftsDoNotSpin(const SceneTable& root) const {
 }
 
 void SceneModel::buildBearings(const SceneTable& root) {
-  static const std::vector<std::string> coefficientKeys{"k", "c", "kyy", "kzz", "kyz", "kzy", "cyy", "czz", "cyz", "czy"};
   const auto defaults = root.findTable("bearing");
-  if (defaults) defaults->requireOnly(coefficientKeys);
+  if (defaults) defaults->requireOnly(keysOf("bearing"));
   for (const SceneTable& t : root.getTableArray("bearings")) {
-    std::vector<std::string> allowed = coefficientKeys;
-    allowed.insert(allowed.end(), {"shaft", "station"});
-    t.requireOnly(allowed);
+    t.requireOnly(keysOf("bearings[]"));
     const int shaft = findShaft(t, "shaft");
     const int node = findNode(t, shaft, "station");
     // Each coefficient: the bearing's own key, else its isotropic k/c, else the defaults'.
@@ -536,8 +541,7 @@ void SceneModel::buildBearings(const SceneTable& root) {
 void SceneModel::buildGearPairs(const SceneTable& root) {
   const auto pairs = root.getTableArray("gear_pairs");
   for (const SceneTable& g : pairs)
-    g.requireOnly({"gear1", "gear2", "mesh_stiffness", "mesh_damping", "pressure_angle_deg",
-                   "centre_line_angle_deg", "transmission_error"});
+    g.requireOnly(keysOf("gear_pairs[]"));
   // Speed ratios: the drive's shaft turns at the nominal speed; each mesh maps
   // Omega2 = -(r1/r2) Omega1. Shafts not geared to the drive's start at rest.
   for (auto& s : shafts_) s.speedRatio = 0;
@@ -561,7 +565,8 @@ void SceneModel::buildGearPairs(const SceneTable& root) {
 
   for (const SceneTable& g : pairs) {
     const SceneTable g1 = g.getTable("gear1"), g2 = g.getTable("gear2");
-    for (const SceneTable* gear : {&g1, &g2}) gear->requireOnly({"shaft", "station", "teeth", "base_radius"});
+    g1.requireOnly(keysOf("gear_pairs[].gear1"));
+    g2.requireOnly(keysOf("gear_pairs[].gear2"));
     const int a = findShaft(g1, "shaft"), b = findShaft(g2, "shaft");
     GearMeshParameters p;
     p.meshStiffness = g.getPositive("mesh_stiffness");
@@ -574,7 +579,7 @@ void SceneModel::buildGearPairs(const SceneTable& root) {
     p.teeth2 = getBoundedInteger(g2, "teeth", 1, kMaxTeeth, "gears have at most a few thousand teeth");
     p.nominalSpeed1 = speed_ * shafts_[a].speedRatio;
     for (const SceneTable& h : g.getTableArray("transmission_error")) {
-      h.requireOnly({"amplitude", "order", "phase_deg"});
+      h.requireOnly(keysOf("gear_pairs[].transmission_error[]"));
       const double order = h.getPositive("order", 1);
       // Each order multiplies the frequency the integrator must follow.
       if (order > kMaxHarmonicOrder)
@@ -592,7 +597,7 @@ void SceneModel::buildGearPairs(const SceneTable& root) {
 void SceneModel::buildDrive(const SceneTable& root) {
   const auto drive = root.findTable("drive");
   if (!drive) return;
-  drive->requireOnly({"type", "shaft", "station", "speed", "torque"});
+  drive->requireOnly(keysOf("drive"));
   const std::string type = drive->getChoice("type", {"prescribed-speed", "constant-torque", "free"});
   if (type == "free") return;
   driveShaft_ = findShaft(*drive, "shaft");
@@ -624,7 +629,7 @@ const CoupledModalAnalysis& SceneModel::getMechanismModes() const {
 void SceneModel::buildMechanism(const SceneTable& root) {
   const auto m = root.findTable("mechanism");
   if (!m) return;
-  m->requireOnly({"pivot_distance", "geometry", "rotational_condition", "smoothing", "crank", "rod"});
+  m->requireOnly(keysOf("mechanism"));
   QuickReturnOptions o;
   o.pivotDistance = getLength(*m, "pivot_distance");
   o.formula = m->getChoice("geometry", {"law-of-sines", "printed-eq28"}, "law-of-sines") == "law-of-sines"
@@ -638,16 +643,14 @@ void SceneModel::buildMechanism(const SceneTable& root) {
                                         format(o.smoothing) + ")");
   const SceneTable crank = m->getTable("crank");
   const bool coupled = crank.has("shaft");
-  crank.requireOnly(coupled ? std::vector<std::string>{"length", "mass", "shaft", "station"}
-                            : std::vector<std::string>{"length", "mass", "speed", "origin", "angle_deg"});
+  crank.requireOnly(getSceneSchema().getVariant("mechanism.crank", coupled).getKeyNames());
   o.crankLength = getLength(crank, "length");
   o.crankMass = crank.getPositive("mass");
   if (!(o.crankLength < o.pivotDistance))
     throw crank.makeError("length", "the crank (" + format(o.crankLength) + " m) must be shorter than the pivot "
                                     "distance l_g (" + format(o.pivotDistance) + " m)");
   const SceneTable rod = m->getTable("rod");
-  rod.requireOnly({"length", "material", "section", "elements", "mass", "torsion", "representation", "modes",
-                   "cutoff_hz", "basis_elements", "static_corrections", "static_correction_hz"});
+  rod.requireOnly(keysOf("mechanism.rod"));
   const double L = getLength(rod, "length");
   if (!(L > o.pivotDistance + o.crankLength))
     throw rod.makeError("length", "the rod (" + format(L) + " m) must reach past the joint's farthest station "
@@ -772,7 +775,7 @@ void SceneModel::buildProbes(const SceneTable& root) {
       throw t.makeError("kind", "'" + kind + "' probes need a [mechanism]");
     Probe probe;
     if (kind == "node") {
-      t.requireOnly({"kind", "shaft", "station", "dof", "rate", "name"});
+      t.requireOnly(keysOf("probes[]", kind));
       const int shaft = findShaft(t, "shaft");
       const int node = findNode(t, shaft, "station");
       const std::string dof = t.getChoice("dof", {"ux", "uy", "uz", "rx", "ry", "rz", "alpha"});
@@ -797,7 +800,7 @@ void SceneModel::buildProbes(const SceneTable& root) {
                                     [s, node, d](const SimTK::State& st) { return s->getNodeVelocity(st, node, d); })
                               : Eval([s, node, d](const SimTK::State& st) { return s->getNodeDisplacement(st, node, d); });
     } else if (kind == "energy") {
-      t.requireOnly({"kind", "quantity", "name"});
+      t.requireOnly(keysOf("probes[]", kind));
       const std::string q = t.getChoice("quantity", {"total", "kinetic", "potential"}, "total");
       probe.name = q + "_energy_J";
       const SimTK::MultibodySystem* sys = &system_;
@@ -806,7 +809,7 @@ void SceneModel::buildProbes(const SceneTable& root) {
                        : q == "kinetic" ? Eval([sys](const SimTK::State& st) { return sys->calcKineticEnergy(st); })
                                         : Eval([sys](const SimTK::State& st) { return sys->calcPotentialEnergy(st); });
     } else if (kind == "drive") {
-      t.requireOnly({"kind", "quantity", "name"});
+      t.requireOnly(keysOf("probes[]", kind));
       if (driveShaft_ < 0) throw t.makeError("kind", "the scene has no drive (or a free one)");
       const std::string q = t.getChoice("quantity", {"torque", "power"});
       probe.name = "drive_" + q + (q == "torque" ? "_N_m" : "_W");
@@ -815,7 +818,7 @@ void SceneModel::buildProbes(const SceneTable& root) {
                                            [d](const SimTK::State& st) { return d->calcTorque(st); })
                                      : Eval([d](const SimTK::State& st) { return d->calcPower(st); });
     } else if (kind == "tip") {
-      t.requireOnly({"kind", "quantity", "frame", "name"});
+      t.requireOnly(keysOf("probes[]", kind));
       const std::string q = t.getChoice("quantity", {"u", "v", "w", "beta", "gamma"});
       const bool pin = t.getChoice("frame", {"paper", "pin"}, "paper") == "pin";
       probe.name = "tip_" + q + (pin ? "_pin" : "") + (q == "beta" || q == "gamma" ? "_rad" : "_m");
@@ -827,14 +830,14 @@ void SceneModel::buildProbes(const SceneTable& root) {
         return values[which];
       };
     } else if (kind == "joint") {
-      t.requireOnly({"kind", "quantity", "name"});
+      t.requireOnly(keysOf("probes[]", kind));
       const std::string q = t.getChoice("quantity", {"station", "residual"});
       probe.name = "joint_" + q + "_m";
       const QuickReturnMechanism* mech = mechanism_.get();
       probe.evaluate = q == "station" ? Eval([mech](const SimTK::State& st) { return mech->calcJointState(st).station; })
                                       : Eval([mech](const SimTK::State& st) { return mech->calcResidual(st); });
     } else {
-      t.requireOnly({"kind", "pair", "quantity", "name"});
+      t.requireOnly(keysOf("probes[]", kind));
       const int pair = t.getInteger("pair", 0);
       if (pair >= static_cast<int>(meshes_.size()))
         throw t.makeError("pair", "no gear pair " + std::to_string(pair) + " (the scene has " +

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "flexmech/scene/SceneMaterials.h"
+#include "flexmech/scene/SceneSchema.h"
 
 namespace flexmech_reference {
 
@@ -24,6 +26,36 @@ std::string num(double v) {
   s.precision(6);
   s << v;
   return s.str();
+}
+
+const std::string kUnsupported = "not supported by the reference formulation";
+
+// Every key of every table must be one the scene schema defines there (the same
+// message as the Simbody model's); of those, the keys the reference cannot model
+// are refused and those it does not need are reported in `notes`, once per key of
+// the schema (getReferenceKeyExceptions).
+void checkKeys(const SceneTable& root, std::vector<std::string>& notes) {
+  std::set<std::string> noted;
+  flexmech::scene::forEachSceneTable(root, [&](const SceneTable& t, const flexmech::scene::TableSpec& spec) {
+    t.requireOnly(spec.getKeyNames());
+    for (const flexmech::scene::KeySpec& key : spec.keys) {
+      if (!t.has(key.name)) continue;
+      for (const ReferenceKeyException& e : getReferenceKeyExceptions()) {
+        if (e.table != spec.path || e.key != key.name) continue;
+        const std::string where = (spec.path.empty() ? "" : spec.path + ".") + key.name;
+        if (e.use == ReferenceKeyUse::Unsupported) throw t.makeError(key.name, kUnsupported + " (" + e.why + ")");
+        if (noted.insert(where).second) notes.push_back(where + ": " + e.why);
+      }
+    }
+  });
+}
+
+// representation = "modal" is a reduction of the Simbody bodies; the reference's
+// bodies are the paper's finite-element models.
+void requireNodes(const SceneTable& t) {
+  if (t.getChoice("representation", {"nodes", "modal"}, "nodes") != "nodes")
+    throw t.makeError("representation", "\"modal\" is " + kUnsupported +
+                                            " (its bodies are the paper's finite-element models: \"nodes\")");
 }
 
 bool same(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); }
@@ -113,6 +145,7 @@ void readShaftsAndRotor(const SceneTable& root, const SceneTable& crank, Referen
       throw t.makeError("coordinates", "must be \"paper5\" (the paper's V W B Gamma alpha per node): " + kWhy);
     if (t.getChoice("theory", {"timoshenko", "rayleigh", "euler-bernoulli"}, "timoshenko") != "timoshenko")
       throw t.makeError("theory", "must be \"timoshenko\" (Eq. (5)): " + kWhy);
+    requireNodes(t);
     std::string section = t.has("section") ? t.getString("section") : "";
     if (t.has("sections")) {
       const toml::value& list = t.getValue().as_table().at("sections");
@@ -243,6 +276,7 @@ void readShaftsAndRotor(const SceneTable& root, const SceneTable& crank, Referen
 ReferenceScene readReferenceScene(const SceneDocument& document, const ReferenceSceneOptions& options) {
   const SceneTable root = document.getRoot();
   ReferenceScene out;
+  checkKeys(root, out.notes);
   if (const auto scene = root.findTable("scene")) out.name = scene->getString("name", "");
   ReferenceParameters& p = out.parameters;
   const auto m = root.findTable("mechanism");
@@ -264,6 +298,7 @@ ReferenceScene readReferenceScene(const SceneDocument& document, const Reference
 
   // Rod.
   p.rodLength = rod.getPositive("length");
+  requireNodes(rod);
   if (rod.getBool("torsion", false)) throw rod.makeError("torsion", "must be false (the paper's rod has no torsion): " + kWhy);
   const Beam beam = readBeam(root, rod, "material", rod.getString("section"));
   const flexmech::CrossSection& cs = beam.section;
@@ -334,6 +369,29 @@ ReferenceScene readReferenceScene(const SceneDocument& document, const Reference
   if (std::abs(out.duration / out.outputInterval - std::lround(out.duration / out.outputInterval)) > 1e-6)
     throw run.makeError("duration", "must be a whole number of output intervals for the reference");
   return out;
+}
+
+const std::vector<ReferenceKeyException>& getReferenceKeyExceptions() {
+  using U = ReferenceKeyUse;
+  static const std::string modal = "a modal reduction: the reference's bodies are the paper's finite-element models";
+  static const std::string integrator = "Simbody's integrator; the reference integrates by fixed-step RK4";
+  static const std::string probe = "the reference writes its own columns (the tip probes, getTipColumnNames)";
+  static const std::vector<ReferenceKeyException> keys = [] {
+    std::vector<ReferenceKeyException> k;
+    for (const char* body : {"shafts[]", "mechanism.rod"})
+      for (const char* key : {"modes", "cutoff_hz", "basis_elements", "static_corrections", "static_correction_hz"})
+        k.push_back({body, key, U::Unsupported, modal});
+    // Refused where it matters, at drive.type = "constant-torque" (the drive's model).
+    k.push_back({"drive", "torque", U::Noted, "used by a constant-torque drive only, which the reference has not"});
+    k.push_back({"shafts[]", "origin", U::Noted, "placement only"});
+    for (const char* key : {"accuracy", "constraint_tolerance", "max_step", "order_limit"})
+      k.push_back({"integrator", key, U::Noted, integrator});
+    k.push_back({"run", "cpu_limit", U::Noted, "the Simbody run's CPU limit; the reference runs to the end"});
+    for (const char* key : {"kind", "shaft", "station", "dof", "rate", "name", "quantity", "frame", "pair"})
+      k.push_back({"probes[]", key, U::Noted, probe});
+    return k;
+  }();
+  return keys;
 }
 
 const std::vector<std::string>& getTipColumnNames() {

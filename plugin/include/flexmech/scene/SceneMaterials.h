@@ -1,7 +1,7 @@
 #pragma once
 /** @file
 The scene file's [materials.NAME] and [sections.NAME] tables as element-layer
-objects (SceneModel.h documents the keys). Shared by SceneModel and by readers
+objects (SceneSchema.h defines the keys). Shared by SceneModel and by readers
 of scene files that build other models from the same data (the reference
 formulation in validation/reference), so that both read a material or a section
 the same way and report the same messages.

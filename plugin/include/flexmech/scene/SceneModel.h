@@ -6,63 +6,10 @@ and the probes that become CSV columns. The mechanism half (crank, rod, sliding
 joint) joins this format when its parts exist.
 
 Format (TOML, SI units: m, kg, s, N, Pa, rad/s; angles in degrees where the key
-says _deg). Keys not listed are errors.
-
-    [scene]        name, description
-    [materials.NAME]  E, density, and G or nu
-    [sections.NAME]   shape = "solid-circle" (radius) | "hollow-circle"
-                      (outer_radius, inner_radius) | "rectangle" (width,
-                      height) | "general" (area, Iy, Iz, J); shear_factor
-                      (default: Cowper's for the shape and the material's nu)
-    [[shafts]]     name, stations [m], material, section or sections (one
-                   per element), coordinates = "paper5" | "full6" | "lateral"
-                   | "torsion", theory = "timoshenko" | "rayleigh" |
-                   "euler-bernoulli", mass = "rigid-half-elements" |
-                   "row-sum" | "hrz", origin = [x, y, z] of the shaft frame
-                   in ground (axis along ground x; omitted for the second
-                   shaft of a gear pair: placed at the centre distance),
-                   representation = "nodes" | "modal" and, for "modal"
-                   (BeamRepresentation.h, FlexibleShaft.h): modes (the
-                   lowest N elastic modes) or cutoff_hz (every mode up to it),
-                   basis_elements (40), static_corrections (true; at
-                   bearings, gears, the drive and the crank), static_correction_hz
-                   (the highest frequency a static-correction coordinate may
-                   keep; default: the highest kept mode)
-    [[disks]]      shaft, station, mass, polar_inertia, diametral_inertia
-    [bearing]      defaults for every bearing: k, c (isotropic) or kyy, kzz,
-                   kyz, kzy, cyy, czz, cyz, czy
-    [[bearings]]   shaft, station, and any key of [bearing] to override it
-    [[gear_pairs]] gear1 = {shaft, station, teeth, base_radius}, gear2 = {...},
-                   mesh_stiffness, mesh_damping, pressure_angle_deg,
-                   centre_line_angle_deg, [[gear_pairs.transmission_error]]
-                   {amplitude, order, phase_deg}
-    [drive]        type = "prescribed-speed" | "constant-torque" | "free",
-                   shaft, station, speed [rad/s] (the nominal speed for every
-                   type), torque [N m] (constant-torque)
-    [integrator]   type, accuracy, constraint_tolerance, fixed_step,
-                   max_step, order_limit (IntegratorSettings.h)
-    [run]          duration, output_interval, cpu_limit [s of CPU; 0 =
-                   none: the run then fails with a message naming the limit]
-    [mechanism]    the quick-return mechanism (QuickReturnMechanism.h):
-                   pivot_distance l_g [m] (A at l_g along +Z from the crank
-                   centre O), geometry = "law-of-sines" | "printed-eq28",
-                   rotational_condition = true (Eq. 33), smoothing (0.25)
-    [mechanism.crank]  length l_c (< l_g), mass; coupled: shaft, station (the
-                   crank is welded to that node, pointing along the node's y
-                   axis at zero spin angle); uncoupled: speed [rad/s] (driven
-                   at constant speed), origin = [x, y, z] of O, angle_deg
-    [mechanism.rod]    length L (> l_g + l_c), material, section, elements,
-                   mass (node mass representation), torsion = false,
-                   representation = "nodes" | "modal" with the same modal keys
-                   as a shaft (FlexibleRod.h; the static corrections sit at
-                   l_g, where the joint holds w and beta)
-    [[probes]]     kind = "node" (shaft, station, dof = ux|uy|uz|rx|ry|rz|alpha,
-                   rate = false), "energy" (total, kinetic, potential),
-                   "drive" (torque, power), "mesh" (pair, deflection | force),
-                   "tip" (quantity = u|v|w|beta|gamma, frame = "paper" (Eq. 29,
-                   from the crank angle) | "pin" (through the displaced pin)),
-                   "joint" (quantity = station | residual);
-                   name overrides the column name
+says _deg): every table and key, with its type, unit, range, default and
+meaning, is defined once in the scene schema (SceneSchema.h, SceneSchema.cpp) and
+printed by `flexmech keys`. Keys not listed there are errors, in every table of
+the file (checkSceneKeys), also in tables no body uses.
 
 Stations are given in metres and must be nodes of their shaft. Initial state:
 undeformed, every shaft spinning at its nominal speed, the rod on the rigid

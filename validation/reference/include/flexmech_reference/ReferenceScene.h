@@ -1,7 +1,7 @@
 #pragma once
 /** @file
-A flexmech scene file (plugin/include/flexmech/scene/SceneModel.h documents the
-keys) mapped onto the reference formulation's parameters, so that the reference
+A flexmech scene file (the scene schema, flexmech/scene/SceneSchema.h, defines
+the keys) mapped onto the reference formulation's parameters, so that the reference
 and the Simbody model run the same scene. Reading only: the scene library parses
 the TOML and builds the element layer's materials and sections; no Simbody part
 is built here.
@@ -30,6 +30,17 @@ representation of shafts and rod (the reference uses the consistent mass, or the
 rigid halves when asked), the sliding joint's smoothing, the integrator's type
 and tolerances (the reference integrates by fixed-step RK4), the shafts' and the
 crank's origin (placement).
+
+Keys: every key of every table must be one the scene schema defines there
+(flexmech/scene/SceneSchema.h, `flexmech keys`), or the reader refuses it as the
+Simbody model's does ("unknown key (allowed here: ...)"). Of the schema's keys,
+getReferenceKeyExceptions() lists those the reference does not use: Unsupported
+ones are refused ("not supported by the reference formulation": the modal keys
+of shafts and rod, whose representation must be "nodes"), Noted ones are read
+and reported in `notes` (shaft origins, Simbody's integrator tolerances, the CPU
+limit, the probes, drive.torque: a constant-torque drive is refused at its type). Besides those, the reader notes
+shafts[].mass, mechanism.rod.mass, mechanism.smoothing, mechanism.crank.origin
+and integrator.type itself, as said above. Every other key is modelled.
 
 Mesh: the scene's rod elements N are split into n = round(N x_r1(phi0(0)) / L)
 elements from A to the joint and m = N - n beyond it (both at least 1; 4 + 2 for
@@ -61,6 +72,22 @@ struct ReferenceScene {
   int outputEvery = 1;             ///< steps per output row
   std::vector<std::string> notes;  ///< scene keys read but not used by the reference, and why
 };
+
+enum class ReferenceKeyUse {
+  Noted,        ///< read, does not change the reference; reported in ReferenceScene::notes
+  Unsupported,  ///< refused: "not supported by the reference formulation"
+};
+
+/// A key of the scene schema that the reference does not model.
+struct ReferenceKeyException {
+  std::string table;  ///< a schema path ("shafts[]", "mechanism.rod")
+  std::string key;
+  ReferenceKeyUse use;
+  std::string why;
+};
+
+/// The schema keys the reference does not model (every other key it reads and uses).
+const std::vector<ReferenceKeyException>& getReferenceKeyExceptions();
 
 /// Throws flexmech::scene::SceneError naming the key of anything the reference cannot represent.
 ReferenceScene readReferenceScene(const flexmech::scene::SceneDocument& document,

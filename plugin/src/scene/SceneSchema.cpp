@@ -1,0 +1,395 @@
+// The scene format's tables and keys (SceneSchema.h). The order of the keys in a
+// table is the order in which messages list them ("allowed here: ...").
+#include "flexmech/scene/SceneSchema.h"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+
+namespace flexmech::scene {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Ranges as the readers check them (SceneModel.h states the size limits).
+Range any() { return {}; }
+Range positive(double max = kInf) { return {0, max, true, false}; }
+Range nonNegative(double max = kInf) { return {0, max, false, false}; }
+Range closed(double min, double max) { return {min, max, false, false}; }
+Range atLeast(double min) { return {min, kInf, false, false}; }
+Range magnitude(double max) { return {-max, max, false, false}; }
+
+KeySpec number(std::string name, std::string unit, Range range, std::string fallback, std::string meaning,
+               std::string example) {
+  return {std::move(name), KeyType::Number, std::move(unit), range, {}, std::move(fallback), std::move(meaning),
+          std::move(example)};
+}
+KeySpec integer(std::string name, Range range, std::string fallback, std::string meaning, std::string example) {
+  return {std::move(name), KeyType::Integer, "", range, {}, std::move(fallback), std::move(meaning), std::move(example)};
+}
+KeySpec boolean(std::string name, std::string fallback, std::string meaning, std::string example) {
+  return {std::move(name), KeyType::Boolean, "", any(), {}, std::move(fallback), std::move(meaning), std::move(example)};
+}
+KeySpec text(std::string name, std::string fallback, std::string meaning, std::string example) {
+  return {std::move(name), KeyType::String, "", any(), {}, std::move(fallback), std::move(meaning), std::move(example)};
+}
+KeySpec choice(std::string name, std::vector<std::string> choices, std::string fallback, std::string meaning) {
+  const std::string example = "\"" + (fallback.size() > 2 && fallback.front() == '"' ? fallback.substr(1, fallback.size() - 2)
+                                                                                      : choices.front()) + "\"";
+  return {std::move(name), KeyType::Choice, "", any(), std::move(choices), std::move(fallback), std::move(meaning), example};
+}
+KeySpec numbers(std::string name, std::string unit, Range range, std::string fallback, std::string meaning,
+                std::string example) {
+  return {std::move(name), KeyType::Numbers, std::move(unit), range, {}, std::move(fallback), std::move(meaning),
+          std::move(example)};
+}
+KeySpec strings(std::string name, std::string fallback, std::string meaning, std::string example) {
+  return {std::move(name), KeyType::Strings, "", any(), {}, std::move(fallback), std::move(meaning), std::move(example)};
+}
+KeySpec sub(std::string name, KeyType type, std::string fallback, std::string meaning) {
+  return {std::move(name), type, "", any(), {}, std::move(fallback), std::move(meaning), ""};
+}
+
+TableSpec table(std::string path, std::string meaning, std::vector<KeySpec> keys) {
+  return {std::move(path), {}, std::move(meaning), std::move(keys)};
+}
+TableSpec variant(std::string path, Selector selector, std::string meaning, std::vector<KeySpec> keys) {
+  return {std::move(path), std::move(selector), std::move(meaning), std::move(keys)};
+}
+Selector equals(std::string key, std::string value) { return {Selector::Kind::KeyEquals, std::move(key), std::move(value)}; }
+
+const std::vector<std::string> kNodeMass{"rigid-half-elements", "row-sum", "hrz"};
+
+// The modal keys shared by shafts and the rod (BeamRepresentation.h).
+std::vector<KeySpec> modalKeys(const std::string& body) {
+  return {
+      choice("representation", {"nodes", "modal"}, "\"nodes\"",
+             "nodes: one Simbody body per node; modal: the body's lowest normal modes (BeamRepresentation.h)"),
+      integer("modes", atLeast(1), "see meaning",
+              "modal: how many of the lowest elastic modes to carry (exactly one of modes and cutoff_hz)", "6"),
+      number("cutoff_hz", "Hz", positive(), "see meaning",
+             "modal: carry every mode up to this frequency (exactly one of modes and cutoff_hz)", "3000"),
+      integer("basis_elements", closed(1, 400), "40", "modal: elements of the consistent-mass model the modes come from", "40"),
+      boolean("static_corrections", "true",
+              "modal: residual static shapes where forces act on the " + body + " (" +
+                  (body == "rod" ? "at l_g, where the joint holds w and beta" : "bearings, gears, the drive, the crank") +
+                  ")",
+              "true"),
+      number("static_correction_hz", "Hz", positive(), "the highest kept mode",
+             "modal: the highest frequency a static-correction coordinate may keep", "5000"),
+  };
+}
+
+std::vector<KeySpec> coefficientKeys() {
+  return {
+      number("k", "N/m", nonNegative(), "see meaning", "isotropic stiffness: kyy = kzz = k (required unless both are given)", "1e6"),
+      number("c", "N s/m", nonNegative(), "see meaning", "isotropic damping: cyy = czz = c (required unless both are given)", "3000"),
+      number("kyy", "N/m", any(), "k", "stiffness along y", "1e6"),
+      number("kzz", "N/m", any(), "k", "stiffness along z", "1e6"),
+      number("kyz", "N/m", any(), "0", "cross-coupled stiffness (force along y per deflection along z)", "0"),
+      number("kzy", "N/m", any(), "0", "cross-coupled stiffness (force along z per deflection along y)", "0"),
+      number("cyy", "N s/m", nonNegative(), "c", "damping along y", "3000"),
+      number("czz", "N s/m", nonNegative(), "c", "damping along z", "3000"),
+      number("cyz", "N s/m", nonNegative(), "0", "cross-coupled damping", "0"),
+      number("czy", "N s/m", nonNegative(), "0", "cross-coupled damping", "0"),
+  };
+}
+
+std::vector<KeySpec> gearKeys() {
+  return {
+      text("shaft", "required", "the shaft that carries the gear", "\"driving\""),
+      number("station", "m", any(), "required", "the gear's station (a node of the shaft)", "0.127"),
+      integer("teeth", closed(1, 10000), "required", "number of teeth", "28"),
+      number("base_radius", "m", positive(1e3), "required", "base circle radius", "0.0445"),
+  };
+}
+
+std::vector<KeySpec> crankCommon() {
+  return {
+      number("length", "m", positive(1e3), "required", "crank length l_c (shorter than pivot_distance)", "0.0059997"),
+      number("mass", "kg", positive(), "required", "crank mass (slender bar)", "0.0429"),
+  };
+}
+
+const std::string kProbeName = "the CSV column's name (default: from the probe; no commas, quotes or control characters)";
+
+std::vector<TableSpec> makeTables() {
+  const Range length = positive(1e3);
+  std::vector<TableSpec> t;
+  t.push_back(table(
+      "", "The top level of a scene file.",
+      {sub("scene", KeyType::Table, "optional", "the scene's name and description"),
+       sub("materials", KeyType::NamedTables, "required", "materials by name"),
+       sub("sections", KeyType::NamedTables, "required", "cross-sections by name"),
+       sub("shafts", KeyType::TableArray, "required unless the mechanism is uncoupled", "the shafts (rotating Timoshenko beams along x)"),
+       sub("disks", KeyType::TableArray, "none", "rigid disks (gears) on shaft nodes"),
+       sub("bearing", KeyType::Table, "none", "defaults for every bearing"),
+       sub("bearings", KeyType::TableArray, "none", "bearings at shaft nodes"),
+       sub("gear_pairs", KeyType::TableArray, "none", "gear meshes between two shafts"),
+       sub("drive", KeyType::Table, "none", "what turns the rotor"),
+       sub("mechanism", KeyType::Table, "none", "the quick-return mechanism (QuickReturnMechanism.h)"),
+       sub("integrator", KeyType::Table, "required", "the time integrator (IntegratorSettings.h)"),
+       sub("run", KeyType::Table, "required", "duration and output of a run"),
+       sub("probes", KeyType::TableArray, "required (at least one)", "the CSV columns of a run")}));
+  t.push_back(table("scene", "Name and description (text only).",
+                    {text("name", "\"\"", "the scene's name (records, plots)", "\"paper-coupled\""),
+                     text("description", "\"\"", "free text", "\"a scene\"")}));
+  t.push_back(table("materials.NAME", "An isotropic linear-elastic material; give exactly one of G and nu.",
+                    {number("E", "Pa", positive(), "required", "Young's modulus", "207e9"),
+                     number("G", "Pa", positive(), "see meaning", "shear modulus (or nu)", "79.5e9"),
+                     number("nu", "", {-1, 0.5, true, true}, "see meaning", "Poisson ratio (or G)", "0.3"),
+                     number("density", "kg/m^3", positive(), "required", "mass density", "7800")}));
+  const std::vector<std::string> shapes{"solid-circle", "hollow-circle", "rectangle", "general"};
+  const KeySpec shearFactor =
+      number("shear_factor", "", positive(), "Cowper's for the shape and nu (required for general)",
+             "Timoshenko shear correction factor", "0.886");
+  auto shape = [&](const std::string& s) {
+    KeySpec k = choice("shape", shapes, "required", "the section's shape (selects the other keys)");
+    k.example = "\"" + s + "\"";
+    return k;
+  };
+  t.push_back(variant("sections.NAME", equals("shape", "solid-circle"), "A solid circular section.",
+                      {shape("solid-circle"), number("radius", "m", positive(), "required", "radius", "0.0185"), shearFactor}));
+  t.push_back(variant("sections.NAME", equals("shape", "hollow-circle"), "A tube.",
+                      {shape("hollow-circle"), number("outer_radius", "m", positive(), "required", "outer radius", "0.02"),
+                       number("inner_radius", "m", positive(), "required", "inner radius (below outer_radius)", "0.01"),
+                       shearFactor}));
+  t.push_back(variant("sections.NAME", equals("shape", "rectangle"), "A solid rectangle.",
+                      {shape("rectangle"), number("width", "m", positive(), "required", "along the section's y", "0.05"),
+                       number("height", "m", positive(), "required", "along the section's z", "0.05"), shearFactor}));
+  KeySpec generalShear = shearFactor;
+  generalShear.defaultValue = "required";
+  t.push_back(variant("sections.NAME", equals("shape", "general"), "Any section by its constants.",
+                      {shape("general"), number("area", "m^2", positive(), "required", "area A", "0.0025"),
+                       number("Iy", "m^4", positive(), "required", "second moment about y", "0.5208e-6"),
+                       number("Iz", "m^4", positive(), "required", "second moment about z", "0.5208e-6"),
+                       number("J", "m^4", positive(), "required", "torsion constant", "0.88e-6"), generalShear}));
+  std::vector<KeySpec> shaft{
+      text("name", "required", "the shaft's name (unique)", "\"driving\""),
+      numbers("stations", "m", magnitude(1e3), "required",
+              "node positions along the shaft's axis, increasing (2 to 1001 of them)", "[0.0, 0.0635, 0.127, 0.1905, 0.254]"),
+      text("material", "required", "a material of [materials]", "\"shaft_steel\""),
+      text("section", "required unless sections is given", "a section of [sections] for every element", "\"shaft\""),
+      strings("sections", "see section", "one section name per element (instead of section)",
+              "[\"shaft\", \"shaft\", \"shaft\", \"shaft\"]"),
+      choice("coordinates", {"paper5", "full6", "lateral", "torsion"}, "\"paper5\"",
+             "node coordinates: the paper's V W B Gamma and spin, all six, lateral only (no spin) or torsion only"),
+      choice("theory", {"timoshenko", "rayleigh", "euler-bernoulli"}, "\"timoshenko\"", "beam theory of the elements"),
+      choice("mass", kNodeMass, "\"rigid-half-elements\"", "node inertia of the node bodies (NodeMass.h)"),
+      numbers("origin", "m", magnitude(1e3), "placed by a gear pair (the first shaft: [0, 0, 0])",
+              "[x, y, z] of the shaft frame in ground (axis along ground x)", "[0.0, 0.0, 0.0]"),
+  };
+  for (KeySpec& k : modalKeys("shaft")) shaft.push_back(std::move(k));
+  t.push_back(table("shafts[]", "A rotating flexible shaft (FlexibleShaft.h).", std::move(shaft)));
+  t.push_back(table("disks[]", "A rigid disk welded to a shaft node.",
+                    {text("shaft", "required", "the shaft's name", "\"driving\""),
+                     number("station", "m", any(), "required", "a node of the shaft", "0.127"),
+                     number("mass", "kg", nonNegative(), "required", "mass", "1.84"),
+                     number("polar_inertia", "kg m^2", nonNegative(), "required",
+                            "moment of inertia about the shaft axis (at most twice the diametral)", "0.0018"),
+                     number("diametral_inertia", "kg m^2", nonNegative(), "required",
+                            "moment of inertia about a diameter", "0.0009")}));
+  t.push_back(table("bearing", "Defaults for every [[bearings]] entry.", coefficientKeys()));
+  std::vector<KeySpec> bearing = coefficientKeys();
+  bearing.push_back(text("shaft", "required", "the shaft's name", "\"driving\""));
+  bearing.push_back(number("station", "m", any(), "required", "a node of the shaft", "0.0"));
+  t.push_back(table("bearings[]", "A linear bearing to ground; any coefficient overrides [bearing]'s.", std::move(bearing)));
+  t.push_back(table(
+      "gear_pairs[]", "A spur gear mesh along the line of action (GearMesh.h).",
+      {sub("gear1", KeyType::Table, "required", "the driving gear"),
+       sub("gear2", KeyType::Table, "required", "the driven gear"),
+       number("mesh_stiffness", "N/m", positive(), "required", "mesh stiffness", "1e8"),
+       number("mesh_damping", "N s/m", nonNegative(), "0", "mesh damping", "191.8"),
+       number("pressure_angle_deg", "deg", {0, 90, false, true}, "0", "pressure angle", "0.0"),
+       number("centre_line_angle_deg", "deg", any(), "0", "direction of the centre line from ground y towards z", "0.0"),
+       sub("transmission_error", KeyType::TableArray, "none", "harmonics of the static transmission error")}));
+  t.push_back(table("gear_pairs[].gear1", "One gear of a pair.", gearKeys()));
+  t.push_back(table("gear_pairs[].gear2", "One gear of a pair.", gearKeys()));
+  t.push_back(table("gear_pairs[].transmission_error[]", "One harmonic e sin(order N1 Omega t + phase).",
+                    {number("amplitude", "m", nonNegative(), "required", "amplitude e", "0.0"),
+                     number("order", "", positive(1000), "1", "multiple of the tooth-mesh frequency", "1"),
+                     number("phase_deg", "deg", any(), "0", "phase", "0")}));
+  t.push_back(table("drive", "What turns the rotor (Drive.h).",
+                    {choice("type", {"prescribed-speed", "constant-torque", "free"}, "required",
+                            "prescribed speed at a node, a constant torque there, or none"),
+                     text("shaft", "required unless free", "the shaft's name", "\"driving\""),
+                     number("station", "m", any(), "required unless free", "a node of the shaft (carrying the spin)", "0.0"),
+                     number("speed", "rad/s", magnitude(1e6), "0", "the nominal speed (every type: the initial spin)", "100.0"),
+                     number("torque", "N m", any(), "required for constant-torque", "the constant torque", "1.0")}));
+  t.push_back(table(
+      "mechanism", "The quick-return mechanism (QuickReturnMechanism.h).",
+      {number("pivot_distance", "m", length, "required", "l_g: the pivot A at l_g along +Z from the crank centre O", "0.59997"),
+       choice("geometry", {"law-of-sines", "printed-eq28"}, "\"law-of-sines\"",
+              "the rod angle: the exact triangle or the paper's printed Eq. (28)"),
+       boolean("rotational_condition", "true", "Eq. (33): the rod slope follows the crank's tilt", "true"),
+       number("smoothing", "", closed(0, 0.5), "0.25",
+              "the sliding joint's centreline smoothing, a fraction of the shorter element next to a node", "0.25"),
+       sub("crank", KeyType::Table, "required", "the crank"), sub("rod", KeyType::Table, "required", "the flexible rod")}));
+  std::vector<KeySpec> coupled = crankCommon();
+  coupled.push_back(text("shaft", "required", "coupled: the shaft the crank is welded to", "\"driven\""));
+  coupled.push_back(number("station", "m", any(), "required",
+                           "coupled: its node (the crank points along the node's y axis at zero spin angle)", "0.284"));
+  t.push_back(variant("mechanism.crank", {Selector::Kind::KeyPresent, "shaft", ""},
+                      "The crank of a mechanism coupled to a shaft.", std::move(coupled)));
+  std::vector<KeySpec> uncoupled = crankCommon();
+  uncoupled.push_back(number("speed", "rad/s", magnitude(1e6), "required", "uncoupled: the constant crank speed", "10.0"));
+  uncoupled.push_back(numbers("origin", "m", magnitude(1e3), "[0, 0, 0]", "uncoupled: [x, y, z] of the crank centre O",
+                              "[0.0, 0.0, 0.0]"));
+  uncoupled.push_back(number("angle_deg", "deg", any(), "0", "uncoupled: the initial crank angle", "0.0"));
+  t.push_back(variant("mechanism.crank", {Selector::Kind::KeyAbsent, "shaft", ""},
+                      "The crank of an uncoupled mechanism, driven at constant speed.", std::move(uncoupled)));
+  std::vector<KeySpec> rod{
+      number("length", "m", length, "required", "L (longer than pivot_distance + the crank's length)", "1.0"),
+      text("material", "required", "a material of [materials]", "\"rod_aluminium\""),
+      text("section", "required", "a section of [sections]", "\"rod\""),
+      integer("elements", closed(1, 1000), "required", "number of equal elements", "6"),
+      choice("mass", kNodeMass, "\"rigid-half-elements\"", "node inertia of the node bodies (NodeMass.h)"),
+      boolean("torsion", "false", "whether the rod carries torsion (nodes only)", "false"),
+  };
+  for (KeySpec& k : modalKeys("rod")) rod.push_back(std::move(k));
+  t.push_back(table("mechanism.rod", "The flexible rod through the sliding joint (FlexibleRod.h).", std::move(rod)));
+  t.push_back(table(
+      "integrator", "The time integrator (IntegratorSettings.h).",
+      {choice("type", {"rk-merson", "rk-feldberg", "rk3", "rk2", "cpodes", "verlet", "semi-explicit-euler2",
+                       "explicit-euler", "rk4-fixed"},
+              "\"rk-merson\"", "Simbody's integrators, or the hand-rolled fixed-step RK4"),
+       number("accuracy", "", {1e-14, 1, false, true}, "1e-6", "relative accuracy", "1e-6"),
+       number("constraint_tolerance", "", {1e-15, 1, false, true}, "1e-8", "constraint tolerance", "1e-8"),
+       number("fixed_step", "s", nonNegative(), "0 (variable; required for rk4-fixed)", "a fixed step", "1e-5"),
+       number("max_step", "s", nonNegative(), "0 (none)", "the largest step", "1e-4"),
+       integer("order_limit", closed(0, 5), "0 (none)", "cpodes only: the highest order", "0")}));
+  t.push_back(table("run", "Duration and output.",
+                    {number("duration", "s", positive(1e5), "required", "simulated time", "0.2"),
+                     number("output_interval", "s", positive(), "required",
+                            "time between CSV rows (at most the duration; at most 1e7 rows)", "1e-4"),
+                     number("cpu_limit", "s", nonNegative(), "0 (none)",
+                            "CPU seconds after which the run fails with a message naming the limit", "0")}));
+  auto kind = [](const std::string& k) {
+    KeySpec s = choice("kind", {"node", "energy", "drive", "mesh", "tip", "joint"}, "required",
+                       "what the probe measures (selects the other keys)");
+    s.example = "\"" + k + "\"";
+    return s;
+  };
+  const KeySpec name = text("name", "from the probe", kProbeName, "\"column\"");
+  t.push_back(variant("probes[]", equals("kind", "node"), "A node coordinate of a shaft.",
+                      {kind("node"), text("shaft", "required", "the shaft's name", "\"driven\""),
+                       number("station", "m", any(), "required", "a node of the shaft", "0.284"),
+                       choice("dof", {"ux", "uy", "uz", "rx", "ry", "rz", "alpha"}, "required",
+                              "the coordinate (alpha: torsion on top of the nominal spin)"),
+                       boolean("rate", "false", "its rate instead", "false"), name}));
+  t.push_back(variant("probes[]", equals("kind", "energy"), "The system's energy.",
+                      {kind("energy"), choice("quantity", {"total", "kinetic", "potential"}, "\"total\"", "which energy"),
+                       name}));
+  t.push_back(variant("probes[]", equals("kind", "drive"), "The drive's torque or power.",
+                      {kind("drive"), choice("quantity", {"torque", "power"}, "required", "which"), name}));
+  t.push_back(variant("probes[]", equals("kind", "mesh"), "A gear mesh's deflection or force.",
+                      {kind("mesh"), integer("pair", atLeast(0), "required", "the gear pair's index (from 0)", "0"),
+                       choice("quantity", {"deflection", "force"}, "required", "which"), name}));
+  t.push_back(variant("probes[]", equals("kind", "tip"), "The rod tip's deflection.",
+                      {kind("tip"), choice("quantity", {"u", "v", "w", "beta", "gamma"}, "required", "which"),
+                       choice("frame", {"paper", "pin"}, "\"paper\"",
+                              "paper: the rod frame of Eq. (29), from the crank angle; pin: through the displaced pin"),
+                       name}));
+  t.push_back(variant("probes[]", equals("kind", "joint"), "The sliding joint.",
+                      {kind("joint"), choice("quantity", {"station", "residual"}, "required",
+                                             "the joint's station on the rod, or its constraint residual"),
+                       name}));
+  return t;
+}
+
+std::string formatBound(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+}  // namespace
+
+const char* toString(KeyType type) {
+  switch (type) {
+    case KeyType::Number: return "number";
+    case KeyType::Integer: return "integer";
+    case KeyType::Boolean: return "boolean";
+    case KeyType::String: return "string";
+    case KeyType::Choice: return "string (choice)";
+    case KeyType::Numbers: return "array of numbers";
+    case KeyType::Strings: return "array of strings";
+    case KeyType::Table: return "table";
+    case KeyType::TableArray: return "array of tables";
+    case KeyType::NamedTables: return "tables by name";
+  }
+  return "?";
+}
+
+bool Range::contains(double x) const {
+  return (minOpen ? x > min : x >= min) && (maxOpen ? x < max : x <= max);
+}
+
+std::string Range::describe() const {
+  const bool lo = !std::isinf(min), hi = !std::isinf(max);
+  if (lo && hi) {
+    return std::string(minOpen ? "(" : "[") + formatBound(min) + ", " + formatBound(max) + (maxOpen ? ")" : "]");
+  }
+  if (lo) return (minOpen ? "> " : ">= ") + formatBound(min);
+  if (hi) return (maxOpen ? "< " : "<= ") + formatBound(max);
+  return "";
+}
+
+std::string Selector::describe() const {
+  switch (kind) {
+    case Kind::Always: return "";
+    case Kind::KeyEquals: return key + " = \"" + value + "\"";
+    case Kind::KeyPresent: return key + " given";
+    case Kind::KeyAbsent: return key + " not given";
+  }
+  return "";
+}
+
+std::vector<std::string> TableSpec::getKeyNames() const {
+  std::vector<std::string> names;
+  for (const KeySpec& k : keys) names.push_back(k.name);
+  return names;
+}
+
+const KeySpec* TableSpec::findKey(const std::string& name) const {
+  for (const KeySpec& k : keys)
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+SceneSchema::SceneSchema(std::vector<TableSpec> tables) : tables_(std::move(tables)) {}
+
+std::vector<const TableSpec*> SceneSchema::getVariants(const std::string& path) const {
+  std::vector<const TableSpec*> out;
+  for (const TableSpec& t : tables_)
+    if (t.path == path) out.push_back(&t);
+  return out;
+}
+
+std::vector<std::string> SceneSchema::getKeyNames(const std::string& path) const {
+  const auto variants = getVariants(path);
+  if (variants.size() != 1)
+    throw std::logic_error("scene schema: '" + path + "' has " + std::to_string(variants.size()) + " variants");
+  return variants.front()->getKeyNames();
+}
+
+const TableSpec& SceneSchema::getVariant(const std::string& path, const std::string& selectorValue) const {
+  for (const TableSpec* t : getVariants(path))
+    if (t->selector.kind == Selector::Kind::KeyEquals && t->selector.value == selectorValue) return *t;
+  throw std::logic_error("scene schema: no variant '" + selectorValue + "' of '" + path + "'");
+}
+
+const TableSpec& SceneSchema::getVariant(const std::string& path, bool selectorKeyPresent) const {
+  const Selector::Kind want = selectorKeyPresent ? Selector::Kind::KeyPresent : Selector::Kind::KeyAbsent;
+  for (const TableSpec* t : getVariants(path))
+    if (t->selector.kind == want) return *t;
+  throw std::logic_error("scene schema: no such variant of '" + path + "'");
+}
+
+const SceneSchema& getSceneSchema() {
+  static const SceneSchema schema(makeTables());
+  return schema;
+}
+
+}  // namespace flexmech::scene

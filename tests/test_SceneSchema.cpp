@@ -1,0 +1,328 @@
+// The scene schema (SceneSchema.h) against both readers: every key it documents is
+// accepted by the Simbody model's reader and by the reference formulation's (or
+// refused by the reference only as "not supported by the reference formulation",
+// for exactly the keys it lists), and a key it does not define is refused by both,
+// naming file, line and key.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <iomanip>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "flexmech/run/IntegratorSettings.h"
+#include "flexmech/scene/SceneModel.h"
+#include "flexmech/scene/SceneSchema.h"
+#include "flexmech_reference/ReferenceScene.h"
+
+using flexmech::scene::getSceneSchema;
+using flexmech::scene::KeySpec;
+using flexmech::scene::KeyType;
+using flexmech::scene::SceneDocument;
+using flexmech::scene::SceneError;
+using flexmech::scene::SceneModel;
+using flexmech::scene::Selector;
+using flexmech::scene::TableSpec;
+
+namespace {
+
+const std::string kExamples = FLEXMECH_EXAMPLE_SCENES_DIR;
+
+toml::value load(const std::string& name) { return toml::parse(kExamples + "/" + name); }
+
+toml::value parseValue(const std::string& text) {
+  std::istringstream in("v = " + text);
+  return toml::find(toml::parse(in, "example"), "v");
+}
+
+bool isSubTable(KeyType t) { return t == KeyType::Table || t == KeyType::TableArray || t == KeyType::NamedTables; }
+
+bool selects(const toml::value& table, const Selector& s) {
+  const bool has = table.is_table() && table.as_table().count(s.key);
+  switch (s.kind) {
+    case Selector::Kind::Always: return true;
+    case Selector::Kind::KeyPresent: return has;
+    case Selector::Kind::KeyAbsent: return !has;
+    case Selector::Kind::KeyEquals:
+      return has && table.as_table().at(s.key).is_string() && table.as_table().at(s.key).as_string().str == s.value;
+  }
+  return false;
+}
+
+// The tables of `root` at a schema path ("gear_pairs[].transmission_error[]",
+// "materials.NAME"), of the variant `spec`.
+std::vector<toml::value*> tablesOf(toml::value& root, const TableSpec& spec) {
+  std::vector<toml::value*> level{&root};
+  std::string rest = spec.path;
+  while (!rest.empty()) {
+    const size_t dot = rest.find('.');
+    std::string part = rest.substr(0, dot);
+    rest = dot == std::string::npos ? "" : rest.substr(dot + 1);
+    std::vector<toml::value*> next;
+    const bool array = part.size() > 2 && part.compare(part.size() - 2, 2, "[]") == 0;
+    if (array) part.resize(part.size() - 2);
+    for (toml::value* t : level) {
+      if (part == "NAME") {
+        for (auto& [name, child] : t->as_table()) next.push_back(&child);
+        continue;
+      }
+      if (!t->as_table().count(part)) continue;
+      toml::value& child = t->as_table().at(part);
+      if (array)
+        for (toml::value& e : child.as_array()) next.push_back(&e);
+      else
+        next.push_back(&child);
+    }
+    level = next;
+  }
+  std::vector<toml::value*> out;
+  for (toml::value* t : level)
+    if (selects(*t, spec.selector)) out.push_back(t);
+  return out;
+}
+
+// The example scenes with a table of each variant. Section shapes that no example
+// uses replace the rod's section (a square rod keeps the reference's Iy = Iz).
+toml::value baseFor(const TableSpec& spec, bool reference) {
+  const bool modal = !reference && spec.selector.kind == Selector::Kind::Always &&
+                     (spec.path == "shafts[]" || spec.path == "mechanism.rod");
+  if (spec.path == "mechanism.crank" && spec.selector.kind == Selector::Kind::KeyAbsent) return load("paper_uncoupled.toml");
+  toml::value root = load(modal ? "paper_coupled_modal.toml" : "paper_coupled.toml");
+  if (spec.path == "sections.NAME" && (spec.selector.value == "hollow-circle" || spec.selector.value == "rectangle")) {
+    toml::value section(toml::table{});
+    for (const KeySpec& k : spec.keys)
+      if (k.defaultValue == "required") section.as_table()[k.name] = parseValue(k.example);
+    root.as_table().at("sections").as_table()["rod"] = section;
+  }
+  return root;
+}
+
+SceneDocument documentOf(const toml::value& root, const std::string& name) {
+  std::ostringstream text;
+  text << std::setprecision(17) << root;
+  return SceneDocument::parse(text.str(), name);
+}
+
+// Keys that exclude or need others: inserting one takes its partner out.
+void makeRoomFor(toml::value& table, const std::string& key) {
+  static const std::vector<std::pair<std::string, std::string>> exclusive{
+      {"G", "nu"}, {"nu", "G"}, {"sections", "section"}, {"section", "sections"}, {"modes", "cutoff_hz"},
+      {"cutoff_hz", "modes"}};
+  for (const auto& [inserted, removed] : exclusive)
+    if (key == inserted) table.as_table().erase(removed);
+}
+
+struct Placed {
+  SceneDocument document;
+  std::string path;  ///< the key's path in the document ("shafts[0].origin")
+};
+
+// `root` with `key = value` in the first table of `spec` (kept when already there).
+Placed withKey(toml::value root, const TableSpec& spec, const std::string& key, const std::string& value,
+               const std::string& name) {
+  const auto tables = tablesOf(root, spec);
+  if (tables.empty()) throw std::logic_error("no table '" + spec.path + "' " + spec.selector.describe() + " in the base");
+  toml::value& t = *tables.front();
+  if (!t.as_table().count(key)) {
+    makeRoomFor(t, key);
+    t.as_table()[key] = parseValue(value);
+  }
+  SceneDocument doc = documentOf(root, name);
+  return {doc, key};
+}
+
+std::string label(const TableSpec& spec, const std::string& key) {
+  const std::string v = spec.selector.describe();
+  return (spec.path.empty() ? "" : spec.path + ".") + key + (v.empty() ? "" : " (" + v + ")");
+}
+
+// The key's last part in a SceneError key path ("shafts[0].origin" -> "origin").
+std::string leaf(const std::string& path) {
+  const size_t dot = path.rfind('.');
+  return dot == std::string::npos ? path : path.substr(dot + 1);
+}
+
+std::set<std::string> referenceUnsupported() {
+  std::set<std::string> out;
+  for (const auto& e : flexmech_reference::getReferenceKeyExceptions())
+    if (e.use == flexmech_reference::ReferenceKeyUse::Unsupported) out.insert(e.table + "." + e.key);
+  return out;
+}
+
+}  // namespace
+
+TEST(SceneSchema, EveryTableHasKeysWithMeaningsAndValidExamples) {
+  std::set<std::string> seen;
+  for (const TableSpec& t : getSceneSchema().getTables()) {
+    EXPECT_FALSE(t.keys.empty()) << t.path;
+    EXPECT_FALSE(t.meaning.empty()) << t.path;
+    std::set<std::string> names;
+    for (const KeySpec& k : t.keys) {
+      EXPECT_TRUE(names.insert(k.name).second) << "twice: " << label(t, k.name);
+      EXPECT_FALSE(k.meaning.empty()) << label(t, k.name);
+      EXPECT_FALSE(k.defaultValue.empty()) << label(t, k.name);
+      if (isSubTable(k.type)) continue;
+      const toml::value v = parseValue(k.example);  // throws if the example is not TOML
+      if (k.type == KeyType::Number) {
+        ASSERT_TRUE(v.is_floating() || v.is_integer()) << label(t, k.name);
+        EXPECT_TRUE(k.range.contains(v.is_floating() ? v.as_floating() : double(v.as_integer()))) << label(t, k.name);
+      }
+      if (k.type == KeyType::Integer) {
+        ASSERT_TRUE(v.is_integer()) << label(t, k.name);
+        EXPECT_TRUE(k.range.contains(double(v.as_integer()))) << label(t, k.name);
+      }
+      if (k.type == KeyType::Choice) {
+        ASSERT_TRUE(v.is_string()) << label(t, k.name);
+        EXPECT_NE(std::find(k.choices.begin(), k.choices.end(), v.as_string().str), k.choices.end()) << label(t, k.name);
+      }
+    }
+    // A sub-table key names a table the schema defines.
+    for (const KeySpec& k : t.keys) {
+      if (!isSubTable(k.type)) continue;
+      const std::string child = (t.path.empty() ? "" : t.path + ".") + k.name +
+                                (k.type == KeyType::TableArray ? "[]" : k.type == KeyType::NamedTables ? ".NAME" : "");
+      EXPECT_FALSE(getSceneSchema().getVariants(child).empty()) << "no table " << child;
+      seen.insert(child);
+    }
+  }
+  // And every table but the top level is reached from it.
+  for (const TableSpec& t : getSceneSchema().getTables())
+    if (!t.path.empty()) {
+      EXPECT_TRUE(seen.count(t.path)) << t.path << " is not reached from the top level";
+    }
+}
+
+TEST(SceneSchema, IntegratorTypesAreTheRunnersOwn) {
+  // The schema is pure data; the runner's list is the one the integrators are made from.
+  const KeySpec* type = getSceneSchema().getVariants("integrator").front()->findKey("type");
+  ASSERT_NE(type, nullptr);
+  EXPECT_EQ(type->choices, flexmech::IntegratorSettings::getTypeNames());
+}
+
+TEST(SceneSchema, EveryDocumentedKeyIsAcceptedByTheSimbodyReader) {
+  for (const TableSpec& spec : getSceneSchema().getTables()) {
+    for (const KeySpec& k : spec.keys) {
+      if (isSubTable(k.type)) continue;  // their tables' keys are checked one by one
+      SCOPED_TRACE(label(spec, k.name));
+      const Placed p = withKey(baseFor(spec, false), spec, k.name, k.example, "schema_key.toml");
+      EXPECT_NO_THROW({ SceneModel model(p.document); }) << [&] {
+        try {
+          SceneModel model(p.document);
+        } catch (const std::exception& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      }();
+    }
+  }
+}
+
+TEST(SceneSchema, EveryDocumentedKeyIsAcceptedByTheReferenceOrRefusedAsNotSupported) {
+  std::set<std::string> refused;
+  for (const TableSpec& spec : getSceneSchema().getTables()) {
+    for (const KeySpec& k : spec.keys) {
+      if (isSubTable(k.type)) continue;
+      SCOPED_TRACE(label(spec, k.name));
+      const Placed p = withKey(baseFor(spec, true), spec, k.name, k.example, "schema_key.toml");
+      try {
+        flexmech_reference::readReferenceScene(p.document);
+      } catch (const SceneError& e) {
+        // Only as not supported, naming this very key.
+        EXPECT_NE(std::string(e.what()).find("not supported by the reference formulation"), std::string::npos) << e.what();
+        EXPECT_EQ(leaf(e.getKey()), k.name) << e.what();
+        EXPECT_GT(e.getLine(), 0) << e.what();
+        refused.insert(spec.path + "." + k.name);
+      }
+    }
+  }
+  // Exactly the keys the reference documents as unsupported (ReferenceScene.h).
+  EXPECT_EQ(refused, referenceUnsupported());
+  EXPECT_EQ(refused, (std::set<std::string>{
+                         "shafts[].modes", "shafts[].cutoff_hz", "shafts[].basis_elements",
+                         "shafts[].static_corrections", "shafts[].static_correction_hz", "mechanism.rod.modes",
+                         "mechanism.rod.cutoff_hz", "mechanism.rod.basis_elements",
+                         "mechanism.rod.static_corrections", "mechanism.rod.static_correction_hz"}));
+}
+
+TEST(SceneSchema, ReferenceExceptionsNameSchemaKeys) {
+  for (const auto& e : flexmech_reference::getReferenceKeyExceptions()) {
+    const auto variants = getSceneSchema().getVariants(e.table);
+    EXPECT_TRUE(std::any_of(variants.begin(), variants.end(), [&](const TableSpec* t) { return t->findKey(e.key); }))
+        << e.table << "." << e.key << " is not a key of the schema";
+    EXPECT_FALSE(e.why.empty());
+  }
+}
+
+TEST(SceneSchema, ReferenceRefusesTheModalRepresentation) {
+  SceneDocument doc = SceneDocument::load(kExamples + "/paper_coupled.toml");
+  doc.applyOverride("shafts[0].representation=\"modal\"");
+  try {
+    flexmech_reference::readReferenceScene(doc);
+    FAIL() << "accepted a modal shaft";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.getKey(), "shafts[0].representation");
+    EXPECT_NE(std::string(e.what()).find("not supported by the reference formulation"), std::string::npos) << e.what();
+  }
+}
+
+// An unknown key in every table (every variant) is refused by `read`, naming the
+// file, the line that holds the key, and the key.
+void expectUnknownKeyRefused(bool reference, const std::function<void(const SceneDocument&)>& read) {
+  int tables = 0;
+  for (const TableSpec& spec : getSceneSchema().getTables()) {
+    SCOPED_TRACE(label(spec, "no_such_key") + (reference ? " (reference)" : ""));
+    toml::value root = baseFor(spec, reference);
+    const auto found = tablesOf(root, spec);
+    ASSERT_FALSE(found.empty());
+    found.front()->as_table()["no_such_key"] = toml::value(1);
+    std::ostringstream text;
+    text << std::setprecision(17) << root;
+    const SceneDocument doc = SceneDocument::parse(text.str(), "unknown_key.toml");
+    try {
+      read(doc);
+      ADD_FAILURE() << "accepted";
+    } catch (const SceneError& e) {
+      ++tables;
+      EXPECT_EQ(leaf(e.getKey()), "no_such_key") << e.what();
+      EXPECT_NE(std::string(e.what()).find("unknown key (allowed here: "), std::string::npos) << e.what();
+      EXPECT_EQ(e.getFile(), "unknown_key.toml");
+      ASSERT_GT(e.getLine(), 0) << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind("unknown_key.toml:" + std::to_string(e.getLine()) + ": key '", 0), 0u)
+          << e.what();
+      std::istringstream lines(text.str());
+      std::string line;
+      for (int n = 0; n < e.getLine(); ++n) std::getline(lines, line);
+      EXPECT_NE(line.find("no_such_key"), std::string::npos) << "line " << e.getLine() << ": " << line;
+      // The message lists what the schema allows there.
+      for (const KeySpec& k : spec.keys) EXPECT_NE(std::string(e.what()).find("'" + k.name + "'"), std::string::npos);
+    }
+  }
+  EXPECT_EQ(tables, static_cast<int>(getSceneSchema().getTables().size()));
+}
+
+TEST(SceneSchema, UnknownKeyInEveryTableIsRefusedByTheSimbodyReader) {
+  expectUnknownKeyRefused(false, [](const SceneDocument& doc) { SceneModel model(doc); });
+}
+
+TEST(SceneSchema, UnknownKeyInEveryTableIsRefusedByTheReference) {
+  expectUnknownKeyRefused(true, [](const SceneDocument& doc) { flexmech_reference::readReferenceScene(doc); });
+}
+
+TEST(SceneSchema, UnknownKeyInAnUnusedSectionIsRefused) {
+  // No body reads this section, so only the schema's walk over every table sees it.
+  SceneDocument doc = SceneDocument::load(kExamples + "/paper_coupled.toml");
+  const std::string text = doc.toToml() + "\n[sections.spare]\nshape = \"solid-circle\"\nradius = 0.01\nradius_mm = 10\n";
+  const SceneDocument spare = SceneDocument::parse(text, "spare.toml");
+  for (const auto& read : std::vector<std::function<void()>>{[&] { SceneModel model(spare); },
+                                                              [&] { flexmech_reference::readReferenceScene(spare); }}) {
+    try {
+      read();
+      ADD_FAILURE() << "accepted";
+    } catch (const SceneError& e) {
+      EXPECT_EQ(e.getKey(), "sections.spare.radius_mm") << e.what();
+    }
+  }
+}

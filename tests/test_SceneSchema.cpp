@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <iomanip>
 #include <set>
@@ -325,4 +326,61 @@ TEST(SceneSchema, UnknownKeyInAnUnusedSectionIsRefused) {
       EXPECT_EQ(e.getKey(), "sections.spare.radius_mm") << e.what();
     }
   }
+}
+
+namespace {
+
+// A value just outside `r` (below its minimum, else above its maximum), or none.
+// Whole numbers step by one.
+std::vector<double> outside(const flexmech::scene::Range& r, bool whole) {
+  std::vector<double> out;
+  const auto beyond = [whole](double bound, bool open, double direction) {
+    if (open) return bound;
+    return bound + direction * (whole ? 1 : std::max(1e-3 * std::abs(bound), 1e-20));
+  };
+  if (!std::isinf(r.min)) out.push_back(beyond(r.min, r.minOpen, -1));
+  if (!std::isinf(r.max)) out.push_back(beyond(r.max, r.maxOpen, +1));
+  return out;
+}
+
+std::string toToml(double x, KeyType type) {
+  std::ostringstream s;
+  if (type == KeyType::Integer) {
+    s << static_cast<long long>(x);
+  } else {
+    s << std::setprecision(17) << x;
+    if (s.str().find_first_of(".e") == std::string::npos) s << ".0";
+  }
+  return s.str();
+}
+
+}  // namespace
+
+TEST(SceneSchema, EveryDocumentedRangeIsTheSimbodyReadersOwn) {
+  // A value just outside the documented range is refused, naming the key: the
+  // schema does not promise more than the reader accepts (and the range test above
+  // shows the example inside it is accepted).
+  int checked = 0;
+  for (const TableSpec& spec : getSceneSchema().getTables()) {
+    for (const KeySpec& k : spec.keys) {
+      if (k.type != KeyType::Number && k.type != KeyType::Integer) continue;
+      for (const double x : outside(k.range, k.type == KeyType::Integer)) {
+        const std::string value = toToml(x, k.type);
+        SCOPED_TRACE(label(spec, k.name) + " = " + value);
+        toml::value root = baseFor(spec, false);
+        toml::value& t = *tablesOf(root, spec).front();
+        makeRoomFor(t, k.name);
+        t.as_table()[k.name] = parseValue(value);
+        const SceneDocument doc = documentOf(root, "out_of_range.toml");
+        try {
+          SceneModel model(doc);
+          ADD_FAILURE() << "accepted";
+        } catch (const SceneError& e) {
+          EXPECT_EQ(leaf(e.getKey()), k.name) << e.what();
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 50);
 }

@@ -91,8 +91,8 @@ std::vector<KeySpec> coefficientKeys() {
       number("kzy", "N/m", any(), "0", "cross-coupled stiffness (force along z per deflection along y)", "0"),
       number("cyy", "N s/m", nonNegative(), "c", "damping along y", "3000"),
       number("czz", "N s/m", nonNegative(), "c", "damping along z", "3000"),
-      number("cyz", "N s/m", nonNegative(), "0", "cross-coupled damping", "0"),
-      number("czy", "N s/m", nonNegative(), "0", "cross-coupled damping", "0"),
+      number("cyz", "N s/m", any(), "0", "cross-coupled damping (either sign)", "0"),
+      number("czy", "N s/m", any(), "0", "cross-coupled damping (either sign)", "0"),
   };
 }
 

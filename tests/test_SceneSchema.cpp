@@ -384,3 +384,49 @@ TEST(SceneSchema, EveryDocumentedRangeIsTheSimbodyReadersOwn) {
   }
   EXPECT_GT(checked, 50);
 }
+
+namespace {
+
+// Reading a choice key set to a value the schema does not allow is refused, naming
+// the key and listing exactly the schema's choices.
+void expectBadChoiceRefused(const TableSpec& spec, const KeySpec& k, bool reference,
+                            const std::function<void(const SceneDocument&)>& read) {
+  SCOPED_TRACE(label(spec, k.name) + " = \"bogus\"" + (reference ? " (reference)" : ""));
+  toml::value root = baseFor(spec, reference);
+  toml::value& t = *tablesOf(root, spec).front();
+  t.as_table()[k.name] = toml::value("bogus");
+  try {
+    read(documentOf(root, "bad_choice.toml"));
+    ADD_FAILURE() << "accepted";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(leaf(e.getKey()), k.name) << e.what();
+    std::string allowed;
+    for (const std::string& c : k.choices) allowed += (allowed.empty() ? "'" : ", '") + c + "'";
+    EXPECT_NE(std::string(e.what()).find("'bogus' is not allowed (allowed: " + allowed + ")"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+
+TEST(SceneSchema, EveryChoiceIsTheReadersOwn) {
+  int checked = 0;
+  for (const TableSpec& spec : getSceneSchema().getTables())
+    for (const KeySpec& k : spec.keys)
+      if (k.type == KeyType::Choice) {
+        expectBadChoiceRefused(spec, k, false, [](const SceneDocument& doc) { SceneModel model(doc); });
+        ++checked;
+      }
+  EXPECT_GT(checked, 20);
+  // The reference reads these itself; a probe's kind and a section's shape select
+  // the table's keys, so both readers refuse a bad one.
+  const std::vector<std::pair<std::string, std::string>> read{
+      {"shafts[]", "coordinates"}, {"shafts[]", "theory"}, {"shafts[]", "representation"},
+      {"mechanism.rod", "representation"}, {"drive", "type"}, {"mechanism", "geometry"},
+      {"sections.NAME", "shape"}, {"probes[]", "kind"}};
+  for (const auto& [path, key] : read) {
+    const TableSpec& spec = *getSceneSchema().getVariants(path).front();
+    expectBadChoiceRefused(spec, *spec.findKey(key), true,
+                           [](const SceneDocument& doc) { flexmech_reference::readReferenceScene(doc); });
+  }
+}

@@ -19,6 +19,13 @@ std::vector<std::string> keysOf(const std::string& path) { return getSceneSchema
 std::vector<std::string> keysOf(const std::string& path, const std::string& variant) {
   return getSceneSchema().getVariant(path, variant).getKeyNames();
 }
+// The values a choice key allows, from the schema.
+const std::vector<std::string>& choicesOf(const std::string& path, const std::string& key) {
+  return getSceneSchema().getChoices(path, key);
+}
+const std::vector<std::string>& choicesOf(const std::string& path, const std::string& variant, const std::string& key) {
+  return getSceneSchema().getVariant(path, variant).findKey(key)->choices;
+}
 
 using Eval = std::function<double(const SimTK::State&)>;
 constexpr double kPi = 3.14159265358979323846;
@@ -113,7 +120,7 @@ Material readMaterial(const SceneTable& t, const std::string& name) {
 }
 
 CrossSection readSection(const SceneTable& t, const std::string& name, double nu) {
-  const std::string shape = t.getChoice("shape", {"solid-circle", "hollow-circle", "rectangle", "general"});
+  const std::string shape = t.getChoice("shape", choicesOf("sections.NAME", "shape"));
   CrossSection s;
   if (shape == "solid-circle") {
     t.requireOnly(keysOf("sections.NAME", shape));
@@ -160,7 +167,7 @@ std::string modalKey(const ModalOptionError& e) {
 }
 
 void readRepresentation(const SceneTable& t, BeamRepresentation& representation, ModalOptions& modal) {
-  const bool isModal = t.getChoice("representation", {"nodes", "modal"}, "nodes") == "modal";
+  const bool isModal = t.getChoice("representation", choicesOf("shafts[]", "representation"), "nodes") == "modal";
   representation = isModal ? BeamRepresentation::Modal : BeamRepresentation::Nodes;
   for (const char* key : {"modes", "cutoff_hz", "basis_elements", "static_corrections", "static_correction_hz"})
     if (!isModal && t.has(key)) throw t.makeError(key, "applies to representation = \"modal\" only");
@@ -344,7 +351,7 @@ void SceneModel::buildShafts(const SceneTable& root) {
     } else {
       sectionNames.assign(stations.size() - 1, t.getString("section"));
     }
-    const std::string theoryName = t.getChoice("theory", {"timoshenko", "rayleigh", "euler-bernoulli"}, "timoshenko");
+    const std::string theoryName = t.getChoice("theory", choicesOf("shafts[]", "theory"), "timoshenko");
     const BeamTheory theory = theoryName == "timoshenko" ? BeamTheory::Timoshenko
                               : theoryName == "rayleigh" ? BeamTheory::Rayleigh
                                                          : BeamTheory::EulerBernoulli;
@@ -356,13 +363,13 @@ void SceneModel::buildShafts(const SceneTable& root) {
       const CrossSection cs = readSection(sections.getTable(sn), sn, material.calcPoissonRatio());
       d.elements.push_back(withContext(sections.getTable(sn), "shape", [&] { return BeamProperties::from(material, cs, theory); }));
     }
-    const std::string coords = t.getChoice("coordinates", {"paper5", "full6", "lateral", "torsion"}, "paper5");
+    const std::string coords = t.getChoice("coordinates", choicesOf("shafts[]", "coordinates"), "paper5");
     d.coordinates = coords == "paper5"  ? NodeCoordinates::Paper5
                     : coords == "full6" ? NodeCoordinates::Full6
                     : coords == "lateral" ? NodeCoordinates::LateralOnly
                                           : NodeCoordinates::TorsionOnly;
     d.mass = massRepresentationFromString(
-        t.getChoice("mass", {"rigid-half-elements", "row-sum", "hrz"}, toString(kDefaultNodeMass)));
+        t.getChoice("mass", choicesOf("shafts[]", "mass"), toString(kDefaultNodeMass)));
     readRepresentation(t, d.representation, d.modal);
     withContext(t, "stations", [&] { d.validate(); });
     if (t.has("origin")) {
@@ -598,7 +605,7 @@ void SceneModel::buildDrive(const SceneTable& root) {
   const auto drive = root.findTable("drive");
   if (!drive) return;
   drive->requireOnly(keysOf("drive"));
-  const std::string type = drive->getChoice("type", {"prescribed-speed", "constant-torque", "free"});
+  const std::string type = drive->getChoice("type", choicesOf("drive", "type"));
   if (type == "free") return;
   driveShaft_ = findShaft(*drive, "shaft");
   const int node = findNode(*drive, driveShaft_, "station");
@@ -632,7 +639,7 @@ void SceneModel::buildMechanism(const SceneTable& root) {
   m->requireOnly(keysOf("mechanism"));
   QuickReturnOptions o;
   o.pivotDistance = getLength(*m, "pivot_distance");
-  o.formula = m->getChoice("geometry", {"law-of-sines", "printed-eq28"}, "law-of-sines") == "law-of-sines"
+  o.formula = m->getChoice("geometry", choicesOf("mechanism", "geometry"), "law-of-sines") == "law-of-sines"
                   ? RodAngleFormula::LawOfSines
                   : RodAngleFormula::PrintedEq28;
   o.rotationalCondition = m->getBool("rotational_condition", true);
@@ -668,7 +675,7 @@ void SceneModel::buildMechanism(const SceneTable& root) {
   const int elements = getBoundedInteger(rod, "elements", 1, kMaxElements, "a finer rod takes hours to run");
   o.rod = withContext(rod, "elements", [&] { return RodDescription::uniform(L, elements, props); });
   o.rod.mass = massRepresentationFromString(
-      rod.getChoice("mass", {"rigid-half-elements", "row-sum", "hrz"}, toString(kDefaultNodeMass)));
+      rod.getChoice("mass", choicesOf("mechanism.rod", "mass"), toString(kDefaultNodeMass)));
   o.rod.torsion = rod.getBool("torsion", false);
   readRepresentation(rod, o.rod.representation, o.rod.modal);
   if (o.rod.torsion && o.rod.representation == BeamRepresentation::Modal)
@@ -770,7 +777,7 @@ std::vector<VtkSeriesWriter::Polyline> SceneModel::getPolylines() const {
 void SceneModel::buildProbes(const SceneTable& root) {
   const auto tables = root.getTableArray("probes");
   for (const SceneTable& t : tables) {
-    const std::string kind = t.getChoice("kind", {"node", "energy", "drive", "mesh", "tip", "joint"});
+    const std::string kind = t.getChoice("kind", choicesOf("probes[]", "kind"));
     if ((kind == "tip" || kind == "joint") && !mechanism_)
       throw t.makeError("kind", "'" + kind + "' probes need a [mechanism]");
     Probe probe;
@@ -778,7 +785,7 @@ void SceneModel::buildProbes(const SceneTable& root) {
       t.requireOnly(keysOf("probes[]", kind));
       const int shaft = findShaft(t, "shaft");
       const int node = findNode(t, shaft, "station");
-      const std::string dof = t.getChoice("dof", {"ux", "uy", "uz", "rx", "ry", "rz", "alpha"});
+      const std::string dof = t.getChoice("dof", choicesOf("probes[]", kind, "dof"));
       const bool rate = t.getBool("rate", false);
       const FlexibleShaft* s = shafts_[shaft].shaft.get();
       const int d = dof == "alpha" ? Rx : (dof == "ux" ? Ux : dof == "uy" ? Uy : dof == "uz" ? Uz
@@ -801,7 +808,7 @@ void SceneModel::buildProbes(const SceneTable& root) {
                               : Eval([s, node, d](const SimTK::State& st) { return s->getNodeDisplacement(st, node, d); });
     } else if (kind == "energy") {
       t.requireOnly(keysOf("probes[]", kind));
-      const std::string q = t.getChoice("quantity", {"total", "kinetic", "potential"}, "total");
+      const std::string q = t.getChoice("quantity", choicesOf("probes[]", kind, "quantity"), "total");
       probe.name = q + "_energy_J";
       const SimTK::MultibodySystem* sys = &system_;
       probe.evaluate = q == "total"     ? Eval(
@@ -811,7 +818,7 @@ void SceneModel::buildProbes(const SceneTable& root) {
     } else if (kind == "drive") {
       t.requireOnly(keysOf("probes[]", kind));
       if (driveShaft_ < 0) throw t.makeError("kind", "the scene has no drive (or a free one)");
-      const std::string q = t.getChoice("quantity", {"torque", "power"});
+      const std::string q = t.getChoice("quantity", choicesOf("probes[]", kind, "quantity"));
       probe.name = "drive_" + q + (q == "torque" ? "_N_m" : "_W");
       const Drive* d = &drive_;
       probe.evaluate = q == "torque" ? Eval(
@@ -819,8 +826,8 @@ void SceneModel::buildProbes(const SceneTable& root) {
                                      : Eval([d](const SimTK::State& st) { return d->calcPower(st); });
     } else if (kind == "tip") {
       t.requireOnly(keysOf("probes[]", kind));
-      const std::string q = t.getChoice("quantity", {"u", "v", "w", "beta", "gamma"});
-      const bool pin = t.getChoice("frame", {"paper", "pin"}, "paper") == "pin";
+      const std::string q = t.getChoice("quantity", choicesOf("probes[]", kind, "quantity"));
+      const bool pin = t.getChoice("frame", choicesOf("probes[]", kind, "frame"), "paper") == "pin";
       probe.name = "tip_" + q + (pin ? "_pin" : "") + (q == "beta" || q == "gamma" ? "_rad" : "_m");
       const QuickReturnMechanism* mech = mechanism_.get();
       const int which = q == "u" ? 0 : q == "v" ? 1 : q == "w" ? 2 : q == "beta" ? 3 : 4;
@@ -831,7 +838,7 @@ void SceneModel::buildProbes(const SceneTable& root) {
       };
     } else if (kind == "joint") {
       t.requireOnly(keysOf("probes[]", kind));
-      const std::string q = t.getChoice("quantity", {"station", "residual"});
+      const std::string q = t.getChoice("quantity", choicesOf("probes[]", kind, "quantity"));
       probe.name = "joint_" + q + "_m";
       const QuickReturnMechanism* mech = mechanism_.get();
       probe.evaluate = q == "station" ? Eval([mech](const SimTK::State& st) { return mech->calcJointState(st).station; })
@@ -842,7 +849,7 @@ void SceneModel::buildProbes(const SceneTable& root) {
       if (pair >= static_cast<int>(meshes_.size()))
         throw t.makeError("pair", "no gear pair " + std::to_string(pair) + " (the scene has " +
                                       std::to_string(meshes_.size()) + ")");
-      const std::string q = t.getChoice("quantity", {"deflection", "force"});
+      const std::string q = t.getChoice("quantity", choicesOf("probes[]", kind, "quantity"));
       probe.name = "mesh" + std::to_string(pair) + "_" + q + (q == "force" ? "_N" : "_m");
       const GearMesh* m = &meshes_[pair];
       probe.evaluate = q == "force" ? Eval(

@@ -387,6 +387,12 @@ const TableSpec& SceneSchema::getVariant(const std::string& path, bool selectorK
   throw std::logic_error("scene schema: no such variant of '" + path + "'");
 }
 
+const std::vector<std::string>& SceneSchema::getChoices(const std::string& path, const std::string& key) const {
+  for (const TableSpec* t : getVariants(path))
+    if (const KeySpec* k = t->findKey(key); k && k->type == KeyType::Choice) return k->choices;
+  throw std::logic_error("scene schema: no choice key '" + key + "' in '" + path + "'");
+}
+
 const SceneSchema& getSceneSchema() {
   static const SceneSchema schema(makeTables());
   return schema;

@@ -8,9 +8,10 @@
 namespace flexmech::scene {
 namespace {
 
-// The variant of `table` among those at one path, or nullptr when it cannot be
-// told (the selecting key missing or not one of the variants: the reader's own
-// check of that key reports it).
+// The variant of `table` among those at one path. A selecting key (shape, kind)
+// that is missing or names no variant is refused with the reader's own message
+// (SceneTable::getChoice), so that a reader that does not use the table (the
+// reference and the probes) refuses it too.
 const TableSpec* selectVariant(const SceneTable& table, const std::vector<const TableSpec*>& variants) {
   for (const TableSpec* spec : variants) {
     const Selector& s = spec->selector;
@@ -29,6 +30,10 @@ const TableSpec* selectVariant(const SceneTable& table, const std::vector<const 
         }
         break;
     }
+  }
+  if (!variants.empty() && variants.front()->selector.kind == Selector::Kind::KeyEquals) {
+    const std::string& key = variants.front()->selector.key;
+    table.getChoice(key, variants.front()->findKey(key)->choices);  // throws: no variant matched
   }
   return nullptr;
 }

@@ -30,6 +30,11 @@ std::string num(double v) {
 
 const std::string kUnsupported = "not supported by the reference formulation";
 
+// The values a choice key allows, from the scene schema (shared with the Simbody model).
+const std::vector<std::string>& choicesOf(const std::string& path, const std::string& key) {
+  return flexmech::scene::getSceneSchema().getChoices(path, key);
+}
+
 // Every key of every table must be one the scene schema defines there (the same
 // message as the Simbody model's); of those, the keys the reference cannot model
 // are refused and those it does not need are reported in `notes`, once per key of
@@ -52,8 +57,8 @@ void checkKeys(const SceneTable& root, std::vector<std::string>& notes) {
 
 // representation = "modal" is a reduction of the Simbody bodies; the reference's
 // bodies are the paper's finite-element models.
-void requireNodes(const SceneTable& t) {
-  if (t.getChoice("representation", {"nodes", "modal"}, "nodes") != "nodes")
+void requireNodes(const SceneTable& t, const std::string& schemaPath) {
+  if (t.getChoice("representation", choicesOf(schemaPath, "representation"), "nodes") != "nodes")
     throw t.makeError("representation", "\"modal\" is " + kUnsupported +
                                             " (its bodies are the paper's finite-element models: \"nodes\")");
 }
@@ -141,11 +146,11 @@ void readShaftsAndRotor(const SceneTable& root, const SceneTable& crank, Referen
   for (int k = 0; k < 2; ++k) {
     const ShaftData& s = data[k == 0 ? driving : driven];
     const SceneTable& t = s.table;
-    if (t.getChoice("coordinates", {"paper5", "full6", "lateral", "torsion"}, "paper5") != "paper5")
+    if (t.getChoice("coordinates", choicesOf("shafts[]", "coordinates"), "paper5") != "paper5")
       throw t.makeError("coordinates", "must be \"paper5\" (the paper's V W B Gamma alpha per node): " + kWhy);
-    if (t.getChoice("theory", {"timoshenko", "rayleigh", "euler-bernoulli"}, "timoshenko") != "timoshenko")
+    if (t.getChoice("theory", choicesOf("shafts[]", "theory"), "timoshenko") != "timoshenko")
       throw t.makeError("theory", "must be \"timoshenko\" (Eq. (5)): " + kWhy);
-    requireNodes(t);
+    requireNodes(t, "shafts[]");
     std::string section = t.has("section") ? t.getString("section") : "";
     if (t.has("sections")) {
       const toml::value& list = t.getValue().as_table().at("sections");
@@ -263,7 +268,7 @@ void readShaftsAndRotor(const SceneTable& root, const SceneTable& crank, Referen
   }
 
   // Drive.
-  const std::string type = drive->getChoice("type", {"prescribed-speed", "constant-torque", "free"});
+  const std::string type = drive->getChoice("type", choicesOf("drive", "type"));
   if (type == "constant-torque")
     throw drive->makeError("type", "must be \"prescribed-speed\" or \"free\" (no constant-torque drive): " + kWhy);
   p.drive = type == "free" ? DriveModel::Free : DriveModel::PrescribedSpeed;
@@ -286,7 +291,7 @@ ReferenceScene readReferenceScene(const SceneDocument& document, const Reference
 
   // Mechanism geometry.
   p.lg = m->getPositive("pivot_distance");
-  p.angleLaw = m->getChoice("geometry", {"law-of-sines", "printed-eq28"}, "law-of-sines") == "law-of-sines"
+  p.angleLaw = m->getChoice("geometry", choicesOf("mechanism", "geometry"), "law-of-sines") == "law-of-sines"
                    ? RodAngleLaw::ExactLawOfSines
                    : RodAngleLaw::PrintedEq28;
   if (!m->getBool("rotational_condition", true))
@@ -298,7 +303,7 @@ ReferenceScene readReferenceScene(const SceneDocument& document, const Reference
 
   // Rod.
   p.rodLength = rod.getPositive("length");
-  requireNodes(rod);
+  requireNodes(rod, "mechanism.rod");
   if (rod.getBool("torsion", false)) throw rod.makeError("torsion", "must be false (the paper's rod has no torsion): " + kWhy);
   const Beam beam = readBeam(root, rod, "material", rod.getString("section"));
   const flexmech::CrossSection& cs = beam.section;

@@ -103,6 +103,10 @@ class SceneSchema {
   /// that is present/absent as said; std::logic_error if none.
   const TableSpec& getVariant(const std::string& path, const std::string& selectorValue) const;
   const TableSpec& getVariant(const std::string& path, bool selectorKeyPresent) const;
+  /// The choices of the Choice key `key` at `path` (of its first variant that has
+  /// it: the selecting keys, shape and kind, have the same choices in every
+  /// variant); std::logic_error if there is no such key.
+  const std::vector<std::string>& getChoices(const std::string& path, const std::string& key) const;
   /// The documentation: every table and key, in Markdown.
   std::string toMarkdown() const;
 
@@ -115,9 +119,10 @@ const SceneSchema& getSceneSchema();
 
 /// Calls `visit(table, spec)` for every table of the scene that the schema
 /// describes, from the top level down: the TableSpec of its variant, with the
-/// table's own SceneTable (key paths for messages). Tables whose variant cannot
-/// be told (a section without a valid shape, a probe without a valid kind) and
-/// values of the wrong type are skipped: the readers report those themselves.
+/// table's own SceneTable (key paths for messages). A table whose variant cannot
+/// be told (a section without a valid shape, a probe without a valid kind) is
+/// refused (SceneError about that key); sub-tables whose value has the wrong
+/// type are skipped: the readers report those themselves.
 void forEachSceneTable(const SceneTable& root,
                        const std::function<void(const SceneTable& table, const TableSpec& spec)>& visit);
 

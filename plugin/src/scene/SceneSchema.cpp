@@ -298,10 +298,16 @@ std::vector<TableSpec> makeTables() {
   return t;
 }
 
+// 1e6 rather than 1e+06.
 std::string formatBound(double x) {
   std::ostringstream s;
   s << x;
-  return s.str();
+  std::string out = s.str();
+  for (const char* from : {"e+0", "e+", "e-0"}) {
+    const size_t at = out.find(from);
+    if (at != std::string::npos) out.replace(at, std::string(from).size(), std::string(from) == "e-0" ? "e-" : "e");
+  }
+  return out;
 }
 
 }  // namespace

@@ -9,10 +9,13 @@ namespace {
 // How a table is written in a scene file.
 std::string heading(const TableSpec& t) {
   if (t.path.empty()) return "Top level";
-  std::string h = t.path;
-  const bool array = h.size() > 2 && h.compare(h.size() - 2, 2, "[]") == 0;
-  if (array) h = "[[" + h.substr(0, h.size() - 2) + "]]";
-  else h = "[" + h + "]";
+  const bool array = t.path.size() > 2 && t.path.compare(t.path.size() - 2, 2, "[]") == 0;
+  // TOML names a table in the last entry of an array of tables without the "[]".
+  std::string h;
+  for (size_t i = 0; i < t.path.size(); ++i)
+    if (t.path.compare(i, 2, "[]") == 0) ++i;
+    else h += t.path[i];
+  h = array ? "[[" + h + "]]" : "[" + h + "]";
   const std::string v = t.selector.describe();
   return "`" + h + "`" + (v.empty() ? "" : " when " + v);
 }
@@ -30,7 +33,8 @@ std::string allowed(const KeySpec& k) {
     for (const std::string& c : k.choices) out += (out.empty() ? "\"" : ", \"") + c + "\"";
     return out;
   }
-  return k.range.describe();
+  const std::string range = k.range.describe();
+  return range.empty() || (k.type != KeyType::Numbers && k.type != KeyType::Strings) ? range : "each " + range;
 }
 
 }  // namespace

@@ -650,7 +650,7 @@ void SceneModel::buildMechanism(const SceneTable& root) {
                                         format(o.smoothing) + ")");
   const SceneTable crank = m->getTable("crank");
   const bool coupled = crank.has("shaft");
-  crank.requireOnly(getSceneSchema().getVariant("mechanism.crank", coupled).getKeyNames());
+  crank.requireOnly(getSceneSchema().getVariantByPresence("mechanism.crank", coupled).getKeyNames());
   o.crankLength = getLength(crank, "length");
   o.crankMass = crank.getPositive("mass");
   if (!(o.crankLength < o.pivotDistance))

@@ -386,7 +386,7 @@ const TableSpec& SceneSchema::getVariant(const std::string& path, const std::str
   throw std::logic_error("scene schema: no variant '" + selectorValue + "' of '" + path + "'");
 }
 
-const TableSpec& SceneSchema::getVariant(const std::string& path, bool selectorKeyPresent) const {
+const TableSpec& SceneSchema::getVariantByPresence(const std::string& path, bool selectorKeyPresent) const {
   const Selector::Kind want = selectorKeyPresent ? Selector::Kind::KeyPresent : Selector::Kind::KeyAbsent;
   for (const TableSpec* t : getVariants(path))
     if (t->selector.kind == want) return *t;

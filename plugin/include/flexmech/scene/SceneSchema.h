@@ -99,10 +99,13 @@ class SceneSchema {
   /// The keys of the only variant at `path`; std::logic_error if there is not
   /// exactly one (a variant table needs getVariant).
   std::vector<std::string> getKeyNames(const std::string& path) const;
-  /// The variant at `path` whose selector's key equals `value` (KeyEquals) or
-  /// that is present/absent as said; std::logic_error if none.
+  /// The variant at `path` whose selecting key has `selectorValue` (KeyEquals:
+  /// "solid-circle"); std::logic_error if none.
   const TableSpec& getVariant(const std::string& path, const std::string& selectorValue) const;
-  const TableSpec& getVariant(const std::string& path, bool selectorKeyPresent) const;
+  /// The variant at `path` chosen by its selecting key being present or absent
+  /// (KeyPresent/KeyAbsent: the crank's shaft). A name of its own: a string
+  /// literal would convert to bool.
+  const TableSpec& getVariantByPresence(const std::string& path, bool selectorKeyPresent) const;
   /// The choices of the Choice key `key` at `path` (of its first variant that has
   /// it: the selecting keys, shape and kind, have the same choices in every
   /// variant); std::logic_error if there is no such key.

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <iomanip>
 #include <set>
 #include <sstream>
@@ -429,4 +430,82 @@ TEST(SceneSchema, EveryChoiceIsTheReadersOwn) {
     expectBadChoiceRefused(spec, *spec.findKey(key), true,
                            [](const SceneDocument& doc) { flexmech_reference::readReferenceScene(doc); });
   }
+}
+
+namespace {
+
+// What a scene builds to, for comparing two: the run settings, the probes' names,
+// the initial state, and the derivatives at that state with every coordinate and
+// speed moved a little (at the undeformed steady state the elastic rates are zero
+// whatever the inertia, stiffness or joint).
+struct Built {
+  flexmech::RunSettings run;
+  std::vector<std::string> probes;
+  std::vector<double> y, ydot;
+};
+
+Built build(const SceneDocument& doc) {
+  SceneModel model(doc);
+  Built b;
+  b.run = model.getRunSettings();
+  for (const auto& p : model.getProbes()) b.probes.push_back(p.name);
+  SimTK::State s = model.getInitialState();
+  for (int i = 0; i < s.getNY(); ++i) b.y.push_back(s.getY()[i]);
+  for (int i = 0; i < s.getNQ(); ++i) s.updQ()[i] += 1e-6 * std::sin(i + 1.0);
+  for (int i = 0; i < s.getNU(); ++i) s.updU()[i] += 1e-3 * std::cos(i + 1.0);
+  model.getSystem().realize(s, SimTK::Stage::Acceleration);
+  for (int i = 0; i < s.getNY(); ++i) b.ydot.push_back(s.getYDot()[i]);
+  return b;
+}
+
+std::optional<toml::value> defaultAsToml(const KeySpec& k) {
+  try {
+    return parseValue(k.defaultValue);
+  } catch (const std::exception&) {
+    return std::nullopt;  // "required", "see meaning", ...
+  }
+}
+
+}  // namespace
+
+TEST(SceneSchema, EveryDocumentedDefaultIsTheSimbodyReadersOwn) {
+  // The scene without the key and the scene with key = its documented default
+  // build the same model (settings, probes, initial state and its derivatives).
+  int compared = 0;
+  for (const TableSpec& spec : getSceneSchema().getTables()) {
+    for (const KeySpec& k : spec.keys) {
+      if (isSubTable(k.type)) continue;
+      const auto fallback = defaultAsToml(k);
+      if (!fallback) continue;
+      SCOPED_TRACE(label(spec, k.name) + " = " + k.defaultValue);
+      toml::value without = baseFor(spec, false);
+      tablesOf(without, spec).front()->as_table().erase(k.name);
+      toml::value with = without;
+      tablesOf(with, spec).front()->as_table()[k.name] = *fallback;
+      Built a, b;
+      try {
+        a = build(documentOf(without, "without.toml"));
+      } catch (const SceneError&) {
+        continue;  // the key is needed here (representation of a modal body)
+      }
+      ASSERT_NO_THROW(b = build(documentOf(with, "with.toml")));
+      EXPECT_EQ(a.run.duration, b.run.duration);
+      EXPECT_EQ(a.run.outputInterval, b.run.outputInterval);
+      EXPECT_EQ(a.run.cpuLimit, b.run.cpuLimit);
+      EXPECT_EQ(a.run.integrator.type, b.run.integrator.type);
+      EXPECT_EQ(a.run.integrator.accuracy, b.run.integrator.accuracy);
+      EXPECT_EQ(a.run.integrator.constraintTolerance, b.run.integrator.constraintTolerance);
+      EXPECT_EQ(a.run.integrator.fixedStep, b.run.integrator.fixedStep);
+      EXPECT_EQ(a.run.integrator.maxStep, b.run.integrator.maxStep);
+      EXPECT_EQ(a.run.integrator.orderLimit, b.run.integrator.orderLimit);
+      EXPECT_EQ(a.probes, b.probes);
+      ASSERT_EQ(a.y.size(), b.y.size());
+      for (size_t i = 0; i < a.y.size(); ++i) {
+        EXPECT_NEAR(a.y[i], b.y[i], 1e-12 * (1 + std::abs(a.y[i]))) << "y[" << i << "]";
+        EXPECT_NEAR(a.ydot[i], b.ydot[i], 1e-9 * (1 + std::abs(a.ydot[i]))) << "ydot[" << i << "]";
+      }
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 30);
 }

@@ -256,15 +256,15 @@ std::vector<TableSpec> makeTables() {
               "\"rk-merson\"", "Simbody's integrators, or the hand-rolled fixed-step RK4"),
        number("accuracy", "", {1e-14, 1, false, true}, "1e-6", "relative accuracy", "1e-6"),
        number("constraint_tolerance", "", {1e-15, 1, false, true}, "1e-8", "constraint tolerance", "1e-8"),
-       number("fixed_step", "s", nonNegative(), "0 (variable; required for rk4-fixed)", "a fixed step", "1e-5"),
-       number("max_step", "s", nonNegative(), "0 (none)", "the largest step", "1e-4"),
-       integer("order_limit", closed(0, 5), "0 (none)", "cpodes only: the highest order", "0")}));
+       number("fixed_step", "s", nonNegative(), "0", "a fixed step (0: variable; required for rk4-fixed)", "1e-5"),
+       number("max_step", "s", nonNegative(), "0", "the largest step (0: no bound)", "1e-4"),
+       integer("order_limit", closed(0, 5), "0", "cpodes only: the highest order (0: the integrator's own, 5)", "0")}));
   t.push_back(table("run", "Duration and output.",
                     {number("duration", "s", positive(1e5), "required", "simulated time", "0.2"),
                      number("output_interval", "s", positive(), "required",
                             "time between CSV rows (at most the duration; at most 1e7 rows)", "1e-4"),
-                     number("cpu_limit", "s", nonNegative(), "0 (none)",
-                            "CPU seconds after which the run fails with a message naming the limit", "0")}));
+                     number("cpu_limit", "s", nonNegative(), "0",
+                            "CPU seconds after which the run fails with a message naming the limit (0: none)", "0")}));
   auto kind = [](const std::string& k) {
     KeySpec s = choice("kind", {"node", "energy", "drive", "mesh", "tip", "joint"}, "required",
                        "what the probe measures (selects the other keys)");

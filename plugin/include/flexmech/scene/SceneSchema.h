@@ -64,7 +64,9 @@ struct KeySpec {
   std::string unit;                  ///< SI unit, "" for none
   Range range;                       ///< for numbers, integers and their arrays
   std::vector<std::string> choices;  ///< for Choice
-  std::string defaultValue;          ///< as TOML, or "required", or "see meaning" when it depends on other keys
+  /// As TOML when there is one value (what the reader takes when the key is
+  /// absent), else words: "required", "see meaning" when it depends on other keys.
+  std::string defaultValue;
   std::string meaning;
   /// A valid value as TOML text (for Table/TableArray/NamedTables: ""): what the
   /// documentation shows and what the schema tests insert into a scene.

@@ -8,7 +8,8 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(cmake make g++ libsimbody-dev libeigen3-dev libgtest-dev libbenchmark-dev libtoml11-dev libcli11-dev libopenmpi-dev openmpi-bin
-          nlohmann-json3-dev python3 python3-numpy python3-matplotlib python3-pil xvfb xauth)
+          nlohmann-json3-dev python3 python3-dev python3-numpy python3-matplotlib python3-pil xvfb xauth
+          pybind11-dev python3-pytest)
 JOBS=$(nproc 2>/dev/null || echo 2)
 
 install_missing() {

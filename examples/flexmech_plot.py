@@ -1,5 +1,6 @@
 #!/usr/bin/python3
 """Plots for flexmech results (CSV in, PNG out). Run with Debian's python3 (matplotlib).
+The plots themselves are the flexmech Python package's (plugin/python/flexmech/plots.py).
 
   flexmech_plot.py timeseries OUT.png RUN.csv[:LABEL] ... [--x time_s] --y COLUMN [--y COLUMN ...]
       one panel per --y column, one curve per run (overlays of several runs)
@@ -14,6 +15,7 @@
 """
 import argparse
 import csv
+import importlib.util
 import os
 import sys
 import xml.etree.ElementTree as ET
@@ -25,88 +27,66 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 
+def _load_plots():
+    """The flexmech package's plot functions (plugin/python/flexmech/plots.py), the one
+    implementation of these plots. Loaded from the source tree by path, so that this
+    script needs neither the build nor PYTHONPATH; an installed package otherwise."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    path = os.path.join(here, "..", "plugin", "python", "flexmech", "plots.py")
+    if os.path.exists(path):
+        spec = importlib.util.spec_from_file_location("flexmech_plots", path)
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+        return module
+    from flexmech import plots  # installed package
+
+    return plots
+
+
+plots = _load_plots()
+
+
 def read_csv(path):
+    """A CSV file as column -> array (numbers) or list (text, e.g. whirl)."""
     with open(path, newline="") as f:
         rows = [r for r in csv.DictReader(f)]
     if not rows:
         sys.exit(f"flexmech_plot: {path} has no data rows")
-    return rows
-
-
-def column(rows, name, path):
-    if name not in rows[0]:
-        sys.exit(f"flexmech_plot: {path} has no column '{name}' (columns: {', '.join(rows[0])})")
-    return np.array([float(r[name]) for r in rows])
+    columns = {}
+    for name in rows[0]:
+        values = [r[name] for r in rows]
+        try:
+            columns[name] = np.array([float(v) for v in values])
+        except ValueError:
+            columns[name] = values
+    return columns
 
 
 def runs(specs):
+    """RUN.csv[:LABEL] arguments as (label, columns) pairs."""
+    result = []
     for spec in specs:
         path, _, label = spec.partition(":")
-        yield path, (label or path), read_csv(path)
+        result.append((label or path, read_csv(path)))
+    return result
 
 
 def timeseries(args):
-    fig, axes = plt.subplots(len(args.y), 1, figsize=(8, 2.6 * len(args.y)), sharex=True, squeeze=False)
-    for path, label, rows in runs(args.runs):
-        x = column(rows, args.x, path)
-        for ax, name in zip(axes[:, 0], args.y):
-            ax.plot(x, column(rows, name, path), label=label, linewidth=1)
-            ax.set_ylabel(name)
-    axes[-1, 0].set_xlabel(args.x)
-    axes[0, 0].legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(args.out, dpi=110)
+    plots.timeseries(runs(args.runs), args.y, x=args.x, out=args.out)
 
 
 def spectrum(args):
-    fig, ax = plt.subplots(figsize=(8, 3.5))
-    for path, label, rows in runs(args.runs):
-        t = column(rows, args.x, path)
-        keep = t >= t[0] + args.skip
-        t = t[keep]
-        for name in args.y:
-            y = column(rows, name, path)[keep]
-            if len(t) < 8:
-                sys.exit(f"flexmech_plot: {path}: too few samples after --skip")
-            dt = np.mean(np.diff(t))
-            w = np.hanning(len(y))
-            amp = 2 * np.abs(np.fft.rfft((y - y.mean()) * w)) / w.sum()
-            omega = 2 * np.pi * np.fft.rfftfreq(len(y), dt)
-            ax.semilogy(omega[1:], amp[1:], label=f"{label} {name}", linewidth=1)
-    ax.set_xlabel("frequency [rad/s]")
-    ax.set_ylabel("amplitude")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(args.out, dpi=110)
+    plots.spectrum(runs(args.runs), args.y, x=args.x, skip=args.skip, out=args.out)
 
 
 def campbell(args):
-    rows = read_csv(args.csv)
-    speed = column(rows, "speed_rad_s", args.csv)
-    freq = column(rows, "damped_frequency_rad_s", args.csv)
-    mode = column(rows, "mode", args.csv).astype(int)
-    whirl = [r.get("whirl", "none") for r in rows]
-    fig, ax = plt.subplots(figsize=(7, 5))
-    for m in sorted(set(mode)):
-        sel = mode == m
-        ax.plot(speed[sel], freq[sel], color="0.5", linewidth=0.8)
-    style = {"forward": ("^", "tab:red"), "backward": ("v", "tab:blue"), "none": ("o", "0.3")}
-    for kind, (marker, color) in style.items():
-        sel = np.array([w == kind for w in whirl])
-        if sel.any():
-            ax.scatter(speed[sel], freq[sel], marker=marker, s=10, color=color, label=kind)
-    top = freq.max() if len(freq) else 1
-    for order in [float(o) for o in args.orders.split(",") if o]:
-        ax.plot(speed, order * speed, "k--", linewidth=0.8)
-        # label where the line leaves the plot: the right edge or the top
-        x_end = min(speed.max(), top * 1.05 / order) if order > 0 else speed.max()
-        ax.annotate(f"{order:g}x", (x_end, order * x_end), fontsize=8, ha="right", va="bottom")
-    ax.set_ylim(0, top * 1.05)
-    ax.set_xlabel("speed [rad/s]")
-    ax.set_ylabel("damped natural frequency [rad/s]")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(args.out, dpi=110)
+    c = read_csv(args.csv)
+    for name in ("speed_rad_s", "damped_frequency_rad_s", "mode"):
+        if name not in c:
+            sys.exit(f"flexmech_plot: {args.csv} has no column '{name}' (columns: {', '.join(c)})")
+    whirl = c.get("whirl", ["none"] * len(c["mode"]))
+    orders = [float(o) for o in args.orders.split(",") if o]
+    plots.campbell((c["speed_rad_s"], c["mode"], c["damped_frequency_rad_s"], whirl), orders=orders, out=args.out)
 
 
 def read_vtp(path):
@@ -182,7 +162,10 @@ def main(argv):
     p.add_argument("csv")
     p.add_argument("--orders", default="1")
     args = parser.parse_args(argv)
-    {"timeseries": timeseries, "spectrum": spectrum, "campbell": campbell, "animate": animate}[args.command](args)
+    try:
+        {"timeseries": timeseries, "spectrum": spectrum, "campbell": campbell, "animate": animate}[args.command](args)
+    except (plots.MissingColumn, ValueError) as e:
+        sys.exit(f"flexmech_plot: {e}")
     print(f"wrote {args.out}")
 
 

@@ -62,6 +62,29 @@ add_subdirectory(src/scene)
 add_subdirectory(src/mechanism)
 add_subdirectory(src/run)
 add_subdirectory(cli)
+# The Python module: on by default when Debian's pybind11-dev is there. Off in the
+# sanitizer tree by default (an extension under ASan needs the runtime preloaded
+# into python3; its tests are labelled no-sanitize anyway).
+# Debian's python3 (with python3-numpy and python3-matplotlib; the tests run it), not
+# another python3 that may come first on PATH (pyenv, a venv).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 QUIET COMPONENTS Interpreter Development.Module)
+set(pybind11_FOUND OFF)
+if(Python3_FOUND)
+  set(PYBIND11_FINDPYTHON ON)  # CMake's FindPython (the Python3 found above), not pybind11's legacy search
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(FLEXMECH_SANITIZE)
+  set(python_default OFF)
+else()
+  set(python_default ${pybind11_FOUND})
+endif()
+option(FLEXMECH_PYTHON "Build the flexmech Python module (pybind11)" ${python_default})
+if(FLEXMECH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 install(TARGETS flexmech_element flexmech flexmech_scene EXPORT flexmechTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

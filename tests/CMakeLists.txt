@@ -172,3 +172,25 @@ add_test(NAME SimbodyHeaders.IncludedWithNdebugBeforeFlexmechIsRefused
 set_tests_properties(SimbodyHeaders.IncludedWithNdebugBeforeFlexmechIsRefused PROPERTIES
   LABELS "simbody;no-sanitize" TIMEOUT 300
   PASS_REGULAR_EXPRESSION "Simbody's headers were included with NDEBUG before flexmech's")
+
+# The Python module (issue 18), by pytest (Debian python3-pytest) on the package the
+# build put in build/python: runs, modes and Campbell diagrams equal the CLI's,
+# overrides, errors, interruption, sweeps, the element layer and the plots; and a
+# thousand short runs in one process within a stated growth of the resident set.
+# no-sanitize: the sanitizer tree does not build the module (FLEXMECH_PYTHON is off there).
+if(TARGET flexmech_python)
+  set(python_env "PYTHONPATH=${FLEXMECH_PYTHON_DIR}" "FLEXMECH_CLI=$<TARGET_FILE:flexmech_cli>"
+                 "FLEXMECH_SCENES=${PROJECT_SOURCE_DIR}/examples/scenes" "PYTHONDONTWRITEBYTECODE=1")
+  add_test(NAME Python.AgreesWithTheCliAndStopsCleanly
+           COMMAND ${FLEXMECH_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python/test_flexmech_python.py)
+  add_test(NAME Python.ThousandRunsKeepTheResidentSetBounded
+           COMMAND ${FLEXMECH_PYTHON_EXECUTABLE} -m pytest -q -s -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python/test_flexmech_memory.py)
+  add_test(NAME Python.ExamplesRun
+           COMMAND ${FLEXMECH_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python/test_examples.py)
+  set_tests_properties(Python.AgreesWithTheCliAndStopsCleanly Python.ThousandRunsKeepTheResidentSetBounded
+                       Python.ExamplesRun
+                       PROPERTIES LABELS "python;no-sanitize" TIMEOUT 300 ENVIRONMENT "${python_env}")
+endif()

@@ -1,4 +1,5 @@
 // The flexmech command's run, modes and campbell subcommands.
+#include "SceneAnalyses.h"  // first: Simbody's headers under flexmech's NDEBUG rule
 #include "Commands.h"
 
 #include <unistd.h>
@@ -179,56 +180,12 @@ int runCommand(const Common& c) {
   return 0;
 }
 
-RunResult runScene(const Common& c, const SceneDocument& doc, const std::string& outDir) {
-  const SceneModel model(doc);
-  // The visualizer first: if it cannot be shown, nothing is run or written.
-  std::unique_ptr<RunVisualizer> viz;
-  if (c.visualize) viz = std::make_unique<RunVisualizer>(model.getSystem(), model.getPolylines(), c.magnification);
-  makeOutputDirectory(outDir);
-  const fs::path csvPath = fs::path(outDir) / "run.csv";
-  std::ofstream csv(csvPath);
-  // Nothing is run into a file that cannot be opened (a folder in its place);
-  // the record still says why.
-  const std::string cannotOpen = csv ? "" : "cannot write " + csvPath.string() + ": " + std::strerror(errno);
-  std::unique_ptr<VtkSeriesWriter> vtk;
-  if (c.vtk) {
-    vtk = std::make_unique<VtkSeriesWriter>((fs::path(outDir) / "vtk").string());
-    for (auto& line : model.getPolylines()) vtk->addPolyline(std::move(line));
-  }
-  std::function<void(const SimTK::State&)> observer;
-  if (vtk || viz)
-    observer = [&vtk, &viz](const SimTK::State& s) {
-      if (vtk) vtk->writeFrame(s);
-      if (viz) viz->report(s);
-    };
-  RunSettings settings = model.getRunSettings();
-  settings.interrupt = getInterruptFlag();
-  RunResult r;
-  if (cannotOpen.empty()) {
-    r = runSimulation(model.getSystem(), model.getInitialState(), model.getProbes(), settings, csv, observer);
-    csv.flush();
-    if (!csv) {  // the runner stops at the first row that fails; name the file here
-      r.completed = false;
-      r.interrupted = false;
-      r.failure = "cannot write " + csvPath.string() + ": " + std::strerror(errno) + " (" + r.failure + ")";
-    }
-  } else {
-    r.failure = cannotOpen;
-  }
-  if (vtk) {
-    try {  // a frame that failed already ended the run (the runner names the file)
-      vtk->writeIndex();
-    } catch (const std::exception& e) {
-      r.completed = false;
-      if (r.failure.empty()) r.failure = e.what();
-    }
-  }
+namespace {
+// The record of a run (record.json, or the Python module's run().record): the
+// same fields whichever way the rows were written. csvPath "" for a run into a stream.
+nlohmann::json runRecord(const Common& c, const SceneDocument& doc, const SceneModel& model, const RunResult& r,
+                         const std::string& csvPath) {
   nlohmann::json record = baseRecord("run", c, doc);
-  if (viz)
-    record["visualizer"] = {{"frames_shown", viz->getNumFramesShown()},
-                            {"window_lost", viz->isLost()},
-                            {"magnification", c.magnification},
-                            {"program", viz->getExecutable().directory + viz->getExecutable().name}};
   const auto& s = r.statistics;
   const auto& integ = model.getRunSettings().integrator;
   record["status"] = r.completed ? "completed" : r.interrupted ? "interrupted" : "failed";
@@ -262,7 +219,83 @@ RunResult runScene(const Common& c, const SceneDocument& doc, const std::string&
   }
   record["cpu_time_s"] = r.cpuSeconds;
   record["wall_time_s"] = r.wallSeconds;
-  record["csv"] = csvPath.string();
+  record["csv"] = csvPath.empty() ? nlohmann::json(nullptr) : nlohmann::json(csvPath);
+  return record;
+}
+
+// The scene's run settings with the caller's interrupt flag (the CLI's signal flag by default).
+RunSettings hookedSettings(const SceneModel& model, const RunHooks& hooks) {
+  RunSettings settings = model.getRunSettings();
+  settings.interrupt = hooks.interrupt ? hooks.interrupt : getInterruptFlag();
+  settings.showProgress = settings.showProgress && hooks.showProgress;
+  return settings;
+}
+}  // namespace
+
+RunResult runScene(const Common& c, const SceneDocument& doc, const std::string& outDir) {
+  return runScene(c, doc, outDir, RunHooks{});
+}
+
+RunResult runSceneToStream(const Common& c, const SceneDocument& doc, std::ostream& csv, const RunHooks& hooks,
+                           nlohmann::json& record) {
+  const SceneModel model(doc);
+  const RunResult r =
+      runSimulation(model.getSystem(), model.getInitialState(), model.getProbes(), hookedSettings(model, hooks), csv,
+                    hooks.observer);
+  record = runRecord(c, doc, model, r, "");
+  return r;
+}
+
+RunResult runScene(const Common& c, const SceneDocument& doc, const std::string& outDir, const RunHooks& hooks) {
+  const SceneModel model(doc);
+  // The visualizer first: if it cannot be shown, nothing is run or written.
+  std::unique_ptr<RunVisualizer> viz;
+  if (c.visualize) viz = std::make_unique<RunVisualizer>(model.getSystem(), model.getPolylines(), c.magnification);
+  makeOutputDirectory(outDir);
+  const fs::path csvPath = fs::path(outDir) / "run.csv";
+  std::ofstream csv(csvPath);
+  // Nothing is run into a file that cannot be opened (a folder in its place);
+  // the record still says why.
+  const std::string cannotOpen = csv ? "" : "cannot write " + csvPath.string() + ": " + std::strerror(errno);
+  std::unique_ptr<VtkSeriesWriter> vtk;
+  if (c.vtk) {
+    vtk = std::make_unique<VtkSeriesWriter>((fs::path(outDir) / "vtk").string());
+    for (auto& line : model.getPolylines()) vtk->addPolyline(std::move(line));
+  }
+  std::function<void(const SimTK::State&)> observer;
+  if (vtk || viz || hooks.observer)
+    observer = [&vtk, &viz, &hooks](const SimTK::State& s) {
+      if (vtk) vtk->writeFrame(s);
+      if (viz) viz->report(s);
+      if (hooks.observer) hooks.observer(s);
+    };
+  const RunSettings settings = hookedSettings(model, hooks);
+  RunResult r;
+  if (cannotOpen.empty()) {
+    r = runSimulation(model.getSystem(), model.getInitialState(), model.getProbes(), settings, csv, observer);
+    csv.flush();
+    if (!csv) {  // the runner stops at the first row that fails; name the file here
+      r.completed = false;
+      r.interrupted = false;
+      r.failure = "cannot write " + csvPath.string() + ": " + std::strerror(errno) + " (" + r.failure + ")";
+    }
+  } else {
+    r.failure = cannotOpen;
+  }
+  if (vtk) {
+    try {  // a frame that failed already ended the run (the runner names the file)
+      vtk->writeIndex();
+    } catch (const std::exception& e) {
+      r.completed = false;
+      if (r.failure.empty()) r.failure = e.what();
+    }
+  }
+  nlohmann::json record = runRecord(c, doc, model, r, csvPath.string());
+  if (viz)
+    record["visualizer"] = {{"frames_shown", viz->getNumFramesShown()},
+                            {"window_lost", viz->isLost()},
+                            {"magnification", c.magnification},
+                            {"program", viz->getExecutable().directory + viz->getExecutable().name}};
   writeJson(fs::path(outDir) / "record.json", record);
   return r;
 }
@@ -308,69 +341,83 @@ void checkShaftsCanSpin(const SceneModel& model, double omega, const std::string
                                                       "terms; use 'paper5' or 'full6', or speed 0");
 }
 
-int modesCommand(const Common& c, std::optional<double> speed, int count, std::optional<double> crankAngleDeg) {
+void checkModesOptions(std::optional<double> speed, std::optional<double> crankAngleDeg) {
   if (speed) checkSpeedOption("--speed", *speed);
   if (crankAngleDeg && !(std::abs(*crankAngleDeg) <= 3600))
     throw SceneError("command line", 0, "--crank-angle",
                      "must be a finite angle within +-3600 degrees (got " + formatNumber(*crankAngleDeg) + ")");
-  const SceneDocument doc = loadScene(c);
-  checkOutputDirectory(c.outDir);
-  const SceneModel model(doc);
-  const bool mechanism = model.hasMechanism();
-  if (!mechanism && crankAngleDeg)
+}
+
+SceneModes calcSceneModes(const Common& c, const SceneModel& model, std::optional<double> speed,
+                          std::optional<double> crankAngleDeg) {
+  checkModesOptions(speed, crankAngleDeg);
+  SceneModes out;
+  out.mechanism = model.hasMechanism();
+  if (!out.mechanism && crankAngleDeg)
     throw SceneError(c.scene, 0, "--crank-angle", "the scene has no [mechanism]: no crank to place");
   // A mechanism: the coupled (or uncoupled) modes at the crank angle (CoupledModes.h);
   // the speed is the rotor's reference speed, or the crank's for an uncoupled scene.
-  const double crankAngle = crankAngleDeg ? *crankAngleDeg * M_PI / 180 : 0.0;
-  const double nominal = mechanism && model.getMechanism().getCrank().isDriven()
+  out.crankAngleDeg = crankAngleDeg ? *crankAngleDeg : 0.0;
+  const double crankAngle = out.crankAngleDeg * M_PI / 180;
+  const double nominal = out.mechanism && model.getMechanism().getCrank().isDriven()
                              ? model.getMechanism().getOptions().crankSpeed
                              : model.getNominalSpeed();
-  const double omega = speed ? *speed : nominal;
-  checkShaftsCanSpin(model, omega, "--speed");
-  std::vector<CoupledMode> modes;
-  std::vector<std::string> types;  // rotor scenes: lateral, torsional, axial
-  if (mechanism) {
-    modes = model.getMechanismModes().calcModes(crankAngle, omega);
+  out.speed = speed ? *speed : nominal;
+  checkShaftsCanSpin(model, out.speed, "--speed");
+  if (out.mechanism) {
+    out.modes = model.getMechanismModes().calcModes(crankAngle, out.speed);
+    for (const CoupledMode& m : out.modes) out.whirl.push_back(toString(m.whirl));
   } else {  // as RotorModel::calcModes, with each mode's type
-    const LinearizedRotor lin = model.getRotor().linearize(omega);
+    const LinearizedRotor lin = model.getRotor().linearize(out.speed);
+    out.coordinates = lin.coordinates;
     for (const ComplexMode& m : calcRotorModes(lin)) {
       CoupledMode cm;
       static_cast<ComplexMode&>(cm) = m;
-      modes.push_back(cm);
-      types.push_back(modeType(lin, m));
+      out.modes.push_back(cm);
+      out.types.push_back(modeType(lin, m));
+      out.whirl.push_back(whirlOf(m.whirl, out.types.back()));
     }
   }
+  return out;
+}
+
+void writeModes(const Common& c, const SceneDocument& doc, const SceneModel& model, const SceneModes& r, int count,
+                bool print) {
+  const bool mechanism = r.mechanism;
   makeOutputDirectory(c.outDir);
   const fs::path csvPath = fs::path(c.outDir) / "modes.csv";
   std::ofstream csv(csvPath);
   csv.precision(10);
   csv << "mode,damped_frequency_rad_s,damped_frequency_hz,damping_ratio,whirl"
       << (mechanism ? ",location,rod_energy_share" : ",type") << "\n";
-  if (mechanism)
-    std::printf("modes at %.6g rad/s, crank angle %.6g deg\n  #   frequency [Hz]   damping ratio   whirl     "
-                "location  rod energy\n",
-                omega, crankAngle * 180 / M_PI);
-  else
-    std::printf("modes at %.6g rad/s\n  #   frequency [Hz]   damping ratio   whirl     type\n", omega);
-  for (int k = 0; k < count && k < static_cast<int>(modes.size()); ++k) {
-    const auto& m = modes[k];
-    const char* whirl = mechanism ? toString(m.whirl) : whirlOf(m.whirl, types[k]);
+  if (print) {
+    if (mechanism)
+      std::printf("modes at %.6g rad/s, crank angle %.6g deg\n  #   frequency [Hz]   damping ratio   whirl     "
+                  "location  rod energy\n",
+                  r.speed, r.crankAngleDeg);
+    else
+      std::printf("modes at %.6g rad/s\n  #   frequency [Hz]   damping ratio   whirl     type\n", r.speed);
+  }
+  for (int k = 0; k < count && k < static_cast<int>(r.modes.size()); ++k) {
+    const auto& m = r.modes[k];
+    const char* whirl = r.whirl[k].c_str();
     csv << k + 1 << ',' << m.dampedFrequency << ',' << m.dampedFrequency / (2 * M_PI) << ',' << m.dampingRatio << ','
         << whirl;
     if (mechanism) csv << ',' << toString(m.location) << ',' << m.rodEnergyShare;
-    else csv << ',' << types[k];
+    else csv << ',' << r.types[k];
     csv << '\n';
+    if (!print) continue;
     std::printf("%3d %16.4f %15.5f   %-9s", k + 1, m.dampedFrequency / (2 * M_PI), m.dampingRatio, whirl);
     if (mechanism) std::printf(" %-8s  %10.4f", toString(m.location), m.rodEnergyShare);
-    else std::printf(" %s", types[k].c_str());
+    else std::printf(" %s", r.types[k].c_str());
     std::printf("\n");
   }
   checkWritten(csv, csvPath);
   nlohmann::json record = baseRecord("modes", c, doc);
-  record["speed_rad_s"] = omega;
+  record["speed_rad_s"] = r.speed;
   if (mechanism) {
     const ConstrainedLinearizationOptions& o = model.getMechanismModes().getLinearizationOptions();
-    record["crank_angle_deg"] = crankAngleDeg ? *crankAngleDeg : 0.0;
+    record["crank_angle_deg"] = r.crankAngleDeg;
     record["linearization"] = {{"q_step", o.qStep},
                                {"relative_u_step", o.relativeUStep},
                                {"operating_loads", o.operatingLoads},
@@ -378,6 +425,15 @@ int modesCommand(const Common& c, std::optional<double> speed, int count, std::o
                                                "time-varying geometry frozen (CoupledModes.h)"}};
   }
   writeJson(fs::path(c.outDir) / "modes_record.json", record);
+}
+
+int modesCommand(const Common& c, std::optional<double> speed, int count, std::optional<double> crankAngleDeg) {
+  checkModesOptions(speed, crankAngleDeg);
+  const SceneDocument doc = loadScene(c);
+  checkOutputDirectory(c.outDir);
+  const SceneModel model(doc);
+  const SceneModes modes = calcSceneModes(c, model, speed, crankAngleDeg);
+  writeModes(c, doc, model, modes, count, true);
   return 0;
 }
 
@@ -430,6 +486,89 @@ size_t nearestSpeed(const std::vector<double>& speeds, double speed) {
 
 }  // namespace
 
+SceneCampbell calcSceneCampbell(const SceneModel& model, const std::vector<double>& speeds, int count,
+                                const std::vector<double>& orders, double maxDampingRatio) {
+  if (!(maxDampingRatio >= 0 && maxDampingRatio <= 1))
+    throw SceneError("command line", 0, "--max-damping-ratio",
+                     "must lie in [0, 1] (got " + formatNumber(maxDampingRatio) + ")");
+  if (speeds.size() < 2 || static_cast<long>(speeds.size()) > kMaxCampbellSpeeds)
+    throw SceneError("command line", 0, "--speeds", "between 2 and " + std::to_string(kMaxCampbellSpeeds) +
+                                                        " speeds (got " + std::to_string(speeds.size()) + ")");
+  for (size_t i = 0; i < speeds.size(); ++i) {
+    checkSpeedOption("--speeds", speeds[i]);
+    if (i > 0 && !(speeds[i] > speeds[i - 1]))
+      throw SceneError("command line", 0, "--speeds", "speeds must increase (" + formatNumber(speeds[i - 1]) +
+                                                          " then " + formatNumber(speeds[i]) + ")");
+  }
+  for (const double order : orders)
+    if (!(order > 0) || order > scene::kMaxHarmonicOrder)
+      throw SceneError("command line", 0, "--orders", "each order must be positive and at most " +
+                                                          formatNumber(scene::kMaxHarmonicOrder) + " (got " +
+                                                          formatNumber(order) + ")");
+  if (count < 1) throw SceneError("command line", 0, "--count", "must be at least 1 (got " + std::to_string(count) + ")");
+  checkShaftsCanSpin(model, std::max(std::abs(speeds.front()), std::abs(speeds.back())), "--speeds");
+  SceneCampbell out;
+  out.orders = orders;
+  // As RotorModel::calcModes, keeping each oscillating mode's type in the order
+  // calcCampbellDiagram takes them (damped frequency > 0, the first `count`).
+  out.diagram = calcCampbellDiagram(
+      [&](double w) {
+        const LinearizedRotor lin = model.getRotor().linearize(w);
+        std::vector<ComplexMode> modes = calcRotorModes(lin);
+        out.types.emplace_back();
+        for (const ComplexMode& m : modes)
+          if (m.dampedFrequency > 0 && static_cast<int>(out.types.back().size()) < count)
+            out.types.back().push_back(modeType(lin, m));
+        return modes;
+      },
+      speeds, count);
+  // A crossing of a mode damped above the limit is no resonance (Q = 1/(2 zeta) <= 1
+  // at 0.5): listed as skipped, not as a critical speed.
+  for (const CriticalSpeed& cs : findCriticalSpeeds(out.diagram, orders)) {
+    if (out.diagram.dampingRatios(nearestSpeed(speeds, cs.speed), cs.mode) > maxDampingRatio)
+      ++out.skipped;
+    else
+      out.critical.push_back(cs);
+  }
+  return out;
+}
+
+std::string SceneCampbell::whirlAt(size_t speed, int mode) const {
+  return whirlOf(diagram.whirl[speed][mode], types[speed][mode]);
+}
+
+size_t SceneCampbell::nearestSpeedIndex(double speed) const { return nearestSpeed(diagram.speeds, speed); }
+
+void writeCampbell(const Common& c, const SceneDocument& doc, const SceneCampbell& r, const std::string& speedsSpec,
+                   double maxDampingRatio) {
+  const std::vector<double>& speeds = r.diagram.speeds;
+  const auto& diagram = r.diagram;
+  makeOutputDirectory(c.outDir);
+  std::ofstream csv(fs::path(c.outDir) / "campbell.csv");
+  csv.precision(10);
+  csv << "speed_rad_s,mode,damped_frequency_rad_s,damping_ratio,whirl,type\n";
+  for (size_t i = 0; i < speeds.size(); ++i)
+    for (int k = 0; k < diagram.getNumModes(); ++k)
+      csv << speeds[i] << ',' << k + 1 << ',' << diagram.frequencies(i, k) << ',' << diagram.dampingRatios(i, k) << ','
+          << r.whirlAt(i, k) << ',' << r.types[i][k] << '\n';
+  checkWritten(csv, fs::path(c.outDir) / "campbell.csv");
+  std::ofstream crit(fs::path(c.outDir) / "critical_speeds.csv");
+  crit << "order,mode,speed_rad_s,frequency_rad_s,whirl,type,damping_ratio\n";
+  for (const auto& cs : r.critical) {
+    const size_t j = nearestSpeed(speeds, cs.speed);
+    crit << cs.order << ',' << cs.mode + 1 << ',' << cs.speed << ',' << cs.frequency << ','
+         << whirlOf(cs.whirl, r.types[j][cs.mode]) << ',' << r.types[j][cs.mode] << ','
+         << diagram.dampingRatios(j, cs.mode) << '\n';
+  }
+  checkWritten(crit, fs::path(c.outDir) / "critical_speeds.csv");
+  nlohmann::json record = baseRecord("campbell", c, doc);
+  record["speeds"] = speedsSpec;
+  record["orders"] = r.orders;
+  record["max_damping_ratio"] = maxDampingRatio;
+  record["crossings_skipped_as_damped"] = r.skipped;
+  writeJson(fs::path(c.outDir) / "campbell_record.json", record);
+}
+
 int campbellCommand(const Common& c, const std::string& spec, int count, const std::string& ordersSpec,
                     double maxDampingRatio) {
   if (!(maxDampingRatio >= 0 && maxDampingRatio <= 1))
@@ -441,59 +580,14 @@ int campbellCommand(const Common& c, const std::string& spec, int count, const s
   checkOutputDirectory(c.outDir);
   const SceneModel model(doc);
   // Everything is computed before the first file is written: a refusal leaves none.
-  checkShaftsCanSpin(model, std::max(std::abs(speeds.front()), std::abs(speeds.back())), "--speeds");
-  // As RotorModel::calcModes, keeping each oscillating mode's type in the order
-  // calcCampbellDiagram takes them (damped frequency > 0, the first `count`).
-  std::vector<std::vector<std::string>> types;
-  const auto diagram = calcCampbellDiagram(
-      [&](double w) {
-        const LinearizedRotor lin = model.getRotor().linearize(w);
-        std::vector<ComplexMode> modes = calcRotorModes(lin);
-        types.emplace_back();
-        for (const ComplexMode& m : modes)
-          if (m.dampedFrequency > 0 && static_cast<int>(types.back().size()) < count)
-            types.back().push_back(modeType(lin, m));
-        return modes;
-      },
-      speeds, count);
-  // A crossing of a mode damped above the limit is no resonance (Q = 1/(2 zeta) <= 1
-  // at 0.5): listed as skipped, not as a critical speed.
-  std::vector<CriticalSpeed> critical;
-  int skipped = 0;
-  for (const CriticalSpeed& cs : findCriticalSpeeds(diagram, orders)) {
-    if (diagram.dampingRatios(nearestSpeed(speeds, cs.speed), cs.mode) > maxDampingRatio)
-      ++skipped;
-    else
-      critical.push_back(cs);
-  }
-  makeOutputDirectory(c.outDir);
-  std::ofstream csv(fs::path(c.outDir) / "campbell.csv");
-  csv.precision(10);
-  csv << "speed_rad_s,mode,damped_frequency_rad_s,damping_ratio,whirl,type\n";
-  for (size_t i = 0; i < speeds.size(); ++i)
-    for (int k = 0; k < diagram.getNumModes(); ++k)
-      csv << speeds[i] << ',' << k + 1 << ',' << diagram.frequencies(i, k) << ',' << diagram.dampingRatios(i, k) << ','
-          << whirlOf(diagram.whirl[i][k], types[i][k]) << ',' << types[i][k] << '\n';
-  checkWritten(csv, fs::path(c.outDir) / "campbell.csv");
-  std::ofstream crit(fs::path(c.outDir) / "critical_speeds.csv");
-  crit << "order,mode,speed_rad_s,frequency_rad_s,whirl,type,damping_ratio\n";
-  for (const auto& cs : critical) {
-    const size_t j = nearestSpeed(speeds, cs.speed);
-    crit << cs.order << ',' << cs.mode + 1 << ',' << cs.speed << ',' << cs.frequency << ','
-         << whirlOf(cs.whirl, types[j][cs.mode]) << ',' << types[j][cs.mode] << ',' << diagram.dampingRatios(j, cs.mode)
-         << '\n';
-  }
-  checkWritten(crit, fs::path(c.outDir) / "critical_speeds.csv");
-  nlohmann::json record = baseRecord("campbell", c, doc);
-  record["speeds"] = spec;
-  record["orders"] = orders;
-  record["max_damping_ratio"] = maxDampingRatio;
-  record["crossings_skipped_as_damped"] = skipped;
-  writeJson(fs::path(c.outDir) / "campbell_record.json", record);
-  std::cout << "flexmech campbell: " << speeds.size() << " speeds x " << diagram.getNumModes() << " modes -> "
-            << (fs::path(c.outDir) / "campbell.csv").string() << "; " << critical.size() << " critical speeds ("
-            << skipped << " crossings of modes damped above " << maxDampingRatio << " left out)\n";
+  const SceneCampbell r = calcSceneCampbell(model, speeds, count, orders, maxDampingRatio);
+  writeCampbell(c, doc, r, spec, maxDampingRatio);
+  std::cout << "flexmech campbell: " << speeds.size() << " speeds x " << r.diagram.getNumModes() << " modes -> "
+            << (fs::path(c.outDir) / "campbell.csv").string() << "; " << r.critical.size() << " critical speeds ("
+            << r.skipped << " crossings of modes damped above " << maxDampingRatio << " left out)\n";
   return 0;
 }
+
+std::vector<double> parseCampbellSpeeds(const std::string& spec) { return parseSpeeds(spec); }
 
 }  // namespace flexmech::cli

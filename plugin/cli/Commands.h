@@ -57,7 +57,8 @@ nlohmann::json baseRecord(const std::string& command, const Common& c, const sce
 /// Throws OutputError naming the file if it cannot be written completely.
 void writeJson(const std::filesystem::path& path, const nlohmann::json& j);
 
-/// One run of a resolved scene into outDir (run.csv, record.json, vtk/).
+/// One run of a resolved scene into outDir (run.csv, record.json, vtk/); the
+/// variants with hooks and into a stream are in SceneAnalyses.h.
 RunResult runScene(const Common& c, const scene::SceneDocument& doc, const std::string& outDir);
 
 int runCommand(const Common& c);

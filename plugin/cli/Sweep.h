@@ -1,6 +1,7 @@
 #pragma once
 // flexmech sweep: a grid of overrides, each point one run with its own record,
 // on the local cores or, under mpirun, across MPI ranks.
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,15 @@ class WorkQueue {
   virtual int getNumRanks() const { return 1; }
   /// Waits until every process has finished its points.
   virtual void waitForAll() {}
+};
+
+/// The queue of one process: points handed out to its threads in order.
+class LocalWorkQueue final : public WorkQueue {
+ public:
+  long next() override { return next_++; }
+
+ private:
+  std::atomic<long> next_{0};
 };
 
 /// --vary path=v1,v2,...: the values are TOML values separated by commas (no

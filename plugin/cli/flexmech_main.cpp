@@ -31,18 +31,6 @@
 using namespace flexmech::cli;
 using flexmech::scene::SceneError;
 
-namespace {
-
-class LocalWorkQueue final : public WorkQueue {
- public:
-  long next() override { return next_++; }
-
- private:
-  std::atomic<long> next_{0};
-};
-
-}  // namespace
-
 int main(int argc, char** argv) {
   CLI::App app{"flexmech: flexible geared rotors and mechanisms on Simbody (" FLEXMECH_VERSION_STRING ")"};
   app.require_subcommand(1);

@@ -188,9 +188,13 @@ RunResult runSimulation(const SimTK::MultibodySystem& system, const SimTK::State
   auto interrupted = [&] {
     if (!settings.interrupt || *settings.interrupt == 0) return false;
     result.interrupted = true;
-    result.failure = "interrupted by signal " + std::to_string(*settings.interrupt) + " (" +
-                     (*settings.interrupt == SIGTERM ? "SIGTERM" : *settings.interrupt == SIGINT ? "SIGINT" : "signal") +
-                     ") " + at(current->getTime());
+    // A negative value is no signal: the caller asked (a progress callback, kInterruptedByCaller).
+    if (*settings.interrupt < 0)
+      result.failure = "interrupted by the caller " + at(current->getTime());
+    else
+      result.failure = "interrupted by signal " + std::to_string(*settings.interrupt) + " (" +
+                       (*settings.interrupt == SIGTERM ? "SIGTERM" : *settings.interrupt == SIGINT ? "SIGINT" : "signal") +
+                       ") " + at(current->getTime());
     return true;
   };
   for (long k = 0; k <= outputs; ++k) {

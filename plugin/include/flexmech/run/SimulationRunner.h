@@ -48,10 +48,15 @@ struct RunSettings {
   IntegratorSettings integrator;
   bool showProgress = true;   ///< the bar still draws only on a terminal
   double cpuLimit = 0;        ///< [s] of thread CPU; 0 = no limit (scene key run.cpu_limit)
-  /// Non-zero ends the run between output intervals (set by SIGINT/SIGTERM handlers).
+  /// Non-zero ends the run between output intervals (set by SIGINT/SIGTERM handlers
+  /// to the signal's number, or by a caller to kInterruptedByCaller).
   const volatile std::sig_atomic_t* interrupt = nullptr;
   void validate() const;
 };
+
+/// RunSettings::interrupt's value when no signal but the caller stopped the run (a
+/// progress callback of the Python module): the failure then says so.
+constexpr std::sig_atomic_t kInterruptedByCaller = -1;
 
 /// How many internal steps run between two checks of RunSettings::cpuLimit.
 constexpr int kCpuCheckSteps = 50;

@@ -1,0 +1,168 @@
+"""Plots of flexmech results on matplotlib: time series, spectra, Campbell diagrams
+and mode shapes. The one implementation: examples/flexmech_plot.py (CSV in, PNG out)
+calls these functions too.
+
+This file needs only numpy and matplotlib (not the compiled module), so that the
+plot script can load it straight from the source tree. matplotlib is imported when a
+function is called, never at `import flexmech`, and no backend is forced here (a
+script without a display chooses "Agg" itself, as flexmech_plot.py does).
+
+Every function returns the matplotlib Figure; `out`, if given, is a file the figure
+is saved to (PNG at 110 dpi, the format by the name's extension).
+"""
+import numpy as np
+
+
+class MissingColumn(KeyError):
+    """A column a plot asked for is not in a run."""
+
+    def __str__(self):
+        return self.args[0]
+
+
+def _column(columns, name, label):
+    """One column of a run: any mapping of name -> values (a RunResult, a dict of arrays)."""
+    try:
+        return np.asarray(columns[name], dtype=float)
+    except (KeyError, IndexError):
+        names = list(columns.keys())
+        raise MissingColumn(f"{label} has no column '{name}' (columns: {', '.join(names)})") from None
+
+
+def _finish(fig, out):
+    fig.tight_layout()
+    if out is not None:
+        fig.savefig(out, dpi=110)
+    return fig
+
+
+def _runs(runs):
+    """[(label, columns), ...] from one run, a list of runs, or (label, run) pairs."""
+    if hasattr(runs, "keys"):
+        return [("run", runs)]
+    result = []
+    for i, r in enumerate(runs):
+        if isinstance(r, tuple):
+            result.append(r)
+        else:
+            result.append((f"run {i + 1}", r))
+    return result
+
+
+def timeseries(runs, y, x="time_s", out=None):
+    """One panel per column in `y` (a name or a list), one curve per run.
+
+    runs: a RunResult (or any mapping of column -> array), a list of them, or a list of
+    (label, run) pairs for the legend. x: the abscissa column (time_s [s])."""
+    import matplotlib.pyplot as plt
+
+    ys = [y] if isinstance(y, str) else list(y)
+    fig, axes = plt.subplots(len(ys), 1, figsize=(8, 2.6 * len(ys)), sharex=True, squeeze=False)
+    for label, columns in _runs(runs):
+        xs = _column(columns, x, label)
+        for ax, name in zip(axes[:, 0], ys):
+            ax.plot(xs, _column(columns, name, label), label=label, linewidth=1)
+            ax.set_ylabel(name)
+    axes[-1, 0].set_xlabel(x)
+    axes[0, 0].legend(fontsize=8)
+    return _finish(fig, out)
+
+
+def amplitude_spectrum(t, y):
+    """Single-sided amplitude spectrum of y(t) (Hann window, mean removed, uniform t [s]).
+    Returns (omega [rad/s], amplitude [unit of y]) without the zero frequency."""
+    t = np.asarray(t, dtype=float)
+    y = np.asarray(y, dtype=float)
+    if len(t) < 8:
+        raise ValueError("too few samples for a spectrum (at least 8)")
+    dt = np.mean(np.diff(t))
+    w = np.hanning(len(y))
+    amp = 2 * np.abs(np.fft.rfft((y - y.mean()) * w)) / w.sum()
+    omega = 2 * np.pi * np.fft.rfftfreq(len(y), dt)
+    return omega[1:], amp[1:]
+
+
+def spectrum(runs, y, x="time_s", skip=0.0, out=None):
+    """Amplitude spectra (log scale) of the columns `y` of each run against rad/s;
+    skip: seconds of transient left out at the start."""
+    import matplotlib.pyplot as plt
+
+    ys = [y] if isinstance(y, str) else list(y)
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    for label, columns in _runs(runs):
+        t = _column(columns, x, label)
+        keep = t >= t[0] + skip
+        for name in ys:
+            if keep.sum() < 8:
+                raise ValueError(f"{label}: too few samples after skipping {skip} s")
+            omega, amp = amplitude_spectrum(t[keep], _column(columns, name, label)[keep])
+            ax.semilogy(omega, amp, label=f"{label} {name}", linewidth=1)
+    ax.set_xlabel("frequency [rad/s]")
+    ax.set_ylabel("amplitude")
+    ax.legend(fontsize=8)
+    return _finish(fig, out)
+
+
+def campbell(diagram, orders=(1,), out=None):
+    """Damped frequencies against speed, forward/backward whirl marked, and the order
+    lines order x speed.
+
+    diagram: a flexmech.Campbell, or (speed [rad/s], mode, frequency [rad/s], whirl)
+    sequences with one entry per speed and mode (campbell.csv's rows)."""
+    import matplotlib.pyplot as plt
+
+    if hasattr(diagram, "long_form"):
+        diagram = diagram.long_form()
+    speed, mode, freq, whirl = diagram
+    speed = np.asarray(speed, dtype=float)
+    freq = np.asarray(freq, dtype=float)
+    mode = np.asarray(mode).astype(int)
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for m in sorted(set(mode)):
+        sel = mode == m
+        ax.plot(speed[sel], freq[sel], color="0.5", linewidth=0.8)
+    style = {"forward": ("^", "tab:red"), "backward": ("v", "tab:blue"), "none": ("o", "0.3")}
+    for kind, (marker, color) in style.items():
+        sel = np.array([w == kind for w in whirl])
+        if sel.any():
+            ax.scatter(speed[sel], freq[sel], marker=marker, s=10, color=color, label=kind)
+    top = freq.max() if len(freq) else 1
+    for order in [float(o) for o in orders]:
+        ax.plot(speed, order * speed, "k--", linewidth=0.8)
+        # label where the line leaves the plot: the right edge or the top
+        x_end = min(speed.max(), top * 1.05 / order) if order > 0 else speed.max()
+        ax.annotate(f"{order:g}x", (x_end, order * x_end), fontsize=8, ha="right", va="bottom")
+    ax.set_ylim(0, top * 1.05)
+    ax.set_xlabel("speed [rad/s]")
+    ax.set_ylabel("damped natural frequency [rad/s]")
+    ax.legend(fontsize=8)
+    return _finish(fig, out)
+
+
+def mode_shapes(modes, which=None, out=None):
+    """Lateral mode shapes of a rotor scene's modes (flexmech.Modes): the real part of
+    the y (Uy) and z (Uz) deflections at each node, one panel per shaft, one curve per
+    mode (`which`: mode indices, 0-based; default the first four)."""
+    import matplotlib.pyplot as plt
+
+    coords = getattr(modes, "coordinates", [])
+    if not coords:
+        raise ValueError("mode shapes need a rotor scene's modes (node coordinates); this one has none")
+    which = list(range(min(4, len(modes)))) if which is None else list(which)
+    shafts = sorted({s for s, _, _ in coords if s >= 0})
+    fig, axes = plt.subplots(len(shafts), 1, figsize=(8, 2.8 * len(shafts)), squeeze=False)
+    for ax, shaft in zip(axes[:, 0], shafts):
+        for k in which:
+            shape = modes.shapes[k]
+            for dof, style, name in ((1, "-", "y"), (2, "--", "z")):
+                cols = [(n, i) for i, (s, n, d) in enumerate(coords) if s == shaft and d == dof]
+                if not cols:
+                    continue
+                cols.sort()
+                ax.plot([n for n, _ in cols], [shape[i].real for _, i in cols], style, marker="o", markersize=3,
+                        label=f"mode {k + 1} {name} ({modes.damped_frequency_hz[k]:.4g} Hz, {modes.whirl[k]})")
+        ax.set_title(f"shaft {shaft}", fontsize=9)
+        ax.set_xlabel("node")
+        ax.set_ylabel("deflection (largest entry 1)")
+        ax.legend(fontsize=7)
+    return _finish(fig, out)

@@ -31,6 +31,7 @@ add_test(NAME InstallConsumer.FindPackageBuildAndRun
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
                  -DSCENE=${PROJECT_SOURCE_DIR}/examples/scenes/paper_geared_rotor.toml
+                 -DPYTHON=${FLEXMECH_PYTHON_EXECUTABLE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
 set_tests_properties(InstallConsumer.FindPackageBuildAndRun PROPERTIES LABELS "install;no-sanitize" TIMEOUT 600)
 

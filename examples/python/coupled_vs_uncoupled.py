@@ -31,10 +31,14 @@ def main():
     for label, name in (("coupled", "paper_coupled.toml"), ("uncoupled", "paper_uncoupled.toml")):
         scene = flexmech.load(os.path.join(SCENES, name), {"run.duration": args.duration})
 
-        def progress(t, label=label):
-            # Called after every output row; returning False would stop the run (rows kept).
-            if round(t / args.duration * 100) % 25 == 0 and t > 0:
+        next_report = [0.25 * args.duration]
+
+        def progress(t, label=label, next_report=next_report):
+            # Called after every output row with the simulated time [s]; returning False
+            # would stop the run (rows kept, status "interrupted"). Reports each quarter.
+            if t >= next_report[0] * (1 - 1e-9):
                 print(f"  {label}: {t:.4f} s of {args.duration} s", flush=True)
+                next_report[0] += 0.25 * args.duration
             return True
 
         result = scene.run(progress=progress)

@@ -55,6 +55,7 @@ extern "C" void onInterrupt(int signal) {
 
 const volatile std::sig_atomic_t* getInterruptFlag() { return &gInterruptSignal; }
 int getInterruptSignal() { return gInterruptSignal; }
+void setInterruptSignal(int signal) { gInterruptSignal = signal; }
 
 // A signal the parent set to be ignored (nohup, a background job of a script)
 // stays ignored, as POSIX shells expect.

@@ -45,6 +45,9 @@ void makeOutputDirectory(const std::string& outDir);
 const volatile std::sig_atomic_t* getInterruptFlag();
 /// The signal that set the flag (0 if none).
 int getInterruptSignal();
+/// Sets the flag as a signal would, or clears it with 0: the Python module's Ctrl-C
+/// during a sweep, which must not leave later runs of the process interrupted.
+void setInterruptSignal(int signal);
 /// Installs the SIGINT/SIGTERM handlers (a second signal ends the process at once).
 void installInterruptHandlers();
 /// Parses a command-line number of `option` ("--orders"): finite, or SceneError.

@@ -18,11 +18,15 @@ set(package_dir ${FLEXMECH_PYTHON_DIR}/flexmech)
 pybind11_add_module(flexmech_python MODULE NO_EXTRAS flexmech_py.cpp)
 target_link_libraries(flexmech_python PRIVATE flexmech_commands)
 target_compile_options(flexmech_python PRIVATE -Wall -Wextra)
+set(FLEXMECH_PYTHON_INSTALL_DIR lib/python3/dist-packages/flexmech
+    CACHE STRING "where `cmake --install` puts the flexmech Python package (relative to the prefix)")
+# Installed, the module finds libflexmech*.so relative to itself, wherever the prefix is
+# (cmake --install --prefix P chooses it after the build).
+file(RELATIVE_PATH module_to_libdir /prefix/${FLEXMECH_PYTHON_INSTALL_DIR} /prefix/${CMAKE_INSTALL_LIBDIR})
 set_target_properties(flexmech_python PROPERTIES
   OUTPUT_NAME _flexmech
   LIBRARY_OUTPUT_DIRECTORY ${package_dir}
-  # Installed next to the package, it finds libflexmech*.so in the install's libdir.
-  INSTALL_RPATH "${CMAKE_INSTALL_FULL_LIBDIR}")
+  INSTALL_RPATH "$ORIGIN/${module_to_libdir}")
 
 # The pure-Python files, copied whenever they change (a build step, not a
 # configure step, so that editing plots.py needs no re-configure).
@@ -37,8 +41,6 @@ endforeach()
 add_custom_target(flexmech_python_package ALL DEPENDS ${copied})
 add_dependencies(flexmech_python flexmech_python_package)
 
-set(FLEXMECH_PYTHON_INSTALL_DIR lib/python3/dist-packages/flexmech
-    CACHE STRING "where `cmake --install` puts the flexmech Python package")
 install(TARGETS flexmech_python LIBRARY DESTINATION ${FLEXMECH_PYTHON_INSTALL_DIR})
 list(TRANSFORM python_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/flexmech/)
 install(FILES ${python_sources} DESTINATION ${FLEXMECH_PYTHON_INSTALL_DIR})

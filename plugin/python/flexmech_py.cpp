@@ -20,7 +20,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <chrono>
 #include <csignal>
+#include <thread>
 #include <cstdlib>
 #include <fstream>
 #include <optional>
@@ -238,26 +241,54 @@ py::dict campbellBinding(const SceneDocument& doc, const std::string& sceneName,
   return out;
 }
 
-// `flexmech sweep` on this process's cores (threads: independent Simbody systems,
-// the GIL released throughout). Returns the command's exit code; the Python side
+// `flexmech sweep` on this process's cores (threads: independent Simbody systems).
+// The sweep runs in a thread of its own while this one, the caller's, looks for
+// Ctrl-C every 50 ms with the GIL taken back briefly: the CLI's interrupt flag is
+// then set as SIGINT would set it (no new point starts, running points end at their
+// next row, rows and records kept) and cleared afterwards, so that later runs in
+// the process are not interrupted. Returns the command's exit code; the Python side
 // reads summary.csv.
 int sweepBinding(const SceneDocument& doc, const std::string& sceneName, const std::vector<std::string>& vary,
                  int jobs, bool resume, const std::string& outDir) {
-  py::gil_scoped_release release;
-  // sweepCommand loads the scene from c.scene: hand it the resolved scene as a
-  // record so that overrides made in Python reach every point.
-  cli::Common c = commonFor(sceneName, outDir);
-  cli::checkOutputDirectory(outDir);
-  cli::makeOutputDirectory(outDir);
-  const std::filesystem::path base = std::filesystem::path(outDir) / "base_record.json";
-  cli::writeJson(base, {{"resolved_scene", doc.toToml()}, {"scene_file", sceneName}});
-  c.scene = base.string();
-  cli::SweepOptions options;
-  options.vary = vary;
-  options.jobs = jobs;
-  options.resume = resume;
-  cli::LocalWorkQueue queue;
-  return cli::sweepCommand(c, options, queue);
+  int code = 0;
+  std::exception_ptr error;
+  std::atomic<bool> done{false};
+  {
+    py::gil_scoped_release release;
+    // sweepCommand loads the scene from c.scene: hand it the resolved scene as a
+    // record so that overrides made in Python reach every point.
+    cli::Common c = commonFor(sceneName, outDir);
+    cli::checkOutputDirectory(outDir);
+    cli::makeOutputDirectory(outDir);
+    const std::filesystem::path base = std::filesystem::path(outDir) / "base_record.json";
+    cli::writeJson(base, {{"resolved_scene", doc.toToml()}, {"scene_file", sceneName}});
+    c.scene = base.string();
+    cli::SweepOptions options;
+    options.vary = vary;
+    options.jobs = jobs;
+    options.resume = resume;
+    std::thread sweeper([&] {
+      try {
+        cli::LocalWorkQueue queue;
+        code = cli::sweepCommand(c, options, queue);
+      } catch (...) {
+        error = std::current_exception();
+      }
+      done = true;
+    });
+    while (!done) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      py::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) {
+        py::error_already_set e;  // taken off Python's error indicator: the sweep reports it
+        cli::setInterruptSignal(SIGINT);
+      }
+    }
+    sweeper.join();
+    cli::setInterruptSignal(0);
+  }
+  if (error) std::rethrow_exception(error);
+  return code;
 }
 
 }  // namespace

@@ -23,3 +23,14 @@ foreach(program app machine)
     message(FATAL_ERROR "the consumer's ${program} ran but failed (${rc})")
   endif()
 endforeach()
+
+# The installed Python module (issue 18), when the build made one: importable from the
+# prefix alone, its libraries found relative to it, and able to read and run a scene.
+if(PYTHON AND EXISTS ${WORK_DIR}/prefix/lib/python3/dist-packages/flexmech/__init__.py)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${WORK_DIR}/prefix/lib/python3/dist-packages
+                          ${PYTHON} -c "import flexmech, sys; r = flexmech.load(sys.argv[1], {'run.duration': 0.001}).run(); assert r.status == 'completed', r.failure; print('installed flexmech module:', flexmech.__file__, r.rows, 'rows')" ${SCENE}
+                  RESULT_VARIABLE rc)
+  if(rc)
+    message(FATAL_ERROR "the installed Python module failed (${rc})")
+  endif()
+endif()

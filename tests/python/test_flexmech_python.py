@@ -182,8 +182,10 @@ def test_keyboard_interrupt_in_the_callback_stops_cleanly(scenes):
 
 
 def test_ctrl_c_stops_a_run_with_the_gil_released(scenes):
-    # A long window: SIGINT from another thread after 0.3 s must end it early, rows
-    # kept; meanwhile that thread ran (the GIL was free while Simbody integrated).
+    # A long window (about a minute of CPU): SIGINT from another thread 0.3 s after the
+    # first row must end it early, rows kept; meanwhile that thread ran (the GIL was free
+    # while Simbody integrated). The thread starts from the first row so that the
+    # signal cannot arrive before the run.
     scene = flexmech.load(os.path.join(scenes, "paper_geared_rotor.toml"), {"run.duration": 5.0})
     ticks = []
 
@@ -195,12 +197,16 @@ def test_ctrl_c_stops_a_run_with_the_gil_released(scenes):
         os.kill(os.getpid(), signal.SIGINT)
 
     t = threading.Thread(target=interrupter)
-    t.start()
-    r = scene.run()
+
+    def progress(time_s):
+        if not t.is_alive() and not ticks:
+            t.start()
+
+    r = scene.run(progress=progress)
     t.join()
     assert r.status == "interrupted", r.failure
     assert 0 < r.rows < 50001 and r.data.shape[0] == r.rows
-    assert "SIGINT" in r.failure
+    assert "SIGINT" in r.failure and r.record["status"] == "interrupted"
     assert len(ticks) > 20  # the other thread was not blocked for 0.3 s
 
 
@@ -266,3 +272,16 @@ def test_plot_helpers_write_pngs(scenes, tmp_path):
         assert o.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and o.stat().st_size > 5000, o
     with pytest.raises(KeyError, match="has no column 'nope'"):
         flexmech.plots.timeseries(r, "nope")
+
+
+def test_ctrl_c_stops_a_sweep_and_later_runs_are_not_interrupted(scenes, tmp_path):
+    scene = flexmech.load(os.path.join(scenes, "paper_geared_rotor.toml"), {"run.duration": 5.0})
+    timer = threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    s = scene.sweep({"bearing.k": [1e6, 1e7, 1e8, 1e9]}, tmp_path / "sweep", jobs=2)
+    timer.join()
+    assert s.exit_code == 1
+    statuses = list(s["status"])
+    assert "completed" not in statuses and "interrupted" in statuses, statuses
+    # The interrupt flag was cleared: a run afterwards completes.
+    assert scene.copy().override(SHORT).run().status == "completed"

@@ -347,7 +347,9 @@ def sweep(scene, vary, out_dir, jobs=None, resume=False):
     """`flexmech sweep` from Python: vary is {"bearing.k": [1e6, 1e7], ...} (several
     paths make a grid) or a list of "path=v1,v2" strings. Points run in parallel on
     `jobs` threads (default: the machine's cores), each into out_dir/point_N; returns
-    the SweepResult of out_dir/summary.csv. A point whose scene is refused fails alone."""
+    the SweepResult of out_dir/summary.csv. A point whose scene is refused fails alone.
+    Ctrl-C starts no new point and ends the running ones at their next row (rows and
+    records kept, status "interrupted"; points not started are "missing"); exit_code is 1."""
     s = _scene(scene)
     if isinstance(vary, dict):
         vary = [f"{k}=" + ",".join(_toml_value(v) for v in values) for k, values in vary.items()]

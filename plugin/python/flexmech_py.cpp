@@ -338,7 +338,7 @@ PYBIND11_MODULE(_flexmech, m) {
       },
       py::arg("path"), py::call_guard<py::gil_scoped_release>());
   m.def("run", &runBinding, py::arg("doc"), py::arg("scene_name"), py::arg("out_dir") = py::none(),
-        py::arg("progress") = py::none());
+        py::arg("progress") = py::none(), "flexmech.run's core: a dict of names, data, record (JSON text), ...");
   m.def("modes", &modesBinding, py::arg("doc"), py::arg("scene_name"), py::arg("speed") = py::none(),
         py::arg("crank_angle_deg") = py::none(), py::arg("count") = 10, py::arg("out_dir") = py::none());
   m.def("campbell", &campbellBinding, py::arg("doc"), py::arg("scene_name"), py::arg("speeds"), py::arg("count"),
@@ -358,22 +358,24 @@ PYBIND11_MODULE(_flexmech, m) {
   e.attr("Rz") = static_cast<int>(Rz);
   py::class_<Material>(e, "Material", "E, G [Pa], density [kg/m^3]")
       .def_static("from_moduli", &Material::fromModuli, py::arg("E"), py::arg("G"), py::arg("density"),
-                  py::arg("name") = "material")
+                  py::arg("name") = "material",
+                  "E and G [Pa], density [kg/m^3]; ValueError naming the material if one is not positive")
       .def_static("from_poisson", &Material::fromPoisson, py::arg("E"), py::arg("nu"), py::arg("density"),
-                  py::arg("name") = "material")
+                  py::arg("name") = "material", "E [Pa], Poisson's ratio nu (-1 < nu < 0.5), density [kg/m^3]")
       .def_readonly("E", &Material::youngsModulus)
       .def_readonly("G", &Material::shearModulus)
       .def_readonly("density", &Material::density)
       .def_readonly("name", &Material::name);
   py::class_<CrossSection>(e, "CrossSection", "A beam's section; lengths in m")
       .def_static("solid_circle", &CrossSection::solidCircle, py::arg("radius"), py::arg("nu") = 0.3,
-                  py::arg("name") = "section")
+                  py::arg("name") = "section", "radius [m]; Cowper's shear factor for Poisson's ratio nu")
       .def_static("hollow_circle", &CrossSection::hollowCircle, py::arg("outer_radius"), py::arg("inner_radius"),
-                  py::arg("nu") = 0.3, py::arg("name") = "section")
+                  py::arg("nu") = 0.3, py::arg("name") = "section", "radii [m]; Cowper's shear factor")
       .def_static("rectangle", &CrossSection::rectangle, py::arg("width"), py::arg("height"), py::arg("nu") = 0.3,
-                  py::arg("name") = "section")
+                  py::arg("name") = "section", "width along y, height along z [m]; Cowper's shear factor")
       .def_static("general", &CrossSection::general, py::arg("area"), py::arg("Iy"), py::arg("Iz"), py::arg("J"),
-                  py::arg("shear_factor"), py::arg("name") = "section")
+                  py::arg("shear_factor"), py::arg("name") = "section",
+                  "area [m^2], second moments Iy, Iz and torsion constant J [m^4], shear factor k")
       .def_readonly("area", &CrossSection::area)
       .def_readonly("shear_factor_y", &CrossSection::shearFactorY)
       .def_readonly("shear_factor_z", &CrossSection::shearFactorZ);
@@ -383,7 +385,8 @@ PYBIND11_MODULE(_flexmech, m) {
       .value("EulerBernoulli", BeamTheory::EulerBernoulli);
   py::class_<BeamProperties>(e, "BeamProperties", "Stiffness and inertia per length of an element")
       .def_static("from_material", &BeamProperties::from, py::arg("material"), py::arg("section"),
-                  py::arg("theory") = BeamTheory::Timoshenko)
+                  py::arg("theory") = BeamTheory::Timoshenko,
+                  "EA [N], EI [N m^2], GJ [N m^2], kGA [N], rhoA [kg/m], rhoI [kg m] of a material and section")
       .def_readonly("EA", &BeamProperties::EA)
       .def_readonly("EIy", &BeamProperties::EIy)
       .def_readonly("EIz", &BeamProperties::EIz)
@@ -409,21 +412,28 @@ PYBIND11_MODULE(_flexmech, m) {
                              })
       .def("index_of", &SystemMatrices::indexOf, py::arg("node"), py::arg("dof"));
   py::class_<BeamModel>(e, "BeamModel", "A straight beam along x of Timoshenko elements")
-      .def(py::init<std::vector<double>, std::vector<BeamProperties>>(), py::arg("stations"), py::arg("properties"))
-      .def_static("uniform", &BeamModel::uniform, py::arg("length"), py::arg("elements"), py::arg("properties"))
+      .def(py::init<std::vector<double>, std::vector<BeamProperties>>(), py::arg("stations"), py::arg("properties"),
+           "stations [m] strictly increasing, one BeamProperties per element")
+      .def_static("uniform", &BeamModel::uniform, py::arg("length"), py::arg("elements"), py::arg("properties"),
+                  "`elements` equal elements over [0, length] [m]")
       .def_property_readonly("num_nodes", &BeamModel::getNumNodes)
       .def_property_readonly("stations", &BeamModel::getStations)
       .def("find_node", &BeamModel::findNode, py::arg("x"), py::arg("tol") = 1e-9)
-      .def("add_disk", &BeamModel::addDisk, py::arg("node"), py::arg("disk"))
+      .def("add_disk", &BeamModel::addDisk, py::arg("node"), py::arg("disk"), "a rigid disk at a node")
       .def("add_spring", &BeamModel::addSpring, py::arg("node"), py::arg("dof"), py::arg("stiffness"),
-           py::arg("damping") = 0.0)
-      .def("add_bearing", &BeamModel::addBearing, py::arg("node"), py::arg("stiffness"), py::arg("damping"))
-      .def("fix", py::overload_cast<int, const std::vector<int>&>(&BeamModel::fix), py::arg("node"), py::arg("dofs"))
-      .def("set_carried_dofs", &BeamModel::setCarriedDofs, py::arg("dofs"))
+           py::arg("damping") = 0.0, "grounded spring [N/m or N m/rad] and damper [N s/m] on one dof")
+      .def("add_bearing", &BeamModel::addBearing, py::arg("node"), py::arg("stiffness"), py::arg("damping"),
+           "bearing on (Uy, Uz): 2x2 stiffness [N/m] and damping [N s/m], cross terms allowed")
+      .def("fix", py::overload_cast<int, const std::vector<int>&>(&BeamModel::fix), py::arg("node"), py::arg("dofs"),
+           "removes these dofs (Ux..Rz) of a node")
+      .def("set_carried_dofs", &BeamModel::setCarriedDofs, py::arg("dofs"),
+           "the dofs every node carries (default all six); the others are eliminated")
       .def(
           "assemble",
           [](const BeamModel& b, const std::string& mass) { return b.assemble(massRepresentationFromString(mass)); },
-          py::arg("mass") = "consistent");
+          py::arg("mass") = "consistent",
+          "M [kg], K [N/m], C [N s/m], G (times the spin [rad/s]) on the retained coordinates; mass: "
+          "consistent | row-sum | hrz | rigid-half-elements");
   py::class_<ComplexMode>(e, "ComplexMode")
       .def_readonly("eigenvalue", &ComplexMode::eigenvalue)
       .def_readonly("damped_frequency", &ComplexMode::dampedFrequency)
@@ -438,10 +448,13 @@ PYBIND11_MODULE(_flexmech, m) {
         UndampedModes u = calcUndampedModes(M, K);
         return std::make_pair(std::move(u.omega), std::move(u.shapes));
       },
-      py::arg("M"), py::arg("K"), py::call_guard<py::gil_scoped_release>());
+      py::arg("M"), py::arg("K"), py::call_guard<py::gil_scoped_release>(),
+      "(omega [rad/s] ascending, M-orthonormal shapes as columns) of K phi = omega^2 M phi");
   e.def("state_space_modes", &calcStateSpaceModes, py::arg("M"), py::arg("C"), py::arg("K"),
-        py::arg("pairs") = LateralPairs{}, py::call_guard<py::gil_scoped_release>());
+        py::arg("pairs") = LateralPairs{}, py::call_guard<py::gil_scoped_release>(),
+        "damped modes of M q.. + C q. + K q = 0 sorted by damped frequency [rad/s]; pairs: (V, W) "
+        "coordinate indices for whirl (lateral_pairs)");
   e.def("spinning_modes", &calcSpinningModes, py::arg("system"), py::arg("spin"),
-        py::call_guard<py::gil_scoped_release>());
-  e.def("lateral_pairs", &lateralPairs, py::arg("system"));
+        py::call_guard<py::gil_scoped_release>(), "damped modes of an assembled beam spinning at `spin` [rad/s]");
+  e.def("lateral_pairs", &lateralPairs, py::arg("system"), "(Uy, Uz) coordinate index pairs for whirl labels");
 }

@@ -285,3 +285,19 @@ def test_ctrl_c_stops_a_sweep_and_later_runs_are_not_interrupted(scenes, tmp_pat
     assert "completed" not in statuses and "interrupted" in statuses, statuses
     # The interrupt flag was cleared: a run afterwards completes.
     assert scene.copy().override(SHORT).run().status == "completed"
+
+
+def test_mechanism_modes_at_a_crank_angle_equal_the_cli(scenes, cli, tmp_path):
+    scene_file = os.path.join(scenes, "paper_coupled.toml")
+    done = cli("modes", scene_file, "--crank-angle", "30", "--count", "6", "-o", tmp_path / "cli")
+    assert done.returncode == 0, done.stderr
+    m = flexmech.modes(scene_file, crank_angle_deg=30, count=6, out_dir=tmp_path / "py")
+    for name in ("modes.csv", "modes_record.json"):
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
+    assert m.mechanism and m.crank_angle_deg == 30
+    assert set(m.location) <= {"rotor", "rod"} and "rod" in m.location
+    rod = [s for s, loc in zip(m.rod_energy_share, m.location) if loc == "rod"]
+    assert min(rod) > 0.5  # a rod mode moves mostly the rod
+    # A crank angle on a scene without a mechanism is refused naming the option, as the CLI.
+    with pytest.raises(flexmech.SceneError, match="--crank-angle"):
+        flexmech.modes(os.path.join(scenes, "paper_geared_rotor.toml"), crank_angle_deg=30)

@@ -51,6 +51,9 @@ def test_run_equals_the_cli_csv_bit_for_bit(scenes, cli, tmp_path):
         assert in_memory.record[key] == cli_record[key], key
     assert in_memory.record["csv"] is None
     assert in_memory.statistics["steps_taken"] == cli_record["integrator"]["steps_taken"] > 0
+    # A record is itself a scene, as for the CLI: its run repeats the numbers.
+    rerun = flexmech.load(tmp_path / "cli" / "record.json").run()
+    assert np.array_equal(rerun.data, expected)
 
 
 def test_modes_equal_the_cli(scenes, cli, tmp_path):

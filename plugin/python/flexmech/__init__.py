@@ -210,15 +210,18 @@ class RunResult:
         return {n: self[n] for n in self.names[1:]}
 
     def __getitem__(self, name):
+        """One column (a view into data), in the unit units[name] gives."""
         try:
             return self.data[:, self.names.index(name)]
         except ValueError:
             raise KeyError(f"no column '{name}' (columns: {', '.join(self.names)})") from None
 
     def __contains__(self, name):
+        """Whether the run has this column."""
         return name in self.names
 
     def keys(self):
+        """The column names (time_s first): a RunResult reads like a dict of arrays."""
         return list(self.names)
 
     def __repr__(self):
@@ -256,6 +259,7 @@ class Modes:
         self.damped_frequency_hz = self.damped_frequency_rad_s / (2 * _math.pi)
 
     def __len__(self):
+        """The number of modes kept (at most `count`)."""
         return len(self.damped_frequency_rad_s)
 
     def __repr__(self):
@@ -330,6 +334,7 @@ class SweepResult:
                 self.columns[name] = values
 
     def __getitem__(self, name):
+        """A column of summary.csv: numbers as an array, text (status, failure) as a list."""
         return self.columns[name]
 
     def point_dir(self, i):

@@ -2,8 +2,9 @@
 
 Each run builds a Simbody system from the scene, integrates a few steps and
 returns numpy arrays and a record; whatever any of it leaks per run shows up
-here, multiplied by 900. The bound: 8 MB of growth between run 100 (allocator
-pools and caches are warm by then) and run 1000, i.e. at most ~9 kB a run.
+here, multiplied by 900. The bound: 4 MB of growth between run 100 (allocator
+pools and caches are warm by then) and run 1000, i.e. at most ~4.5 kB a run
+(keeping every RunResult alive, about 5.6 kB each, already exceeds it).
 Measured on the 2-core CI machine: see README ("Python").
 """
 import os
@@ -12,7 +13,7 @@ import flexmech
 
 RUNS = 1000
 WARM = 100
-BOUND_MB = 8.0
+BOUND_MB = 4.0
 
 # One shaft of two elements on two bearings, driven at a prescribed speed: the
 # smallest scene that exercises the whole run path (scene, model, integrator,

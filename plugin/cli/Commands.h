@@ -45,6 +45,9 @@ void makeOutputDirectory(const std::string& outDir);
 const volatile std::sig_atomic_t* getInterruptFlag();
 /// The signal that set the flag (0 if none).
 int getInterruptSignal();
+/// Sets the flag as a signal would, or clears it with 0: the Python module's Ctrl-C
+/// during a sweep, which must not leave later runs of the process interrupted.
+void setInterruptSignal(int signal);
 /// Installs the SIGINT/SIGTERM handlers (a second signal ends the process at once).
 void installInterruptHandlers();
 /// Parses a command-line number of `option` ("--orders"): finite, or SceneError.
@@ -57,7 +60,8 @@ nlohmann::json baseRecord(const std::string& command, const Common& c, const sce
 /// Throws OutputError naming the file if it cannot be written completely.
 void writeJson(const std::filesystem::path& path, const nlohmann::json& j);
 
-/// One run of a resolved scene into outDir (run.csv, record.json, vtk/).
+/// One run of a resolved scene into outDir (run.csv, record.json, vtk/); the
+/// variants with hooks and into a stream are in SceneAnalyses.h.
 RunResult runScene(const Common& c, const scene::SceneDocument& doc, const std::string& outDir);
 
 int runCommand(const Common& c);

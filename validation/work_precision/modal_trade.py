@@ -62,7 +62,7 @@ def grid():
     yield ("rod 6 modes, shafts 1 mode, output every 1e-4 s, rk-merson 1e-5", base + ["run.output_interval=1e-4"]
            + INTEGRATORS[1][1], {"rod_modes": 6, "shaft_modes": 1, "integrator": "rk-merson 1e-5", "static_corrections": True})
     # The accurate end of the trade: the reference's own coordinates at looser tolerances.
-    for accuracy in (1e-6, 1e-7):
+    for accuracy in (1e-6, 1e-7, 1e-8):
         yield (f"rod 12 modes, shafts 6 modes, 80-element bases, rk-merson {accuracy:g}",
                CONVERGED_MODAL[:6] + [f"integrator.accuracy={accuracy}"],
                {"rod_modes": 12, "shaft_modes": 6, "integrator": f"rk-merson {accuracy:g}", "static_corrections": True,

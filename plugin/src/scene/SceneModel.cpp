@@ -113,6 +113,14 @@ Material readMaterial(const SceneTable& t, const std::string& name) {
   const double E = t.getPositive("E");
   const double rho = t.getPositive("density");
   if (t.has("G") == t.has("nu")) throw t.makeError(t.has("G") ? "nu" : "G", "give exactly one of G and nu");
+  // An isotropic solid has -1 < nu < 1/2; E and G outside that would otherwise
+  // surface later, against a section's key, as a shear factor that cannot be made.
+  if (t.has("G")) {
+    const double nu = E / (2 * t.getPositive("G")) - 1;
+    if (!(nu > -1 && nu < 0.5))
+      throw t.makeError("G", "E and G imply a Poisson ratio nu = E/(2G) - 1 = " + format(nu) +
+                                 ", outside (-1, 0.5) for an isotropic material");
+  }
   return withContext(t, t.has("G") ? "G" : "nu", [&] {
     return t.has("G") ? Material::fromModuli(E, t.getPositive("G"), rho, name)
                       : Material::fromPoisson(E, t.getNumber("nu"), rho, name);

@@ -18,9 +18,10 @@ linear about the parent's frame):
   x): Simbody's cost grows with bodies and constrained mobilizers, not with
   coordinates, and a constraint reads such a q from the body's kinematics
   (ModalTerm::alongGroundAxis) without the per-mobilizer q-force conversion
-  (measured with bench_step, the modal scene's evaluation against the node
-  scene's in the same run: 0.84 with one Slider per coordinate read as
-  constrained q, 0.37 with this layout);
+  (measured with bench_step on a quiet machine, the modal scene's evaluation
+  against the node scene's in the same run: 0.84 with one Slider per
+  coordinate read as constrained q, 0.57 with this layout, 87 us; a lone modal
+  shaft with 16 modes: 24.7 us, now 13.3 us);
   carrier on a rotating parent (the rod's rocker), sliding along the parent's
   y axis at x = L_k: T = 1/2 [eta.^2 + 2 L_k theta. eta. + theta.^2 (L_k^2 + eta^2)],
   which is the floating-frame kinetic energy of a planar bending mode with

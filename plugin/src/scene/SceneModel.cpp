@@ -544,11 +544,15 @@ void SceneModel::buildBearings(const SceneTable& root) {
       if (diagonal) throw t.makeError(iso, "missing: give " + iso + " or " + key + " here or in [bearing]");
       return 0.0;
     };
+    // Read every coefficient before filling the matrices: a refused value throws,
+    // and an Eigen comma initializer left half-filled by an exception asserts.
+    const double kyy = coefficient("kyy", "k", true, false), kyz = coefficient("kyz", "k", false, false),
+                 kzy = coefficient("kzy", "k", false, false), kzz = coefficient("kzz", "k", true, false);
+    const double cyy = coefficient("cyy", "c", true, true), cyz = coefficient("cyz", "c", false, false),
+                 czy = coefficient("czy", "c", false, false), czz = coefficient("czz", "c", true, true);
     Eigen::Matrix2d K, C;
-    K << coefficient("kyy", "k", true, false), coefficient("kyz", "k", false, false),
-        coefficient("kzy", "k", false, false), coefficient("kzz", "k", true, false);
-    C << coefficient("cyy", "c", true, true), coefficient("cyz", "c", false, false),
-        coefficient("czy", "c", false, false), coefficient("czz", "c", true, true);
+    K << kyy, kyz, kzy, kzz;
+    C << cyy, cyz, czy, czz;
     bearings_.push_back(withContext(t, "station", [&] {
       return Bearing(forces_, *shafts_[shaft].shaft, node, K, C);
     }));

@@ -27,8 +27,8 @@
 #include <string>
 #include <vector>
 
-#include "flexmech/simbody/Campbell.h"
-#include "flexmech/simbody/PaperGearedRotor.h"
+#include "flexmech/analyses/Campbell.h"
+#include "flexmech/machines/PaperGearedRotor.h"
 
 namespace {
 

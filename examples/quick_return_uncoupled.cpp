@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "flexmech/mechanism/QuickReturnMechanism.h"
+#include "flexmech/machines/QuickReturnMechanism.h"
 
 namespace fm = flexmech;
 

@@ -33,21 +33,33 @@ set_target_properties(flexmech_element PROPERTIES EXPORT_NAME element
 
 # The Simbody parts. No compile option reaches consumers: the NDEBUG layout problem
 # of Debian's Simbody is handled where flexmech includes Simbody's headers
-# (include/flexmech/simbody/SimbodyHeaders.h).
+# (include/flexmech/SimbodyHeaders.h).
 add_library(flexmech
-  src/simbody/ModalCarriers.cpp
-  src/simbody/Unbalance.cpp
-  src/simbody/LinearCoordinateConstraint.cpp
-  src/simbody/ShaftElasticForce.cpp
-  src/simbody/FlexibleBeam.cpp
-  src/simbody/FlexibleShaft.cpp
-  src/simbody/Bearing.cpp
-  src/simbody/GearMesh.cpp
-  src/simbody/Drive.cpp
-  src/simbody/RotorModel.cpp
-  src/simbody/Campbell.cpp
-  src/simbody/PaperGearedRotor.cpp
-  src/simbody/PowerMeter.cpp
+  # bodies: flexible beams (node chains or modal), their carriers, the rigid crank
+  src/bodies/FlexibleBeam.cpp
+  src/bodies/FlexibleShaft.cpp
+  src/bodies/FlexibleRod.cpp
+  src/bodies/ModalCarriers.cpp
+  src/bodies/RodCenterline.cpp
+  # forces: bearings, gear mesh, drives, elastic and linear forces, energy meters
+  src/forces/Bearing.cpp
+  src/forces/GearMesh.cpp
+  src/forces/Drive.cpp
+  src/forces/ShaftElasticForce.cpp
+  src/forces/Unbalance.cpp
+  src/forces/PowerMeter.cpp
+  # constraints: the sliding joint and linear coordinate constraints
+  src/constraints/SlidingJoint.cpp
+  src/constraints/LinearCoordinateConstraint.cpp
+  # analyses: linearization, modes, Campbell diagrams
+  src/analyses/RotorModel.cpp
+  src/analyses/Campbell.cpp
+  src/analyses/ConstrainedLinearization.cpp
+  src/analyses/CoupledModes.cpp
+  # machines: the paper's geared rotor and quick-return mechanism assembled from the parts
+  src/machines/PaperGearedRotor.cpp
+  src/machines/QuickReturnGeometry.cpp
+  src/machines/QuickReturnMechanism.cpp
 )
 add_library(flexmech::flexmech ALIAS flexmech)
 target_link_libraries(flexmech PUBLIC flexmech_element SimTKsimbody SimTKmath SimTKcommon)
@@ -60,7 +72,6 @@ configure_file(include/flexmech/Version.h.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/flexmech/Version.h @ONLY)
 
 add_subdirectory(src/scene)
-add_subdirectory(src/mechanism)
 add_subdirectory(src/run)
 add_subdirectory(cli)
 # The Python module: on by default when Debian's pybind11-dev is there. Off in the

@@ -11,9 +11,9 @@
 #include <cstdio>
 #include <memory>
 
-#include "flexmech/mechanism/CoupledModes.h"
+#include "flexmech/analyses/CoupledModes.h"
 #include "flexmech/scene/SceneModel.h"
-#include "flexmech/simbody/PaperGearedRotor.h"
+#include "flexmech/machines/PaperGearedRotor.h"
 
 namespace fm = flexmech;
 

@@ -10,8 +10,8 @@
 
 #include "flexmech/element/BeamModel.h"
 #include "flexmech/element/ModalSolver.h"
-#include "flexmech/mechanism/FlexibleRod.h"
-#include "flexmech/mechanism/QuickReturnMechanism.h"
+#include "flexmech/bodies/FlexibleRod.h"
+#include "flexmech/machines/QuickReturnMechanism.h"
 
 namespace fm = flexmech;
 

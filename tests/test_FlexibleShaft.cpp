@@ -11,9 +11,9 @@
 
 #include "flexmech/element/BeamModel.h"
 #include "flexmech/element/ModalSolver.h"
-#include "flexmech/simbody/Bearing.h"
-#include "flexmech/simbody/FlexibleShaft.h"
-#include "flexmech/simbody/RotorModel.h"
+#include "flexmech/forces/Bearing.h"
+#include "flexmech/bodies/FlexibleShaft.h"
+#include "flexmech/analyses/RotorModel.h"
 
 namespace {
 

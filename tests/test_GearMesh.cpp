@@ -9,10 +9,10 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "flexmech/simbody/GearMesh.h"
-#include "flexmech/simbody/PaperGearedRotor.h"
-#include "flexmech/simbody/PowerMeter.h"
-#include "flexmech/simbody/RotorModel.h"
+#include "flexmech/forces/GearMesh.h"
+#include "flexmech/machines/PaperGearedRotor.h"
+#include "flexmech/forces/PowerMeter.h"
+#include "flexmech/analyses/RotorModel.h"
 
 namespace {
 

@@ -13,7 +13,7 @@
 #include <functional>
 #include <memory>
 
-#include "flexmech/mechanism/QuickReturnMechanism.h"
+#include "flexmech/machines/QuickReturnMechanism.h"
 #include "flexmech/scene/SceneModel.h"
 #include "support/MechanismRig.h"
 

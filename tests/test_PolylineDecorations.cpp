@@ -4,7 +4,7 @@
 // links where they are.
 #include <gtest/gtest.h>
 
-#include "flexmech/mechanism/FlexibleRod.h"
+#include "flexmech/bodies/FlexibleRod.h"
 #include "flexmech/run/PolylineDecorations.h"
 
 namespace fm = flexmech;

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "flexmech/mechanism/QuickReturnGeometry.h"
+#include "flexmech/machines/QuickReturnGeometry.h"
 
 using flexmech::QuickReturnGeometry;
 using flexmech::RodAngleFormula;

@@ -12,7 +12,7 @@
 
 #include "flexmech/element/BeamModel.h"
 #include "flexmech/element/ModalSolver.h"
-#include "flexmech/mechanism/QuickReturnMechanism.h"
+#include "flexmech/machines/QuickReturnMechanism.h"
 #include "flexmech_analytic/ExactBeam.h"
 #include "support/MechanismRig.h"
 

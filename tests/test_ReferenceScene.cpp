@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "flexmech/mechanism/QuickReturnGeometry.h"
+#include "flexmech/machines/QuickReturnGeometry.h"
 #include "flexmech/run/SimulationRunner.h"
 #include "flexmech/scene/SceneModel.h"
 #include "flexmech_reference/ReferenceScene.h"

@@ -8,7 +8,7 @@
 #include "flexmech/element/TimoshenkoElement.h"
 #include "flexmech/element/CrossSection.h"
 #include "flexmech/element/Material.h"
-#include "flexmech/mechanism/RodCenterline.h"
+#include "flexmech/bodies/RodCenterline.h"
 
 using namespace flexmech;  // NOLINT: no Simbody names used directly here
 

@@ -14,11 +14,11 @@
 #include "published/FriswellExample591.h"
 #include "flexmech/element/BeamModel.h"
 #include "flexmech/element/ModalSolver.h"
-#include "flexmech/simbody/Bearing.h"
-#include "flexmech/simbody/Campbell.h"
-#include "flexmech/simbody/FlexibleShaft.h"
-#include "flexmech/simbody/PaperGearedRotor.h"
-#include "flexmech/simbody/RotorModel.h"
+#include "flexmech/forces/Bearing.h"
+#include "flexmech/analyses/Campbell.h"
+#include "flexmech/bodies/FlexibleShaft.h"
+#include "flexmech/machines/PaperGearedRotor.h"
+#include "flexmech/analyses/RotorModel.h"
 
 namespace {
 

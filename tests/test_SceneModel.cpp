@@ -10,8 +10,8 @@
 #include <fstream>
 
 #include "flexmech/scene/SceneModel.h"
-#include "flexmech/simbody/PaperGearedRotor.h"
-#include "flexmech/mechanism/QuickReturnMechanism.h"
+#include "flexmech/machines/PaperGearedRotor.h"
+#include "flexmech/machines/QuickReturnMechanism.h"
 #include "flexmech/run/SimulationRunner.h"
 
 #include <sstream>

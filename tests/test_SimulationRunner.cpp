@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "flexmech/simbody/SimbodyHeaders.h"
+#include "flexmech/SimbodyHeaders.h"
 #include "flexmech/run/ProgressBar.h"
 #include "flexmech/run/SimulationRunner.h"
 

@@ -12,8 +12,8 @@
 #include <random>
 
 #include "flexmech/element/BeamModel.h"
-#include "flexmech/mechanism/QuickReturnMechanism.h"
-#include "flexmech/simbody/Bearing.h"
+#include "flexmech/machines/QuickReturnMechanism.h"
+#include "flexmech/forces/Bearing.h"
 #include "flexmech/element/CrossSection.h"
 #include "flexmech/element/Material.h"
 #include "support/MechanismRig.h"

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "flexmech/mechanism/CoupledModes.h"
+#include "flexmech/analyses/CoupledModes.h"
 #include "flexmech/scene/SceneModel.h"
 
 namespace fs = std::filesystem;
@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
      << "    build/validation/coupled_modes examples/scenes validation/reports/coupled_modes\n\n"
      << "Coupled: `examples/scenes/paper_coupled.toml` linearized at crank angle phi0 with the rotor at 100 rad/s "
         "(`flexmech modes paper_coupled.toml --crank-angle DEG`; assumptions in "
-        "`plugin/include/flexmech/mechanism/CoupledModes.h`: undeformed configuration at phi0 with nominal spin, "
+        "`plugin/include/flexmech/analyses/CoupledModes.h`: undeformed configuration at phi0 with nominal spin, "
         "time-varying geometry frozen, operating loads included). Rod alone: `paper_uncoupled.toml` at zero speed "
         "(crank held still at phi0; `flexmech modes paper_uncoupled.toml --speed 0 --crank-angle DEG`). Rotor "
         "alone: `paper_geared_rotor.toml` at 100 rad/s, no crank (`flexmech modes paper_geared_rotor.toml`). A "

@@ -21,7 +21,7 @@
 #include "flexmech/run/VtkSeriesWriter.h"
 #include "flexmech/scene/SceneModel.h"
 #include "flexmech/scene/SceneSchema.h"
-#include "flexmech/simbody/Campbell.h"
+#include "flexmech/analyses/Campbell.h"
 
 namespace flexmech::cli {
 

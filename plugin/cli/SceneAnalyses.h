@@ -3,7 +3,7 @@
 // files they write, so that the Python module (plugin/python) gives the same
 // numbers from the same code. Defined in Commands.cpp.
 #include "flexmech/scene/SceneModel.h"  // first: Simbody's headers under flexmech's NDEBUG rule
-#include "flexmech/simbody/Campbell.h"
+#include "flexmech/analyses/Campbell.h"
 
 #include <functional>
 #include <iosfwd>

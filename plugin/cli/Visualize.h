@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "flexmech/simbody/SimbodyHeaders.h"
+#include "flexmech/SimbodyHeaders.h"
 #include "flexmech/run/BodyPolyline.h"
 
 namespace flexmech::cli {

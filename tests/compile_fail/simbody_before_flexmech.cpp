@@ -2,6 +2,6 @@
 // flexmech's would give State the NDEBUG layout, which Debian's libSimTKcommon does
 // not have (a segfault in State's inline functions). SimbodyHeaders.h refuses it.
 #include "SimTKsimbody.h"
-#include "flexmech/simbody/Bearing.h"
+#include "flexmech/forces/Bearing.h"
 
 int main() { return 0; }

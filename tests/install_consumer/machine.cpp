@@ -7,8 +7,8 @@
 #include <cstdio>
 
 #include "flexmech/scene/SceneModel.h"
-#include "flexmech/simbody/Bearing.h"
-#include "flexmech/simbody/FlexibleShaft.h"
+#include "flexmech/forces/Bearing.h"
+#include "flexmech/bodies/FlexibleShaft.h"
 
 #if defined(FLEXMECH_CONSUMER_RELEASE) && !defined(NDEBUG)
 #error "a Release build of the consumer lost NDEBUG through flexmech's headers or targets"

@@ -20,8 +20,8 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "flexmech/simbody/Bearing.h"
-#include "flexmech/simbody/FlexibleShaft.h"
+#include "flexmech/forces/Bearing.h"
+#include "flexmech/bodies/FlexibleShaft.h"
 
 namespace {
 

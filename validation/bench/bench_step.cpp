@@ -26,10 +26,10 @@
 
 #include <memory>
 
-#include "flexmech/mechanism/FlexibleRod.h"
+#include "flexmech/bodies/FlexibleRod.h"
 #include "flexmech/scene/SceneModel.h"
-#include "flexmech/simbody/Bearing.h"
-#include "flexmech/simbody/FlexibleShaft.h"
+#include "flexmech/forces/Bearing.h"
+#include "flexmech/bodies/FlexibleShaft.h"
 
 namespace {
 

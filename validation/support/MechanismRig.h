@@ -6,7 +6,7 @@
 #include <functional>
 #include <memory>
 
-#include "flexmech/mechanism/QuickReturnMechanism.h"
+#include "flexmech/machines/QuickReturnMechanism.h"
 
 namespace flexmech::validation {
 

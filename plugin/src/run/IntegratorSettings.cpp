@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "flexmech/simbody/SimbodyHeaders.h"
+#include "flexmech/SimbodyHeaders.h"
 
 namespace flexmech {
 

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "flexmech/simbody/SimbodyHeaders.h"
+#include "flexmech/SimbodyHeaders.h"
 #include "flexmech/run/ProgressBar.h"
 
 namespace flexmech {

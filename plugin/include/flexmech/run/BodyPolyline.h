@@ -10,7 +10,7 @@ motion (VtkSeriesWriter, PolylineDecorations) draw these.
 #include <utility>
 #include <vector>
 
-#include "flexmech/simbody/SimbodyHeaders.h"
+#include "flexmech/SimbodyHeaders.h"
 
 namespace flexmech {
 

@@ -16,7 +16,7 @@ they are, so with F != 1 the picture is not a true-scale configuration.
 */
 #include <vector>
 
-#include "flexmech/simbody/SimbodyHeaders.h"
+#include "flexmech/SimbodyHeaders.h"
 #include "flexmech/run/BodyPolyline.h"
 
 namespace flexmech {

@@ -12,7 +12,7 @@ so a viewer can magnify deflections with a Warp By Vector filter.
 #include <string>
 #include <vector>
 
-#include "flexmech/simbody/SimbodyHeaders.h"
+#include "flexmech/SimbodyHeaders.h"
 #include "flexmech/run/BodyPolyline.h"
 
 namespace flexmech {

@@ -20,18 +20,18 @@ with an uncoupled mechanism needs no shafts.
 #include <string>
 #include <vector>
 
-#include "flexmech/simbody/SimbodyHeaders.h"
+#include "flexmech/SimbodyHeaders.h"
 #include "flexmech/run/SimulationRunner.h"
 #include "flexmech/run/VtkSeriesWriter.h"
 #include "flexmech/scene/SceneReader.h"
-#include "flexmech/simbody/Bearing.h"
-#include "flexmech/simbody/Drive.h"
-#include "flexmech/simbody/FlexibleShaft.h"
-#include "flexmech/simbody/GearMesh.h"
-#include "flexmech/simbody/RotorModel.h"
-#include "flexmech/simbody/Unbalance.h"
-#include "flexmech/mechanism/CoupledModes.h"
-#include "flexmech/mechanism/QuickReturnMechanism.h"
+#include "flexmech/forces/Bearing.h"
+#include "flexmech/forces/Drive.h"
+#include "flexmech/bodies/FlexibleShaft.h"
+#include "flexmech/forces/GearMesh.h"
+#include "flexmech/analyses/RotorModel.h"
+#include "flexmech/forces/Unbalance.h"
+#include "flexmech/analyses/CoupledModes.h"
+#include "flexmech/machines/QuickReturnMechanism.h"
 
 namespace flexmech::scene {
 

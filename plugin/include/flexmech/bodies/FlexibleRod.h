@@ -1,0 +1,185 @@
+#pragma once
+/** @file
+A flexible Timoshenko rod as Simbody node bodies, described relative to a
+reference frame that rides on a parent body: the quick-return rod of the paper
+(section 2.2.2), or any flexible link.
+
+Frames, coordinates and the gauge
+---------------------------------
+The rod frame F is the body frame of the root body (node 0). The root body sits
+on a Pin at A (the pin's F frame X_PA in the parent; the pin turns about its z
+axis, which for the paper is the crank/shaft axis), or is welded to the parent.
+F's x axis runs along the undeformed rod, y lies in the plane of motion, z is
+the pin axis. Node i (material station x_i along F_x, x_0 = 0 at A) is a child
+of the root body and carries, relative to F,
+
+    u, v, w       translation of the node from (x_i, 0, 0) along F_x, F_y, F_z  [m]
+    gamma, beta   small tilts of the section: gamma about F_z first, then beta
+                  about the once-rotated y axis                                  [rad]
+
+(Dofs.h: Ux, Uy, Uz, Rz, Ry), and optionally the torsion alpha about the
+section normal, applied last (Rx; RodDescription::torsion). Mobilizer, built on
+an F frame rotated as in FlexibleShaft.h (M_x = F_z, M_y = -F_y, M_z = F_x):
+
+    without torsion  MobilizedBody::FunctionBased, 5 coordinates, qdot = u:
+                     q0 = gamma, q1 = -beta, q2 = w, q3 = -v, q4 = u
+    with torsion     MobilizedBody::Bushing, 6 coordinates, qdot = u:
+                     q0 = gamma, q1 = -beta, q2 = alpha, q3 = w, q4 = -v, q5 = u
+
+(the Bushing is the cheaper mobilizer per step; the paper's rod carries no
+torsion, and in the planar uncoupled scene torsion is not excited.)
+
+Gauge. Node 0 is the root body itself: u = v = w = beta = 0 at A (the paper's
+hinge, "u1, v1, w1, beta1 all zero") and its gamma is identically zero relative
+to F, i.e. F is clamped to the root section (a tangent frame). The rod's rigid
+rotation about A is then the pin angle and nothing else, so no rigid rotation is
+represented twice. (The paper instead prescribes the frame from the crank angle,
+Eqs. (27)-(28), and leaves gamma_1 free; the probes of QuickReturnMechanism.h
+re-express the tip in that frame.) Because the strain is computed from the node
+coordinates relative to F only, a rod turning through any number of revolutions
+carries no spurious strain (test_FlexibleRod).
+
+Inertia: node body i holds the element halves next to it by the chosen
+MassRepresentation (default kDefaultNodeMass = RigidHalfElements, NodeMass.h).
+
+Elastic force: one Force::Custom over all elements, U = 1/2 sum_e q_e^T K_e q_e
+(TimoshenkoElement::calcStiffness, torsion rows unused), applied as mobility
+forces -dU/dq (conservative at any amplitude), plus optional stiffness-
+proportional damping f = -betaK K_e qdot_e (default 0; its power is reported).
+
+Modal representation (RodDescription::representation = Modal; BeamRepresentation.h)
+-----------------------------------------------------------------------------------
+The root body becomes a rocker that carries the rod's large rigid rotation about
+A, and the deflection relative to it is a few modal coordinates (ModalCarriers.h)
+of a fine consistent-mass model of basisElements elements (the "nodes" of a
+modal rod are that model's nodes, so every station of the description is one):
+
+  in plane   (v, gamma)  modes of the span hinged at A and supported at the
+                         mean pin station l_g (modalSupportStation): the chord
+                         gauge, F runs from A through the rod's point at l_g,
+                         and the rocker angle takes the joint's transverse
+                         motion. Carriers slide along F_y at x = L_k =
+                         r^T M phi_k (r: the rigid rotation about A), so the
+                         floating-frame coupling with the rocker is exact to
+                         first order; the rocker's inertia about A is
+                         J_A - sum L_k^2 (J_A = r^T M r).
+  out of plane (w, beta) modes of the rod clamped at A (w = beta = 0, the
+                         paper's hinge) plus, with static corrections, the
+                         residual static shapes of a unit force and moment at
+                         l_g, where the joint holds w and beta. Carriers slide
+                         along F_z at A: no coupling with the rocking.
+  measured (test_CoupledModes, crank held, paper's crank): in-plane modes
+             within 0.03 % wherever the pin sits; out of plane the joint is
+             a clamp at a moving station, which shapes at l_g represent
+             exactly only there: the first out-of-plane mode is 2.7 % stiff
+             with the pin 6 mm away, and the static corrections' mass scaling
+             (ModalCarriers.h) lowers it by 0.6 %. The paper's tip v is in
+             plane. Static shapes over the joint's range would narrow it.
+  neglected: axial deflection u (the first axial mode is 7.8e3 rad/s, and the
+             paper frame's tip u is a second-order frame term), torsion,
+             geometric stiffening, the rotary inertia's coupling with the
+             rocking beyond L_k, terms of second order in the deflection.
+
+The rocker holds the rod's mass at A (dynamics about the fixed pin need only its
+inertia about A); the pin's reaction force is therefore not the rod's and is
+refused (calcPivotForceOnRod). `modes` counts the lowest normal modes of the two
+planes together.
+*/
+#include <string>
+#include <vector>
+
+#include "flexmech/SimbodyHeaders.h"
+#include "flexmech/element/BeamModel.h"
+#include "flexmech/element/BeamProperties.h"
+#include "flexmech/element/NodeMass.h"
+#include "flexmech/bodies/BeamRepresentation.h"
+#include "flexmech/bodies/FlexibleBeam.h"
+#include "flexmech/bodies/ModalCarriers.h"
+#include "flexmech/bodies/NodeLink.h"
+
+namespace flexmech {
+
+struct RodDescription {
+  std::string name = "rod";
+  std::vector<double> stations;          ///< node stations from A (0) to the tip (L) [m]
+  std::vector<BeamProperties> elements;  ///< one per element
+  MassRepresentation mass = kDefaultNodeMass;
+  double stiffnessDamping = 0;           ///< betaK [s]: f = -betaK K qdot
+  bool torsion = false;                  ///< carry the torsion angle (Bushing nodes)
+  BeamRepresentation representation = BeamRepresentation::Nodes;
+  ModalOptions modal;                    ///< Modal only
+  double modalSupportStation = 0;        ///< Modal: the in-plane basis support, l_g [m] (0: L/2)
+
+  static RodDescription uniform(double length, int numElements, const BeamProperties& properties,
+                                std::string name = "rod");
+  /// The paper's rod (NOTES.md): L = 1 m, E = 70 GPa, G = 80 GPa, K' = 0.886,
+  /// I = 0.5208e-6 m^4, rhoA = 7.15 kg/m (square d = 0.05 m), numElements equal elements.
+  static BeamProperties paperRodProperties();
+  static RodDescription paper(int numElements);
+  int getNumNodes() const { return static_cast<int>(stations.size()); }
+  double getLength() const { return stations.back(); }
+  /// Throws std::invalid_argument naming the rod and the offending value.
+  void validate() const;
+  /// The pure-Eigen model (all six dofs, nothing fixed).
+  BeamModel toBeamModel() const;
+};
+
+enum class RodRoot { Pin, Weld };
+
+class FlexibleRod : public FlexibleBeam {
+ public:
+  FlexibleRod(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+              const RodDescription& description, const SimTK::MobilizedBody& parent,
+              const SimTK::Transform& X_PA, RodRoot root = RodRoot::Pin);
+
+  const RodDescription& getDescription() const { return description_; }
+  /// Nodes: the description's nodes, or a modal rod's basis-model nodes.
+  int getNumNodes() const { return static_cast<int>(nodeStations_.size()); }
+  double getStation(int node) const { return nodeStations_.at(node); }
+  const std::vector<double>& getNodeStations() const { return nodeStations_; }
+  const std::vector<BeamProperties>& getNodeElements() const { return nodeElements_; }
+  /// The root body (node 0, or a modal rod's rocker): its body frame is the rod frame F.
+  const SimTK::MobilizedBody& getRootBody() const { return links_[0].body; }
+  /// Node body (node representation only; throws for a modal rod).
+  const SimTK::MobilizedBody& getNodeBody(int node) const;
+  /// Every body of the rod: node bodies, or the rocker and the carriers.
+  std::vector<SimTK::MobilizedBody> getBodies() const;
+  const NodeInertia& getNodeInertia(int node) const;
+  RodRoot getRoot() const { return root_; }
+  // Modal rod: getModalBlocks() (FlexibleBeam.h) holds in plane, then out of plane.
+  /// Zero deflection and deflection rate relative to F (either representation).
+  void setUndeformed(SimTK::State& state) const;
+
+  /// Pin angle of the root (rad) and its rate; Pin root only.
+  double getRootAngle(const SimTK::State& state) const;
+  double getRootRate(const SimTK::State& state) const;
+  void setRootAngle(SimTK::State& state, double angle) const;
+  void setRootRate(SimTK::State& state, double rate) const;
+
+  // Node dofs relative to F (0 for node 0 and for Rx, which is not carried):
+  // getNodeLink, carries, get/setNodeDisplacement(s), get/setNodeVelocity,
+  // addInNodeForce in FlexibleBeam.h; set works on node bodies only.
+
+  /// Strain energy [J] and power dissipated by the stiffness damping [W].
+  double calcPotentialEnergy(const SimTK::State& state) const;
+  double calcDissipatedPower(const SimTK::State& state) const;
+  /// Element stiffness matrices (Dofs.h order, 12x12).
+  const std::vector<Matrix12>& getElementStiffness() const { return stiffness_; }
+
+ private:
+  void buildNodes(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& parent,
+                  const SimTK::Transform& X_PA);
+  void buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+                  const SimTK::MobilizedBody& parent, const SimTK::Transform& X_PA);
+  RodDescription description_;
+  RodRoot root_;
+  std::vector<double> nodeStations_;
+  std::vector<BeamProperties> nodeElements_;
+  std::vector<NodeInertia> inertias_;
+  std::vector<Matrix12> stiffness_;
+  SimTK::Force::Custom elastic_;
+  const SimTK::Force::Custom::Implementation* elasticImpl_ = nullptr;  // owned by elastic_
+  ModalElasticForce modalForce_;
+};
+
+}  // namespace flexmech

@@ -1,0 +1,73 @@
+#pragma once
+/** @file
+The map from a beam node's physical dofs (Dofs.h: Ux Uy Uz Rx Ry Rz, i.e. the
+paper's u V W phi B Gamma) to Simbody coordinates. Shared by the shafts and the
+rod, their elastic forces and every force or constraint that acts on nodes.
+
+Two representations of a flexible beam (FlexibleShaft.h, FlexibleRod.h) use it:
+
+  node bodies  the dof is one coordinate of the node's own mobilizer,
+                   d = sign[d] * q[mobility[d]]      (mobility[d] = -1: none);
+  modal        the dof is a combination of modal coordinates, each the q of a
+               mobility of a carrier body (ModalCarriers.h), plus at most one
+               coordinate of a reference body (a modal shaft's spin):
+                   d = sign[d] * q_body[mobility[d]] + sum_k c_k q_k.
+
+All flexmech mobilizers have qdot = u, so the same map serves speeds, and a
+generalized force f on dof d enters the mobility forces as sign[d] f on the
+body's mobility and c_k f on each carrier: the map is linear, its transpose
+carries forces.
+*/
+#include <vector>
+
+#include "flexmech/SimbodyHeaders.h"
+
+namespace flexmech {
+
+/// One modal coordinate's share of a node dof: dof += coefficient * q, q the
+/// mobility `mobility` of a carrier body (ModalCarriers.h).
+struct ModalTerm {
+  SimTK::MobilizedBody carrier;
+  int mobility = 0;
+  double coefficient = 0;
+  /// The carrier moves on Ground along Ground's axis `mobility` from Ground's
+  /// origin (q = that coordinate of its origin), so a constraint can read q, its
+  /// rates and its force from the body's kinematics instead of its mobilizer.
+  bool alongGroundAxis = false;
+};
+
+struct NodeLink {
+  SimTK::MobilizedBody body;  ///< the node body, or a modal shaft's reference body
+  int mobility[6] = {-1, -1, -1, -1, -1, -1};
+  double sign[6] = {1, 1, 1, 1, 1, 1};
+  std::vector<ModalTerm> modal[6];  ///< empty for node bodies
+
+  bool isModal() const {
+    for (const auto& terms : modal)
+      if (!terms.empty()) return true;
+    return false;
+  }
+  bool carries(int dof) const { return mobility[dof] >= 0 || !modal[dof].empty(); }
+  /// The dof is exactly one coordinate of `body` (so it can be set or prescribed alone).
+  bool isSingleCoordinate(int dof) const { return mobility[dof] >= 0 && modal[dof].empty(); }
+  /// Displacement of dof (0 if not carried). Stage::Position not needed: reads q.
+  double getQ(const SimTK::State& s, int dof) const {
+    double v = mobility[dof] >= 0 ? sign[dof] * body.getOneQ(s, SimTK::MobilizerQIndex(mobility[dof])) : 0.0;
+    for (const ModalTerm& t : modal[dof]) v += t.coefficient * t.carrier.getOneQ(s, SimTK::MobilizerQIndex(t.mobility));
+    return v;
+  }
+  double getU(const SimTK::State& s, int dof) const {
+    double v = mobility[dof] >= 0 ? sign[dof] * body.getOneU(s, SimTK::MobilizerUIndex(mobility[dof])) : 0.0;
+    for (const ModalTerm& t : modal[dof]) v += t.coefficient * t.carrier.getOneU(s, SimTK::MobilizerUIndex(t.mobility));
+    return v;
+  }
+  /// Adds generalized force f conjugate to dof (ignored if not carried).
+  void addForce(const SimTK::State& s, int dof, double f, SimTK::Vector& mobilityForces) const {
+    if (mobility[dof] >= 0)
+      body.applyOneMobilityForce(s, SimTK::MobilizerUIndex(mobility[dof]), sign[dof] * f, mobilityForces);
+    for (const ModalTerm& t : modal[dof])
+      t.carrier.applyOneMobilityForce(s, SimTK::MobilizerUIndex(t.mobility), t.coefficient * f, mobilityForces);
+  }
+};
+
+}  // namespace flexmech

@@ -1,0 +1,67 @@
+#pragma once
+/** @file
+What holds a shaft's speed (NOTES.md, "Gaps": the paper does not say).
+
+    PrescribedSpeed  phi. = Omega at one node (the paper's scenes use station 1,
+                     i.e. node 0 of the driving shaft, by default). Realised as a
+                     Constraint::ConstantSpeed on that node's spin mobility only:
+                     a Simbody Motion would prescribe all of the node's
+                     mobilities at once (simbody-pitfalls.md) and so would also
+                     freeze its lateral V, W, B, Gamma, which the paper leaves
+                     free at station 1 (bearing there). The constraint's torque
+                     is the motor torque; its power is the motor power.
+    ConstantTorque   a constant generalized force T on the spin (Force::
+                     MobilityConstantForce); power T phi..
+    Free             nothing: the drive train keeps a rigid torsional mode.
+
+In modal analysis the prescribed spin's coordinate is not free: its
+perturbation is zero, so its row and column are removed (RotorModel.h).
+
+Units: rad/s, N m, W.
+*/
+#include <vector>
+
+#include "flexmech/SimbodyHeaders.h"
+#include "flexmech/bodies/FlexibleShaft.h"
+#include "flexmech/forces/LinearForce.h"
+
+namespace flexmech {
+
+class Drive {
+ public:
+  enum class Kind { PrescribedSpeed, ConstantTorque, Free };
+
+  /// Free spin (no drive).
+  Drive() = default;
+  /// The constraint joins the node body's matter subsystem (`matter`, named
+  /// for symmetry with constantTorque's force subsystem). Throws
+  /// std::invalid_argument if the node carries no spin or speed is not finite.
+  static Drive prescribedSpeed(SimTK::SimbodyMatterSubsystem& matter, const FlexibleShaft& shaft,
+                               int node, double speed);
+  static Drive constantTorque(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft,
+                              int node, double torque);
+
+  Kind getKind() const { return kind_; }
+  /// Default speed (prescribed) [rad/s] or torque (constant torque) [N m].
+  double getValue() const { return value_; }
+  /// Changes the prescribed speed in a state (PrescribedSpeed only; throws otherwise).
+  void setSpeed(SimTK::State& state, double speed) const;
+  /// Drive torque on the spin [N m]: the constraint torque (needs
+  /// Stage::Acceleration) or the constant torque; 0 when free.
+  double calcTorque(const SimTK::State& state) const;
+  /// Power delivered to the rotor [W] = torque * spin rate.
+  double calcPower(const SimTK::State& state) const;
+  /// Coordinates the drive removes from the free ones (the prescribed spin).
+  std::vector<MobilityRef> getPrescribedMobilities() const;
+  /// The driven node's spin coordinate.
+  const MobilityRef& getSpinMobility() const { return spin_; }
+
+ private:
+  Kind kind_ = Kind::Free;
+  double value_ = 0;
+  MobilityRef spin_;
+  NodeLink node_;
+  SimTK::Constraint::ConstantSpeed constraint_;
+};
+
+}  // namespace flexmech

@@ -1,0 +1,60 @@
+#pragma once
+/** @file
+The elastic forces of all elements of one shaft, as one Force::Custom.
+
+For element e joining nodes a and b (12 physical dofs, Dofs.h order):
+
+    q_e = [u_a V_a W_a 0 B_a Gamma_a | u_b V_b W_b (phi_b - phi_a) B_b Gamma_b]
+    U_e = 1/2 q_e^T K_e q_e                      K_e: TimoshenkoElement::calcStiffness
+    f_e = -K_e q_e   as generalized forces on the nodes' coordinates (NodeLink.h)
+
+Torsion is written with the twist phi_b - phi_a in place of the two spin angles.
+That is the same quadratic form (K_e's torsion block is GJ/l [1 -1; -1 1] and is
+coupled to nothing else: checked at construction), and it keeps a large
+accumulated spin (phi ~ Omega t) from cancelling digits. A node that does not
+carry a dof contributes zero for it (a node without phi does not rotate).
+
+Why mobility forces, not body forces: the potential is defined in the node
+coordinates, and -dU/dq applied on exactly those coordinates is the exact
+gradient, so the force is conservative at any amplitude (the energy test
+relies on it) and its linearization is exactly K_e (the modal test relies on
+that). Body forces would need the mobilizers' Jacobians to be equivalent.
+
+Units: N, N m per coordinate; potential energy J. No structural damping
+(dissipated power is zero).
+*/
+#include <string>
+#include <vector>
+
+#include "flexmech/SimbodyHeaders.h"
+#include "flexmech/element/Dofs.h"
+#include "flexmech/forces/LinearForce.h"
+#include "flexmech/bodies/NodeLink.h"
+
+namespace flexmech {
+
+class ShaftElasticForce : public SimTK::Force::Custom {
+ public:
+  /// Empty handle.
+  ShaftElasticForce() = default;
+  /// Element e joins nodes[e] and nodes[e+1]; stiffness.size() == nodes.size() - 1.
+  /// Throws std::invalid_argument if the sizes disagree or a K_e couples
+  /// torsion to another dof.
+  ShaftElasticForce(SimTK::GeneralForceSubsystem& forces, std::vector<NodeLink> nodes,
+                    std::vector<Matrix12> stiffness, std::string name);
+
+  /// Element vector q_e of element e in the state (see the file comment).
+  Eigen::Matrix<double, 12, 1> calcElementVector(const SimTK::State& state, int element) const;
+  /// Strain energy of the whole shaft [J].
+  double calcPotentialEnergy(const SimTK::State& state) const;
+  /// Always 0: the shaft model has no structural damping [W].
+  double calcDissipatedPower(const SimTK::State& state) const;
+  /// Assembled stiffness on all carried node dofs (C = 0).
+  LinearForceMatrices calcLinearMatrices() const;
+
+ private:
+  class Impl;
+  const Impl& getImpl() const;
+};
+
+}  // namespace flexmech

@@ -1,0 +1,371 @@
+#include "flexmech/bodies/FlexibleRod.h"
+
+#include "../bodies/NodeBodies.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "flexmech/element/CrossSection.h"
+#include "flexmech/element/Material.h"
+#include "flexmech/element/ModalSolver.h"
+#include "flexmech/element/TimoshenkoElement.h"
+
+namespace flexmech {
+namespace {
+
+// M frame of the node mobilizers in F: M_x = F_z, M_y = -F_y, M_z = F_x.
+const SimTK::Rotation& R_FM() { return detail::getNodeMobilizerRotation(); }
+using detail::toMassProperties;
+SimTK::Function* identity() { return detail::makeIdentityFunction(); }
+SimTK::Function* zero() { return detail::makeZeroFunction(); }
+
+constexpr int kAll[6] = {Ux, Uy, Uz, Rx, Ry, Rz};
+
+class RodElasticImpl : public SimTK::Force::Custom::Implementation {
+ public:
+  RodElasticImpl(std::vector<NodeLink> links, std::vector<Matrix12> K, double betaK)
+      : links_(std::move(links)), K_(std::move(K)), betaK_(betaK) {}
+
+  Eigen::Matrix<double, 12, 1> elementVector(const SimTK::State& s, int e, bool rates) const {
+    Eigen::Matrix<double, 12, 1> q = Eigen::Matrix<double, 12, 1>::Zero();
+    for (int end = 0; end < 2; ++end)
+      for (int dof : kAll)
+        q(6 * end + dof) = rates ? links_[e + end].getU(s, dof) : links_[e + end].getQ(s, dof);
+    return q;
+  }
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
+    for (size_t e = 0; e < K_.size(); ++e) {
+      Eigen::Matrix<double, 12, 1> q = elementVector(s, static_cast<int>(e), false);
+      if (betaK_ != 0) q += betaK_ * elementVector(s, static_cast<int>(e), true);
+      const Eigen::Matrix<double, 12, 1> f = -(K_[e] * q);
+      for (int end = 0; end < 2; ++end)
+        for (int dof : kAll) links_[e + end].addForce(s, dof, f(6 * end + dof), mobilityForces);
+    }
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override {
+    double U = 0;
+    for (size_t e = 0; e < K_.size(); ++e) {
+      const auto q = elementVector(s, static_cast<int>(e), false);
+      U += 0.5 * q.dot(K_[e] * q);
+    }
+    return U;
+  }
+  double dissipatedPower(const SimTK::State& s) const {
+    double P = 0;
+    for (size_t e = 0; e < K_.size(); ++e) {
+      const auto qd = elementVector(s, static_cast<int>(e), true);
+      P += betaK_ * qd.dot(K_[e] * qd);
+    }
+    return P;
+  }
+  bool dependsOnlyOnPositions() const override { return betaK_ == 0; }
+
+  std::vector<NodeLink> links_;
+  std::vector<Matrix12> K_;
+  double betaK_;
+};
+
+std::string num(double v) {
+  std::ostringstream o;
+  o.precision(12);
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+RodDescription RodDescription::uniform(double length, int n, const BeamProperties& p, std::string name) {
+  if (!(length > 0) || !std::isfinite(length))
+    throw std::invalid_argument("rod '" + name + "': length must be positive and finite (got " + num(length) + ")");
+  if (n < 1)
+    throw std::invalid_argument("rod '" + name + "': at least one element is needed (got " + std::to_string(n) + ")");
+  RodDescription d;
+  d.name = std::move(name);
+  for (int i = 0; i <= n; ++i) d.stations.push_back(length * i / n);
+  d.elements.assign(static_cast<size_t>(n), p);
+  return d;
+}
+
+BeamProperties RodDescription::paperRodProperties() {
+  const double d = 0.05, A = d * d, I = 0.5208e-6;
+  const Material m = Material::fromModuli(70e9, 80e9, 7.15 / A, "rod (paper)");
+  // Torsion constant of a square, 0.1406 d^4 (not used: the rod carries no torsion).
+  const CrossSection c = CrossSection::general(A, I, I, 0.1406 * d * d * d * d, 0.886, "rod (paper)");
+  return BeamProperties::from(m, c, BeamTheory::Timoshenko);
+}
+
+RodDescription RodDescription::paper(int n) { return uniform(1.0, n, paperRodProperties(), "rod"); }
+
+void RodDescription::validate() const {
+  const std::string w = "rod '" + name + "'";
+  if (stations.size() < 2) throw std::invalid_argument(w + ": at least two stations are needed");
+  if (elements.size() + 1 != stations.size())
+    throw std::invalid_argument(w + ": " + std::to_string(stations.size()) + " stations need " +
+                                std::to_string(stations.size() - 1) + " element properties (got " +
+                                std::to_string(elements.size()) + ")");
+  if (stations[0] != 0)
+    throw std::invalid_argument(w + ": the first station is the pivot A and must be 0 (got " + num(stations[0]) + ")");
+  for (size_t i = 1; i < stations.size(); ++i)
+    if (!(stations[i] > stations[i - 1]) || !std::isfinite(stations[i]))
+      throw std::invalid_argument(w + ": stations must increase; station " + std::to_string(i) +
+                                  " (" + num(stations[i]) + " m) is not beyond " + num(stations[i - 1]) + " m");
+  if (mass == MassRepresentation::Consistent && representation == BeamRepresentation::Nodes)
+    throw std::invalid_argument(w + ": the consistent mass matrix cannot be held by node bodies (use the modal "
+                                "representation for a consistent-mass model)");
+  if (representation == BeamRepresentation::Modal) {
+    modal.validate(w);
+    if (torsion) throw std::invalid_argument(w + ": a modal rod carries no torsion (torsion = true needs node bodies)");
+    if (!(modalSupportStation >= 0 && modalSupportStation < stations.back()))
+      throw std::invalid_argument(w + ": the modal basis support station must lie on the rod (got " +
+                                  num(modalSupportStation) + " m)");
+  }
+  if (!(stiffnessDamping >= 0) || !std::isfinite(stiffnessDamping))
+    throw std::invalid_argument(w + ": stiffness damping must be >= 0 (got " + num(stiffnessDamping) + ")");
+}
+
+BeamModel RodDescription::toBeamModel() const {
+  validate();
+  return BeamModel(stations, elements);
+}
+
+FlexibleRod::FlexibleRod(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+                         const RodDescription& d, const SimTK::MobilizedBody& parent,
+                         const SimTK::Transform& X_PA, RodRoot root)
+    : FlexibleBeam("rod", d.name, d.representation), description_(d), root_(root) {
+  description_.validate();
+  if (isModal())
+    buildModal(matter, forces, parent, X_PA);
+  else
+    buildNodes(forces, parent, X_PA);
+}
+
+namespace {
+SimTK::MobilizedBody makeRoot(SimTK::MobilizedBody& parent, const SimTK::Transform& X_PA,
+                              const SimTK::MassProperties& mass, RodRoot root) {
+  if (root == RodRoot::Pin) return SimTK::MobilizedBody::Pin(parent, X_PA, SimTK::Body::Rigid(mass), SimTK::Transform());
+  return SimTK::MobilizedBody::Weld(parent, X_PA, SimTK::Body::Rigid(mass), SimTK::Transform());
+}
+}  // namespace
+
+void FlexibleRod::buildNodes(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& parentIn,
+                             const SimTK::Transform& X_PA) {
+  SimTK::MobilizedBody parent = parentIn;
+  nodeStations_ = description_.stations;
+  nodeElements_ = description_.elements;
+  const int n = getNumNodes();
+  inertias_.assign(static_cast<size_t>(n), NodeInertia());
+  for (int e = 0; e + 1 < n; ++e) {
+    const TimoshenkoElement el(description_.stations[e + 1] - description_.stations[e], description_.elements[e]);
+    inertias_[e] += calcNodeInertia(el, 0, description_.mass);
+    inertias_[e + 1] += calcNodeInertia(el, 1, description_.mass);
+    stiffness_.push_back(el.calcStiffness());
+  }
+  for (int i = 0; i < n; ++i)  // Simbody would refuse these with an internal error
+    if (const std::string why = describeNonRigidInertia(inertias_[i]); !why.empty())
+      throw std::invalid_argument("rod '" + description_.name + "': node " + std::to_string(i) + " with mass '" +
+                                  toString(description_.mass) + "': " + why +
+                                  "; use 'rigid-half-elements' (always a rigid body's inertia) or fewer elements");
+  for (int i = 1; i < n; ++i) {
+    const NodeInertia& I = inertias_[i];
+    if (!(I.mass > 0 && I.inertiaAboutNode(1, 1) > 0 && I.inertiaAboutNode(2, 2) > 0 &&
+          (!description_.torsion || I.inertiaAboutNode(0, 0) > 0)))
+      throw std::invalid_argument("rod '" + description_.name + "': node " + std::to_string(i) +
+                                  " has no mass or no rotary inertia for its tilts; choose a mass "
+                                  "representation with rotary inertia");
+  }
+  NodeLink rootLink;
+  rootLink.body = makeRoot(parent, X_PA, toMassProperties(inertias_[0]), root_);
+  links_.push_back(rootLink);
+  SimTK::MobilizedBody rootBody = rootLink.body;
+  const SimTK::Transform X_BM(R_FM());
+  for (int i = 1; i < n; ++i) {
+    NodeLink l;
+    auto set = [&](int dof, int mobility, double sign) { l.mobility[dof] = mobility; l.sign[dof] = sign; };
+    const SimTK::Transform X_PF(R_FM(), SimTK::Vec3(description_.stations[i], 0, 0));
+    const SimTK::Body::Rigid body(toMassProperties(inertias_[i]));
+    if (description_.torsion) {
+      l.body = SimTK::MobilizedBody::Bushing(rootBody, X_PF, body, X_BM);
+      set(Rz, 0, 1); set(Ry, 1, -1); set(Rx, 2, 1); set(Uz, 3, 1); set(Uy, 4, -1); set(Ux, 5, 1);
+    } else {
+      std::vector<const SimTK::Function*> f{identity(), identity(), zero(), identity(), identity(), identity()};
+      std::vector<std::vector<int>> args{{0}, {1}, {}, {2}, {3}, {4}};
+      l.body = SimTK::MobilizedBody::FunctionBased(rootBody, X_PF, body, X_BM, 5, f, args);
+      set(Rz, 0, 1); set(Ry, 1, -1); set(Uz, 2, 1); set(Uy, 3, -1); set(Ux, 4, 1);
+    }
+    links_.push_back(l);
+  }
+  auto* impl = new RodElasticImpl(links_, stiffness_, description_.stiffnessDamping);
+  elasticImpl_ = impl;
+  elastic_ = SimTK::Force::Custom(forces, impl);
+}
+
+void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+                             const SimTK::MobilizedBody& parentIn, const SimTK::Transform& X_PA) {
+  SimTK::MobilizedBody parent = parentIn;
+  const std::string where = "rod '" + description_.name + "'";
+  const ModalOptions& o = description_.modal;
+  const double support = description_.modalSupportStation > 0 ? description_.modalSupportStation
+                                                              : 0.5 * description_.getLength();
+  const BasisMesh mesh = makeBasisMesh(description_.stations, description_.elements, o.basisElements, {support});
+  nodeStations_ = mesh.stations;
+  nodeElements_ = mesh.elements;
+  const int sup = mesh.findNode(support);
+
+  // In plane: hinged at A (the rigid rotation r) and, for the basis, supported at l_g.
+  BeamModel hinged = mesh.toBeamModel();
+  hinged.setCarriedDofs({Uy, Rz});
+  hinged.fix(0, Uy);
+  BeamModel chord = hinged;
+  chord.fix(sup, Uy);
+  // Out of plane: clamped at A.
+  BeamModel clamped = mesh.toBeamModel();
+  clamped.setCarriedDofs({Uz, Ry});
+  clamped.fix(0, {Uz, Ry});
+  SystemMatrices inPlane = chord.assemble(MassRepresentation::Consistent);
+  SystemMatrices outOfPlane = clamped.assemble(MassRepresentation::Consistent);
+  inPlane.C = description_.stiffnessDamping * inPlane.K;
+  outOfPlane.C = description_.stiffnessDamping * outOfPlane.K;
+
+  const std::vector<Eigen::VectorXd> frequencies{calcUndampedModes(inPlane.M, inPlane.K).omega,
+                                                 calcUndampedModes(outOfPlane.M, outOfPlane.K).omega};
+  const std::vector<int> counts = selectModeCounts(frequencies, o, where);
+  const double residualLimit = calcStaticCorrectionLimit(frequencies, counts, o);
+  ModalBasisOptions ip, op;
+  ip.numModes = counts[0];
+  op.numModes = counts[1];
+  if (o.staticCorrections) op.staticCorrections = {{sup, Uz}, {sup, Ry}};
+
+  // Rocker: the rod's inertia about A less what the in-plane carriers hold.
+  const SystemMatrices h = hinged.assemble(MassRepresentation::Consistent);
+  Eigen::VectorXd r(h.M.rows());
+  for (Eigen::Index i = 0; i < r.size(); ++i)
+    r(i) = h.coordinates[i].dof == Uy ? mesh.stations[h.coordinates[i].node] : 1.0;
+  const double J_A = r.dot(h.M * r);
+  double rodMass = 0;
+  for (size_t e = 0; e < mesh.elements.size(); ++e) rodMass += mesh.elements[e].rhoA * (mesh.stations[e + 1] - mesh.stations[e]);
+
+  std::vector<double> L;
+  double Jcarriers = 0;
+  ModalBasis inPlaneBasis;
+  if (ip.numModes > 0) {
+    inPlaneBasis = ModalBasis(inPlane, ip);
+    const ModalBasis& basis = inPlaneBasis;
+    for (int k = 0; k < basis.getNumCoordinates(); ++k) {
+      Eigen::VectorXd phi = Eigen::VectorXd::Zero(r.size());
+      for (Eigen::Index i = 0; i < r.size(); ++i) {
+        const int j = inPlane.indexOf(h.coordinates[i].node, h.coordinates[i].dof);
+        if (j >= 0) phi(i) = basis.getShapes()(j, k);
+      }
+      L.push_back(r.dot(h.M * phi));
+      Jcarriers += L.back() * L.back();
+    }
+  }
+  const double Jrocker = J_A - Jcarriers;
+  if (!(Jrocker > 1e-9 * J_A))
+    throw std::logic_error(where + ": the modal carriers hold all of the rod's inertia about A (Bessel's "
+                           "inequality violated: " + num(J_A) + " kg m^2 against " + num(Jcarriers) + ")");
+  NodeLink rootLink;
+  rootLink.body = makeRoot(parent, X_PA,
+                           SimTK::MassProperties(rodMass, SimTK::Vec3(0), SimTK::Inertia(1e-6 * Jrocker, Jrocker, Jrocker)),
+                           root_);
+  SimTK::MobilizedBody rocker = rootLink.body;
+
+  blocks_.reserve(2);
+  const SimTK::Rotation alongY(SimTK::Pi / 2, SimTK::ZAxis), alongZ(-SimTK::Pi / 2, SimTK::YAxis);
+  std::vector<const ModalCarriers*> forceBlocks;
+  if (ip.numModes > 0) {
+    blocks_.emplace_back(matter, std::move(inPlaneBasis), rocker,
+                         [&](int k) { return SimTK::Transform(alongY, SimTK::Vec3(L[k], 0, 0)); });
+  }
+  const int inPlaneBlock = ip.numModes > 0 ? 0 : -1;
+  int outOfPlaneBlock = -1;
+  if (op.numModes > 0 || !op.staticCorrections.empty()) {
+    outOfPlaneBlock = static_cast<int>(blocks_.size());
+    blocks_.emplace_back(matter, ModalBasis(outOfPlane, op), rocker, [&](int) { return SimTK::Transform(alongZ); },
+                         residualLimit);
+  }
+  for (const ModalCarriers& b : blocks_) forceBlocks.push_back(&b);
+
+  for (int i = 0; i < getNumNodes(); ++i) {
+    NodeLink link;
+    link.body = rocker;
+    if (inPlaneBlock >= 0)
+      for (int dof : {Uy, Rz}) link.modal[dof] = blocks_[inPlaneBlock].calcTerms(i, dof);
+    if (outOfPlaneBlock >= 0)
+      for (int dof : {Uz, Ry}) link.modal[dof] = blocks_[outOfPlaneBlock].calcTerms(i, dof);
+    links_.push_back(std::move(link));
+  }
+  links_[0].body = rocker;
+  modalForce_ = ModalElasticForce(forces, forceBlocks, std::vector<bool>(forceBlocks.size(), false),
+                                  SimTK::MobilizedBody(), 0);
+}
+
+const SimTK::MobilizedBody& FlexibleRod::getNodeBody(int node) const {
+  if (isModal())
+    throw std::invalid_argument("rod '" + description_.name + "': a modal rod has no node bodies (its bodies are "
+                                "the rocker and the modal carriers; see getBodies)");
+  return links_.at(node).body;
+}
+
+const NodeInertia& FlexibleRod::getNodeInertia(int node) const {
+  if (isModal()) throw std::invalid_argument("rod '" + description_.name + "': a modal rod has no node inertia");
+  return inertias_.at(node);
+}
+
+std::vector<SimTK::MobilizedBody> FlexibleRod::getBodies() const {
+  std::vector<SimTK::MobilizedBody> bodies;
+  if (!isModal()) {
+    for (const NodeLink& l : links_) bodies.push_back(l.body);
+    return bodies;
+  }
+  bodies.push_back(links_[0].body);
+  for (const ModalCarriers& b : blocks_)
+    for (const SimTK::MobilizedBody& c : b.getCarrierBodies()) bodies.push_back(c);
+  return bodies;
+}
+
+void FlexibleRod::setUndeformed(SimTK::State& s) const {
+  if (isModal()) {
+    for (const ModalCarriers& b : blocks_) {
+      b.setQ(s, Eigen::VectorXd::Zero(b.getNumCoordinates()));
+      b.setU(s, Eigen::VectorXd::Zero(b.getNumCoordinates()));
+    }
+    return;
+  }
+  for (int i = 1; i < getNumNodes(); ++i)
+    for (int dof : kAll) {
+      if (!links_[i].carries(dof)) continue;
+      setNodeDisplacement(s, i, dof, 0);
+      setNodeVelocity(s, i, dof, 0);
+    }
+}
+
+double FlexibleRod::getRootAngle(const SimTK::State& s) const {
+  if (root_ != RodRoot::Pin) throw std::logic_error("FlexibleRod::getRootAngle: the root is welded");
+  return links_[0].body.getOneQ(s, SimTK::MobilizerQIndex(0));
+}
+double FlexibleRod::getRootRate(const SimTK::State& s) const {
+  if (root_ != RodRoot::Pin) throw std::logic_error("FlexibleRod::getRootRate: the root is welded");
+  return links_[0].body.getOneU(s, SimTK::MobilizerUIndex(0));
+}
+void FlexibleRod::setRootAngle(SimTK::State& s, double a) const {
+  if (root_ != RodRoot::Pin) throw std::logic_error("FlexibleRod::setRootAngle: the root is welded");
+  links_[0].body.setOneQ(s, SimTK::MobilizerQIndex(0), a);
+}
+void FlexibleRod::setRootRate(SimTK::State& s, double r) const {
+  if (root_ != RodRoot::Pin) throw std::logic_error("FlexibleRod::setRootRate: the root is welded");
+  links_[0].body.setOneU(s, SimTK::MobilizerUIndex(0), r);
+}
+
+double FlexibleRod::calcPotentialEnergy(const SimTK::State& s) const {
+  if (isModal()) return modalForce_.calcPotentialEnergy(s);
+  return dynamic_cast<const RodElasticImpl&>(*elasticImpl_).calcPotentialEnergy(s);
+}
+double FlexibleRod::calcDissipatedPower(const SimTK::State& s) const {
+  if (isModal()) return modalForce_.calcDissipatedPower(s);
+  return dynamic_cast<const RodElasticImpl&>(*elasticImpl_).dissipatedPower(s);
+}
+
+}  // namespace flexmech

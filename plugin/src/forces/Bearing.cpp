@@ -1,0 +1,181 @@
+#include "flexmech/forces/Bearing.h"
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace flexmech {
+namespace {
+
+void checkFinite(const Eigen::Matrix2d& A, const char* what, const std::string& where) {
+  if (!A.allFinite()) {
+    std::ostringstream o;
+    o << where << ": " << what << " must be finite (got [" << A(0, 0) << ", " << A(0, 1) << "; "
+      << A(1, 0) << ", " << A(1, 1) << "])";
+    throw std::invalid_argument(o.str());
+  }
+}
+
+}  // namespace
+
+class Bearing::Impl : public SimTK::Force::Custom::Implementation {
+ public:
+  Impl(NodeLink node, SimTK::MobilizedBody housing, SimTK::Transform X_HB, bool toGround,
+       Eigen::Matrix2d K, Eigen::Matrix2d C)
+      : node_(std::move(node)), housing_(std::move(housing)), X_HB_(X_HB), toGround_(toGround),
+        K_(K), C_(C) {}
+
+  // r = p_N - p_Bo in Ground, and the bearing frame's orientation in Ground.
+  void kinematics(const SimTK::State& s, Eigen::Vector2d* d, Eigen::Vector2d* ddot,
+                  SimTK::Vec3* p_GN) const {
+    if (node_.isModal()) {  // a modal shaft's bearings are to Ground (checked at construction)
+      if (d) *d << node_.getQ(s, Uy), node_.getQ(s, Uz);
+      if (ddot) *ddot << node_.getU(s, Uy), node_.getU(s, Uz);
+      return;
+    }
+    const SimTK::Transform X_GB = housing_.getBodyTransform(s) * X_HB_;
+    const SimTK::Vec3 pN = node_.body.getBodyOriginLocation(s);
+    const SimTK::Vec3 r_G = pN - X_GB.p();
+    const SimTK::Vec3 r_B = ~X_GB.R() * r_G;
+    if (d) *d << r_B[1], r_B[2];
+    if (p_GN) *p_GN = pN;
+    if (ddot) {
+      // Rate in H: (v_N - v_Bo) - w_GH x r, expressed in H.
+      const SimTK::Vec3 vBo = housing_.findStationVelocityInGround(s, X_HB_.p());
+      const SimTK::Vec3 w = housing_.getBodyAngularVelocity(s);
+      const SimTK::Vec3 rel = node_.body.getBodyOriginVelocity(s) - vBo - w % r_G;
+      const SimTK::Vec3 rel_B = ~X_GB.R() * rel;
+      *ddot << rel_B[1], rel_B[2];
+    }
+  }
+
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
+    Eigen::Vector2d d, dd;
+    if (node_.isModal()) {  // to Ground: d = (V, W), forces on the node's dofs (NodeLink.h)
+      kinematics(s, &d, &dd, nullptr);
+      const Eigen::Vector2d F = -(K_ * d + C_ * dd);
+      node_.addForce(s, Uy, F(0), mobilityForces);
+      node_.addForce(s, Uz, F(1), mobilityForces);
+      return;
+    }
+    SimTK::Vec3 pN;
+    kinematics(s, &d, &dd, &pN);
+    const Eigen::Vector2d F = -(K_ * d + C_ * dd);
+    const SimTK::Rotation R_GB = housing_.getBodyRotation(s) * X_HB_.R();
+    const SimTK::Vec3 F_G = R_GB * SimTK::Vec3(0, F(0), F(1));
+    node_.body.applyForceToBodyPoint(s, SimTK::Vec3(0), F_G, bodyForces);
+    if (!toGround_)
+      housing_.applyForceToBodyPoint(s, housing_.findStationAtGroundPoint(s, pN), -F_G, bodyForces);
+  }
+
+  SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override {
+    Eigen::Vector2d d;
+    kinematics(s, &d, nullptr, nullptr);
+    return 0.5 * d.dot(0.5 * (K_ + K_.transpose()) * d);
+  }
+
+  double dissipatedPower(const SimTK::State& s) const {
+    Eigen::Vector2d d, dd;
+    kinematics(s, &d, &dd, nullptr);
+    return dd.dot(C_ * dd) + dd.dot(0.5 * (K_ - K_.transpose()) * d);
+  }
+
+  NodeLink node_;
+  SimTK::MobilizedBody housing_;
+  SimTK::Transform X_HB_;
+  bool toGround_;
+  Eigen::Matrix2d K_, C_;
+  bool onNodeCoordinates_ = false;  // built by the Ground constructor: d = (V, W)
+};
+
+Bearing::Bearing(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node,
+                 const Eigen::Matrix2d& K, const Eigen::Matrix2d& C)
+    : SimTK::Force::Custom(forces, [&]() -> Impl* {
+        const std::string where = "bearing at node " + std::to_string(node) + " of shaft '" +
+                                  shaft.getName() + "'";
+        checkFinite(K, "stiffness [N/m]", where);
+        checkFinite(C, "damping [N s/m]", where);
+        if (shaft.getParentIndex() != SimTK::GroundIndex)
+          throw std::invalid_argument(where + ": a bearing to Ground needs a shaft whose parent is "
+                                      "Ground (parent body index " +
+                                      std::to_string(int(shaft.getParentIndex())) +
+                                      "); use the housing constructor");
+        if (!shaft.carries(node, Uy) || !shaft.carries(node, Uz))
+          throw std::invalid_argument(where + ": the node (" +
+                                      toString(shaft.getNodeCoordinates(node)) +
+                                      ") carries no lateral displacement");
+        const SimTK::Transform X_GB =
+            shaft.getX_PS() * SimTK::Transform(SimTK::Vec3(shaft.getStation(node), 0, 0));
+        Impl* impl = new Impl(shaft.getNodeLink(node),
+                              shaft.getNodeLink(node).body.getMatterSubsystem().getGround(), X_GB, true, K, C);
+        impl->onNodeCoordinates_ = true;
+        return impl;
+      }()) {}
+
+Bearing::Bearing(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node,
+                 const SimTK::MobilizedBody& housing, const SimTK::Transform& X_HB,
+                 const Eigen::Matrix2d& K, const Eigen::Matrix2d& C)
+    : SimTK::Force::Custom(forces, [&]() -> Impl* {
+        const std::string where = "bearing at node " + std::to_string(node) + " of shaft '" +
+                                  shaft.getName() + "'";
+        checkFinite(K, "stiffness [N/m]", where);
+        checkFinite(C, "damping [N s/m]", where);
+        if (!shaft.carries(node, Uy) || !shaft.carries(node, Uz))
+          throw std::invalid_argument(where + ": the node (" +
+                                      toString(shaft.getNodeCoordinates(node)) +
+                                      ") carries no lateral displacement");
+        if (shaft.isModal())
+          throw std::invalid_argument(where + ": a bearing on a modal shaft acts to Ground (use the Ground "
+                                      "constructor)");
+        return new Impl(shaft.getNodeLink(node), housing, X_HB,
+                        housing.getMobilizedBodyIndex() == SimTK::GroundIndex, K, C);
+      }()) {}
+
+Bearing Bearing::isotropic(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft,
+                           int node, double k, double c) {
+  return Bearing(forces, shaft, node, k * Eigen::Matrix2d::Identity(),
+                 c * Eigen::Matrix2d::Identity());
+}
+
+const Bearing::Impl& Bearing::getImpl() const {
+  return dynamic_cast<const Impl&>(getImplementation());
+}
+
+const Eigen::Matrix2d& Bearing::getStiffness() const { return getImpl().K_; }
+const Eigen::Matrix2d& Bearing::getDamping() const { return getImpl().C_; }
+
+Eigen::Vector2d Bearing::calcDeflection(const SimTK::State& s) const {
+  Eigen::Vector2d d;
+  getImpl().kinematics(s, &d, nullptr, nullptr);
+  return d;
+}
+
+Eigen::Vector2d Bearing::calcDeflectionRate(const SimTK::State& s) const {
+  Eigen::Vector2d d, dd;
+  getImpl().kinematics(s, &d, &dd, nullptr);
+  return dd;
+}
+
+double Bearing::calcPotentialEnergy(const SimTK::State& s) const {
+  return getImpl().calcPotentialEnergy(s);
+}
+
+double Bearing::calcDissipatedPower(const SimTK::State& s) const {
+  return getImpl().dissipatedPower(s);
+}
+
+LinearForceMatrices Bearing::calcLinearMatrices() const {
+  const Impl& b = getImpl();
+  if (!b.onNodeCoordinates_)
+    throw std::invalid_argument("Bearing::calcLinearMatrices: only a bearing between Ground and a "
+                                "shaft on Ground has matrices on the node's own coordinates");
+  LinearForceMatrices m;
+  for (int dof : {static_cast<int>(Uy), static_cast<int>(Uz)})
+    m.dofs.push_back({b.node_.body.getMobilizedBodyIndex(), b.node_.mobility[dof], b.node_.sign[dof]});
+  m.K = b.K_;
+  m.C = b.C_;
+  return m;
+}
+
+}  // namespace flexmech

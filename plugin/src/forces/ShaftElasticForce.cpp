@@ -1,0 +1,132 @@
+#include "flexmech/forces/ShaftElasticForce.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace flexmech {
+
+class ShaftElasticForce::Impl : public SimTK::Force::Custom::Implementation {
+ public:
+  Impl(std::vector<NodeLink> nodes, std::vector<Matrix12> K, std::string name)
+      : nodes_(std::move(nodes)), K_(std::move(K)), name_(std::move(name)) {}
+
+  Eigen::Matrix<double, 12, 1> elementVector(const SimTK::State& s, int e) const {
+    Eigen::Matrix<double, 12, 1> q;
+    const NodeLink& a = nodes_[e];
+    const NodeLink& b = nodes_[e + 1];
+    for (int d = 0; d < kDofsPerNode; ++d) {
+      if (d == Rx) continue;
+      q(d) = a.getQ(s, d);
+      q(kDofsPerNode + d) = b.getQ(s, d);
+    }
+    // Twist from the difference of the spin angles (see the header).
+    q(Rx) = 0;
+    q(kDofsPerNode + Rx) = b.getQ(s, Rx) - a.getQ(s, Rx);
+    return q;
+  }
+
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
+    for (int e = 0; e < static_cast<int>(K_.size()); ++e) {
+      const Eigen::Matrix<double, 12, 1> f = -(K_[e] * elementVector(s, e));
+      for (int d = 0; d < kDofsPerNode; ++d) {
+        if (d == Rx) continue;
+        nodes_[e].addForce(s, d, f(d), mobilityForces);
+        nodes_[e + 1].addForce(s, d, f(kDofsPerNode + d), mobilityForces);
+      }
+      // The twist coordinate t = phi_b - phi_a: dU/dphi_b = dU/dt, dU/dphi_a = -dU/dt.
+      const double torque = f(kDofsPerNode + Rx);
+      nodes_[e + 1].addForce(s, Rx, torque, mobilityForces);
+      nodes_[e].addForce(s, Rx, -torque, mobilityForces);
+    }
+  }
+
+  SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override {
+    double U = 0;
+    for (int e = 0; e < static_cast<int>(K_.size()); ++e) {
+      const Eigen::Matrix<double, 12, 1> q = elementVector(s, e);
+      U += 0.5 * q.dot(K_[e] * q);
+    }
+    return U;
+  }
+
+  bool dependsOnlyOnPositions() const override { return true; }
+
+  LinearForceMatrices linearMatrices() const {
+    LinearForceMatrices m;
+    const int n = static_cast<int>(nodes_.size());
+    std::vector<int> index(static_cast<size_t>(n) * kDofsPerNode, -1);
+    for (int i = 0; i < n; ++i)
+      for (int d = 0; d < kDofsPerNode; ++d)
+        if (nodes_[i].carries(d)) {
+          index[i * kDofsPerNode + d] = static_cast<int>(m.dofs.size());
+          m.dofs.push_back({nodes_[i].body.getMobilizedBodyIndex(), nodes_[i].mobility[d],
+                            nodes_[i].sign[d]});
+        }
+    const int size = static_cast<int>(m.dofs.size());
+    m.K = Eigen::MatrixXd::Zero(size, size);
+    m.C = Eigen::MatrixXd::Zero(size, size);
+    // The twist form equals K_e on the two spin angles (K_e's torsion rows sum
+    // to zero), so the element matrix is assembled as it stands.
+    for (int e = 0; e + 1 < n; ++e)
+      for (int i = 0; i < 12; ++i) {
+        const int gi = index[e * kDofsPerNode + i];
+        if (gi < 0) continue;
+        for (int j = 0; j < 12; ++j) {
+          const int gj = index[e * kDofsPerNode + j];
+          if (gj >= 0) m.K(gi, gj) += K_[e](i, j);
+        }
+      }
+    return m;
+  }
+
+  const std::string& name() const { return name_; }
+
+ private:
+  std::vector<NodeLink> nodes_;
+  std::vector<Matrix12> K_;
+  std::string name_;
+};
+
+ShaftElasticForce::ShaftElasticForce(SimTK::GeneralForceSubsystem& forces,
+                                     std::vector<NodeLink> nodes, std::vector<Matrix12> K,
+                                     std::string name)
+    : SimTK::Force::Custom(forces, [&]() -> Impl* {
+        if (nodes.size() < 2 || K.size() + 1 != nodes.size())
+          throw std::invalid_argument("ShaftElasticForce '" + name + "': " +
+                                      std::to_string(nodes.size()) + " nodes need " +
+                                      std::to_string(nodes.empty() ? 0 : nodes.size() - 1) +
+                                      " element stiffness matrices (got " +
+                                      std::to_string(K.size()) + ")");
+        for (size_t e = 0; e < K.size(); ++e)
+          for (int n : {static_cast<int>(Rx), kDofsPerNode + Rx})
+            for (int j = 0; j < 12; ++j)
+              if (j != Rx && j != kDofsPerNode + Rx && (K[e](n, j) != 0 || K[e](j, n) != 0))
+                throw std::invalid_argument(
+                    "ShaftElasticForce '" + name + "': element " + std::to_string(e) +
+                    " couples torsion to dof " + std::to_string(j) +
+                    " (K = " + std::to_string(K[e](n, j)) +
+                    "); the twist form needs uncoupled torsion");
+        return new Impl(std::move(nodes), std::move(K), name);
+      }()) {}
+
+const ShaftElasticForce::Impl& ShaftElasticForce::getImpl() const {
+  return dynamic_cast<const Impl&>(getImplementation());
+}
+
+Eigen::Matrix<double, 12, 1> ShaftElasticForce::calcElementVector(const SimTK::State& s,
+                                                                   int e) const {
+  return getImpl().elementVector(s, e);
+}
+
+double ShaftElasticForce::calcPotentialEnergy(const SimTK::State& s) const {
+  return getImpl().calcPotentialEnergy(s);
+}
+
+double ShaftElasticForce::calcDissipatedPower(const SimTK::State&) const { return 0.0; }
+
+LinearForceMatrices ShaftElasticForce::calcLinearMatrices() const {
+  return getImpl().linearMatrices();
+}
+
+}  // namespace flexmech

@@ -40,6 +40,8 @@ add_library(flexmech
   src/bodies/FlexibleShaft.cpp
   src/bodies/FlexibleRod.cpp
   src/bodies/ModalCarriers.cpp
+  src/bodies/NodeLink.cpp
+  src/bodies/NodeMobilizer.cpp
   src/bodies/RodCenterline.cpp
   # forces: bearings, gear mesh, drives, elastic and linear forces, energy meters
   src/forces/Bearing.cpp

@@ -51,6 +51,7 @@ add_test(NAME FlexmechPlot.MakesPngsFromCsv
 set_tests_properties(FlexmechPlot.MakesPngsFromCsv PROPERTIES LABELS "python;no-sanitize" TIMEOUT 300)
 flexmech_add_simbody_test(test_RotorModal flexmech_validation_support)
 flexmech_add_simbody_test(test_GearMesh)
+flexmech_add_simbody_test(test_NodeMobilizer)
 flexmech_add_test(test_SimulationRunner)
 flexmech_add_test(test_QuickReturnGeometry)
 flexmech_add_test(test_RodCenterline)

@@ -76,10 +76,11 @@ int main(int argc, char** argv) {
   const int reps = argc > 1 ? std::atoi(argv[1]) : 2000;
   const Option options[] = {
       {"Full6 (Bushing, axial kept)", flexmech::NodeCoordinates::Full6, flexmech::Paper5Mobilizer::FunctionBased},
+      {"Paper5 Custom (default)", flexmech::NodeCoordinates::Paper5, flexmech::Paper5Mobilizer::Custom},
       {"Paper5 FunctionBased", flexmech::NodeCoordinates::Paper5, flexmech::Paper5Mobilizer::FunctionBased},
       {"Paper5 Bushing + ConstantCoordinate", flexmech::NodeCoordinates::Paper5,
        flexmech::Paper5Mobilizer::BushingWithLockedAxial},
-      {"LateralOnly FunctionBased", flexmech::NodeCoordinates::LateralOnly, flexmech::Paper5Mobilizer::FunctionBased},
+      {"LateralOnly Custom", flexmech::NodeCoordinates::LateralOnly, flexmech::Paper5Mobilizer::FunctionBased},
       {"TorsionOnly Pin", flexmech::NodeCoordinates::TorsionOnly, flexmech::Paper5Mobilizer::FunctionBased},
       {"Pinned Gimbal", flexmech::NodeCoordinates::Pinned, flexmech::Paper5Mobilizer::FunctionBased},
   };

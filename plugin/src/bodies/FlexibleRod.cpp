@@ -1,6 +1,7 @@
 #include "flexmech/bodies/FlexibleRod.h"
 
 #include "../bodies/NodeBodies.h"
+#include "../bodies/NodeMobilizer.h"
 
 #include <cmath>
 #include <sstream>
@@ -17,8 +18,6 @@ namespace {
 // M frame of the node mobilizers in F: M_x = F_z, M_y = -F_y, M_z = F_x.
 const SimTK::Rotation& R_FM() { return detail::getNodeMobilizerRotation(); }
 using detail::toMassProperties;
-SimTK::Function* identity() { return detail::makeIdentityFunction(); }
-SimTK::Function* zero() { return detail::makeZeroFunction(); }
 
 constexpr int kAll[6] = {Ux, Uy, Uz, Rx, Ry, Rz};
 
@@ -189,9 +188,7 @@ void FlexibleRod::buildNodes(SimTK::GeneralForceSubsystem& forces, const SimTK::
       l.body = SimTK::MobilizedBody::Bushing(rootBody, X_PF, body, X_BM);
       set(Rz, 0, 1); set(Ry, 1, -1); set(Rx, 2, 1); set(Uz, 3, 1); set(Uy, 4, -1); set(Ux, 5, 1);
     } else {
-      std::vector<const SimTK::Function*> f{identity(), identity(), zero(), identity(), identity(), identity()};
-      std::vector<std::vector<int>> args{{0}, {1}, {}, {2}, {3}, {4}};
-      l.body = SimTK::MobilizedBody::FunctionBased(rootBody, X_PF, body, X_BM, 5, f, args);
+      l.body = detail::makeNodeMobilizer(rootBody, X_PF, body, X_BM, {true, true, false, true, true, true});
       set(Rz, 0, 1); set(Ry, 1, -1); set(Uz, 2, 1); set(Uy, 3, -1); set(Ux, 4, 1);
     }
     links_.push_back(l);

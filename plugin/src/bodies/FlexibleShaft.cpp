@@ -2,6 +2,7 @@
 
 #include "../element/Checks.h"
 #include "NodeBodies.h"
+#include "NodeMobilizer.h"
 #include "flexmech/element/ModalSolver.h"
 #include "flexmech/constraints/LinearCoordinateConstraint.h"
 
@@ -223,19 +224,18 @@ void FlexibleShaft::build(SimTK::SimbodyMatterSubsystem& matter,
           SimTK::Constraint::ConstantCoordinate(b, SimTK::MobilizerQIndex(5), 0.0);
           locked_.push_back({b.getMobilizedBodyIndex(), 5, 1});
           link.body = b;
-        } else {
+        } else if (description_.paper5Mobilizer == Paper5Mobilizer::FunctionBased) {
           std::vector<const SimTK::Function*> f{identity(), identity(), identity(),
                                                 identity(), identity(), zero()};
           std::vector<std::vector<int>> args{{0}, {1}, {2}, {3}, {4}, {}};
           link.body = SimTK::MobilizedBody::FunctionBased(parent, X_PF, body, X_BM, 5, f, args);
+        } else {
+          link.body = detail::makeNodeMobilizer(parent, X_PF, body, X_BM, {true, true, true, true, true, false});
         }
         set(Rz, 0, 1); set(Ry, 1, -1); set(Rx, 2, 1); set(Uz, 3, 1); set(Uy, 4, -1);
         break;
       case NodeCoordinates::LateralOnly: {
-        std::vector<const SimTK::Function*> f{identity(), identity(), zero(),
-                                              identity(), identity(), zero()};
-        std::vector<std::vector<int>> args{{0}, {1}, {}, {2}, {3}, {}};
-        link.body = SimTK::MobilizedBody::FunctionBased(parent, X_PF, body, X_BM, 4, f, args);
+        link.body = detail::makeNodeMobilizer(parent, X_PF, body, X_BM, {true, true, false, true, true, false});
         set(Rz, 0, 1); set(Ry, 1, -1); set(Uz, 2, 1); set(Uy, 3, -1);
         break;
       }

@@ -171,44 +171,62 @@ class ModalElasticForce::Impl : public SimTK::Force::Custom::Implementation {
     bool gyroscopic = false;
   };
   Impl(std::vector<Block> blocks, SimTK::MobilizedBody spin, int mobility)
-      : blocks_(std::move(blocks)), spin_(std::move(spin)), mobility_(mobility) {}
+      : blocks_(std::move(blocks)), spin_(std::move(spin)), mobility_(mobility), links_(makeLinks()) {}
+  void realizeTopology(SimTK::State& s) const override { links_.allocate(s); }
 
-  double spinRate(const SimTK::State& s) const {
-    return spin_.isEmptyHandle() ? 0.0 : spin_.getOneU(s, SimTK::MobilizerUIndex(mobility_));
+  // One link per block whose dof 0 lists the block's coordinates (coefficient =
+  // scale), and a last one for the spin: all read through flat State indices.
+  std::vector<NodeLink> makeLinks() const {
+    std::vector<NodeLink> links;
+    for (const Block& b : blocks_) {
+      NodeLink l;
+      for (const CarrierCoordinate& c : b.carriers) l.modal[0].push_back({c.body, c.mobility, c.scale, c.alongGroundAxis});
+      links.push_back(std::move(l));
+    }
+    NodeLink spin;
+    if (!spin_.isEmptyHandle()) {
+      spin.body = spin_;
+      spin.mobility[0] = mobility_;
+    }
+    links.push_back(std::move(spin));
+    return links;
   }
-  static Eigen::VectorXd read(const SimTK::State& s, const Block& b, bool rates) {
-    Eigen::VectorXd x(b.carriers.size());
-    for (size_t k = 0; k < b.carriers.size(); ++k)
-      x(k) = b.carriers[k].scale * (rates ? b.carriers[k].body.getOneU(s, SimTK::MobilizerUIndex(b.carriers[k].mobility))
-                                          : b.carriers[k].body.getOneQ(s, SimTK::MobilizerQIndex(b.carriers[k].mobility)));
-    return x;
+  double spinRate(const SimTK::State& s) const {
+    return spin_.isEmptyHandle() ? 0.0 : links_.resolve(s).back().getU(s.getU(), 0);
+  }
+  Eigen::VectorXd read(const SimTK::State& s, size_t block, bool rates) const {
+    const std::vector<ResolvedCoordinate>& cs = links_.resolve(s)[block].getCoordinates(0);
+    const SimTK::Vector& x = rates ? s.getU() : s.getQ();
+    Eigen::VectorXd v(cs.size());
+    for (size_t k = 0; k < cs.size(); ++k) v(k) = cs[k].c * (rates ? x[cs[k].u] : x[cs[k].q]);
+    return v;
   }
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector& mobilityForces) const override {
     const double omega = spinRate(s);
-    for (const Block& b : blocks_) {
-      const Eigen::VectorXd q = read(s, b, false), u = read(s, b, true);
+    for (size_t i = 0; i < blocks_.size(); ++i) {
+      const Block& b = blocks_[i];
+      const Eigen::VectorXd q = read(s, i, false), u = read(s, i, true);
       Eigen::VectorXd f = -b.stiffness.cwiseProduct(q) - b.C * u;
       if (b.gyroscopic && omega != 0) f -= omega * (b.G * u);
-      for (size_t k = 0; k < b.carriers.size(); ++k)
-        b.carriers[k].body.applyOneMobilityForce(s, SimTK::MobilizerUIndex(b.carriers[k].mobility),
-                                                 b.carriers[k].scale * f(k), mobilityForces);
+      const std::vector<ResolvedCoordinate>& cs = links_.resolve(s)[i].getCoordinates(0);
+      for (size_t k = 0; k < cs.size(); ++k) mobilityForces[cs[k].u] += cs[k].c * f(k);
     }
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override {
     double U = 0;
-    for (const Block& b : blocks_) {
-      const Eigen::VectorXd q = read(s, b, false);
-      U += 0.5 * q.dot(b.stiffness.cwiseProduct(q));
+    for (size_t i = 0; i < blocks_.size(); ++i) {
+      const Eigen::VectorXd q = read(s, i, false);
+      U += 0.5 * q.dot(blocks_[i].stiffness.cwiseProduct(q));
     }
     return U;
   }
   double dissipatedPower(const SimTK::State& s) const {
     double P = 0;
-    for (const Block& b : blocks_) {
-      const Eigen::VectorXd u = read(s, b, true);
-      P += u.dot(b.C * u);
+    for (size_t i = 0; i < blocks_.size(); ++i) {
+      const Eigen::VectorXd u = read(s, i, true);
+      P += u.dot(blocks_[i].C * u);
     }
     return P;
   }
@@ -216,6 +234,7 @@ class ModalElasticForce::Impl : public SimTK::Force::Custom::Implementation {
   std::vector<Block> blocks_;
   SimTK::MobilizedBody spin_;
   int mobility_;
+  NodeLinkSet links_;  // after the blocks and the spin: built from them
 };
 
 ModalElasticForce::ModalElasticForce(SimTK::GeneralForceSubsystem& forces, std::vector<const ModalCarriers*> blocks,

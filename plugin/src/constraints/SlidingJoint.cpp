@@ -44,17 +44,31 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     std::map<int, SimTK::ConstrainedMobilizerIndex> mobilizers;
     std::map<int, SimTK::ConstrainedBodyIndex> bodies;
     std::map<std::tuple<int, int, bool>, int> coordinateOf;
+    auto body = [&](const SimTK::MobilizedBody& b) {
+      auto it = bodies.find(b.getMobilizedBodyIndex());
+      if (it == bodies.end()) it = bodies.emplace(b.getMobilizedBodyIndex(), addConstrainedBody(b)).first;
+      return it->second;
+    };
     auto coordinate = [&](const SimTK::MobilizedBody& b, int q, bool alongGroundAxis) {
       const int index = b.getMobilizedBodyIndex();
       auto c = coordinateOf.find({index, q, alongGroundAxis});
       if (c != coordinateOf.end()) return c->second;
       Coordinate added;
       if (alongGroundAxis) {
-        auto it = bodies.find(index);
-        if (it == bodies.end()) it = bodies.emplace(index, addConstrainedBody(b)).first;
-        added.body = it->second;
+        added.kind = Coordinate::GroundAxis;
+        added.body = body(b);
         added.axis = q;
+      } else if (isSliderCarrier(b)) {
+        // A modal carrier on a moving parent (the rod's rocker): its q from the
+        // two bodies' kinematics, so that no constrained mobilizer is needed.
+        added.kind = Coordinate::SliderOnParent;
+        added.body = body(b);
+        added.parent = body(b.getParentMobilizedBody());
+        const SimTK::Transform& X_PF = b.getDefaultInboardFrame();
+        added.x_P = SimTK::Vec3(X_PF.R().x());
+        added.offset = ~X_PF.p() * added.x_P;
       } else {
+        added.kind = Coordinate::Mobilizer;
         auto it = mobilizers.find(index);
         if (it == mobilizers.end()) {
           it = mobilizers.emplace(index, addConstrainedMobilizer(b)).first;
@@ -79,55 +93,149 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
   }
   Implementation* clone() const override { return new Impl(*this); }
 
-  // ---- node values -------------------------------------------------------
+  // ---- coordinates --------------------------------------------------------
   // A node dof is a combination of the rod's coordinates (NodeLink.h): each
-  // coordinate is read once, then combined. A body coordinate (axis >= 0) is
-  // the Ground coordinate `axis` of a carrier's origin (A is Ground whenever
-  // one exists: the carrier is Ground's child); its rates and accelerations
-  // are those of the origin, and a force on it is a body force along the axis.
+  // coordinate is read once, then combined. Three kinds of coordinate:
+  //   GroundAxis      a carrier moving on Ground along Ground's axis `axis` from
+  //                   Ground's origin (A is Ground whenever one exists): q is that
+  //                   coordinate of the body's origin, its rates those of the
+  //                   origin, and a force on it a body force along the axis;
+  //   SliderOnParent  a Slider carrier (X_BM = identity) on a moving parent P,
+  //                   axis a = R_AP x_P, d = p_B - p_P (origins, in A):
+  //                     q     = a.d - offset                 (offset = p_PF . x_P)
+  //                     qdot  = (w_P x a).d + a.(v_B - v_P)
+  //                     qddot = (al_P x a + w_P x (w_P x a)).d + 2 (w_P x a).(v_B - v_P)
+  //                             + a.(a_B - a_P)
+  //                   and a force f on q is f a on B, -f a on P at B's origin
+  //                   (torque f a x d on P about its origin): the same virtual work;
+  //   Mobilizer       any other coordinate (node bodies): the q of a constrained
+  //                   mobilizer.
+  // Reading the carriers as bodies keeps Simbody's per-mobilizer conversions
+  // out of every constraint-matrix column.
   struct Coordinate {
+    enum Kind { GroundAxis, SliderOnParent, Mobilizer } kind = Mobilizer;
     SimTK::ConstrainedMobilizerIndex mobilizer;
     SimTK::MobilizerQIndex q;
-    SimTK::ConstrainedBodyIndex body;
+    SimTK::ConstrainedBodyIndex body, parent;
     int axis = -1;
+    SimTK::Vec3 x_P{1, 0, 0};  // the slider axis in P
+    double offset = 0;
   };
   struct Term {
     int coordinate = 0;
     double c = 0;
   };
-  static double originCoordinate(const SimTK::Transform& X_AB, int axis) { return X_AB.p()[axis]; }
-  static double originCoordinate(const SimTK::SpatialVec& V_AB, int axis) { return V_AB[1][axis]; }
-  // Reads coordinates from one of Simbody's pairs of arrays: (X_AB, q),
-  // (V_AB, qdot) or (A_AB, qdotdot).
-  template <class BodyArray>
-  auto reader(const SimTK::State& s, const BodyArray& bodies,
-              const SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& x) const {
-    const std::vector<int>& offset = layout_.getOffsets(getMatterSubsystem(), s);
-    return [&bodies, &x, &offset](const Coordinate& c) {
-      return c.axis >= 0 ? originCoordinate(bodies[c.body], c.axis) : x[SimTK::ConstrainedQIndex(offset[c.mobilizer] + c.q)];
-    };
+  static bool isSliderCarrier(const SimTK::MobilizedBody& b) {
+    if (!SimTK::MobilizedBody::Slider::isInstanceOf(b)) return false;
+    const SimTK::Transform& X_BM = b.getDefaultOutboardFrame();
+    return X_BM.p().norm() == 0 && (X_BM.R().asMat33() - SimTK::Mat33(1)).norm() == 0;
   }
-  auto positionReader(const SimTK::State& s) const {
-    return [this, &s](const Coordinate& c) {
-      return c.axis >= 0 ? getBodyTransformFromState(s, c.body).p()[c.axis] : getOneQFromState(s, c.mobilizer, c.q);
+  struct StationDofs {
+    double V = 0, W = 0, phi = 0, B = 0, Gamma = 0;
+  };
+  struct Pos {
+    SimTK::Rotation R;   // R_AF
+    SimTK::Vec3 d;       // P - A, in A
+    SimTK::Vec3 X;       // R^T d
+    SimTK::Vec3 z;       // pin axis in A
+    Eigen::MatrixXd q;   // node dofs
+    CenterlineSample smp;
+    double s = 0;
+    SimTK::Transform X_AC;  // the pin's frame
+    StationDofs pin;        // its dofs, for a pin on a modal station
+    Eigen::MatrixXd row[4]; // [field] (coordinates x 3 orders)
+    double value[4][3] = {};  // f(q) per field and order
+    std::vector<SimTK::Vec3> axis, moment;  // per coordinate, sliders only: a and a x d in A
+  };
+  // Rates of the rod's fields (Velocity stage) and of the pin, and the pin's
+  // frame velocity in A.
+  struct Rates {
+    double value[4][2] = {};  // f(xdot) per field, orders 0 and 1
+    SimTK::SpatialVec V_AC;
+    StationDofs pinRates;
+    std::vector<double> sliderBias;  // per coordinate, sliders: (w x (w x a)).d + 2 (w x a).(v_B - v_P)
+  };
+  // Kinematics of the constrained bodies, each from the arrays Simbody passes
+  // or from the State, at the level being read.
+  using Transforms = SimTK::Array_<SimTK::Transform, SimTK::ConstrainedBodyIndex>;
+  using Velocities = SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>;
+  using Values = SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>;
+  double readPosition(const SimTK::State& s, const Coordinate& c, const Transforms* X, const Values* x) const {
+    auto X_A = [&](SimTK::ConstrainedBodyIndex b) -> const SimTK::Transform& {
+      return X ? (*X)[b] : getBodyTransformFromState(s, b);
     };
+    switch (c.kind) {
+      case Coordinate::GroundAxis: return X_A(c.body).p()[c.axis];
+      case Coordinate::SliderOnParent: {
+        const SimTK::Transform& P = X_A(c.parent);
+        return ~(P.R() * c.x_P) * (X_A(c.body).p() - P.p()) - c.offset;
+      }
+      default:
+        return x ? (*x)[SimTK::ConstrainedQIndex(layout_.getOffsets(getMatterSubsystem(), s)[c.mobilizer] + c.q)]
+                 : getOneQFromState(s, c.mobilizer, c.q);
+    }
   }
-  auto rateReader(const SimTK::State& s) const {
-    return [this, &s](const Coordinate& c) {
-      return c.axis >= 0 ? getBodyVelocityFromState(s, c.body)[1][c.axis] : getOneQDotFromState(s, c.mobilizer, c.q);
+  // V: the velocities to read (Simbody's array or the State's); a slider's
+  // axis a and moment arm a x d at this configuration from the Position cache.
+  double readRate(const SimTK::State& s, const Pos& P, size_t j, const Velocities* V, const Values* x) const {
+    const Coordinate& c = coordinates_[j];
+    auto V_A = [&](SimTK::ConstrainedBodyIndex b) -> const SimTK::SpatialVec& {
+      return V ? (*V)[b] : getBodyVelocityFromState(s, b);
     };
+    switch (c.kind) {
+      case Coordinate::GroundAxis: return V_A(c.body)[1][c.axis];
+      case Coordinate::SliderOnParent: {
+        const SimTK::SpatialVec& VP = V_A(c.parent);
+        return ~VP[0] * P.moment[j] + ~P.axis[j] * (V_A(c.body)[1] - VP[1]);
+      }
+      default:
+        return x ? (*x)[SimTK::ConstrainedQIndex(layout_.getOffsets(getMatterSubsystem(), s)[c.mobilizer] + c.q)]
+                 : getOneQDotFromState(s, c.mobilizer, c.q);
+    }
+  }
+  // A: Simbody's acceleration array; the velocity-dependent part of a slider's
+  // qddot from the Velocity cache.
+  double readAcceleration(const Pos& P, const Rates& r, size_t j, const Velocities& A, const Values& x,
+                          const std::vector<int>& offset) const {
+    const Coordinate& c = coordinates_[j];
+    switch (c.kind) {
+      case Coordinate::GroundAxis: return A[c.body][1][c.axis];
+      case Coordinate::SliderOnParent:
+        return ~A[c.parent][0] * P.moment[j] + ~P.axis[j] * (A[c.body][1] - A[c.parent][1]) + r.sliderBias[j];
+      default: return x[SimTK::ConstrainedQIndex(offset[c.mobilizer] + c.q)];
+    }
   }
   // The generalized force f conjugate to coordinate c.
-  static void addInForce(const Coordinate& c, double f, const std::vector<int>& offset,
-                         SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>& bodyForcesInA,
-                         SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& qForces) {
-    if (c.axis >= 0) bodyForcesInA[c.body][1][c.axis] += f;
-    else qForces[SimTK::ConstrainedQIndex(offset[c.mobilizer] + c.q)] += f;
+  void addInForce(const Pos& P, size_t j, double f, const std::vector<int>& offset, Velocities& bodyForcesInA,
+                  Values& qForces) const {
+    const Coordinate& c = coordinates_[j];
+    switch (c.kind) {
+      case Coordinate::GroundAxis: bodyForcesInA[c.body][1][c.axis] += f; break;
+      case Coordinate::SliderOnParent:
+        bodyForcesInA[c.body][1] += f * P.axis[j];
+        bodyForcesInA[c.parent][1] -= f * P.axis[j];
+        bodyForcesInA[c.parent][0] += f * P.moment[j];
+        break;
+      default: qForces[SimTK::ConstrainedQIndex(offset[c.mobilizer] + c.q)] += f;
+    }
   }
-  template <class Get>
-  Eigen::MatrixXd nodes(Get get) const {
+  template <class Read>
+  Eigen::VectorXd readAll(Read read) const {
     Eigen::VectorXd x(coordinates_.size());
-    for (size_t j = 0; j < coordinates_.size(); ++j) x(j) = get(coordinates_[j]);
+    for (size_t j = 0; j < coordinates_.size(); ++j) x(static_cast<Eigen::Index>(j)) = read(coordinates_[j]);
+    return x;
+  }
+  Eigen::VectorXd positions(const SimTK::State& s, const Transforms* X = nullptr, const Values* x = nullptr) const {
+    return readAll([&](const Coordinate& c) { return readPosition(s, c, X, x); });
+  }
+  Eigen::VectorXd rates(const SimTK::State& s, const Pos& P, const Velocities* V = nullptr,
+                        const Values* x = nullptr) const {
+    Eigen::VectorXd xd(coordinates_.size());
+    for (size_t j = 0; j < coordinates_.size(); ++j) xd(static_cast<Eigen::Index>(j)) = readRate(s, P, j, V, x);
+    return xd;
+  }
+  // Node dofs (n x 6) from the coordinates.
+  Eigen::MatrixXd nodes(const Eigen::VectorXd& x) const {
     Eigen::MatrixXd q = Eigen::MatrixXd::Zero(n_, 6);
     for (int i = 0; i < n_; ++i)
       for (int dof : kRodDofs)
@@ -145,14 +253,10 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
   // and a spatial force (torque T, force F at C's origin) does the work of the
   // generalized forces Q_V = F.y, Q_W = F.z, Q_Gamma = T.z, Q_B = T.y', Q_phi = T.x''
   // (in Ground), the transpose of the same Jacobian.
-  struct StationDofs {
-    double V = 0, W = 0, phi = 0, B = 0, Gamma = 0;
-  };
-  template <class Get>
-  StationDofs stationDofs(Get get) const {
+  StationDofs stationDofs(const Eigen::VectorXd& x) const {
     auto value = [&](int dof) {
       double v = 0;
-      for (const Term& t : stationTerms_[dof]) v += t.c * get(coordinates_[t.coordinate]);
+      for (const Term& t : stationTerms_[dof]) v += t.c * x(t.coordinate);
       return v;
     };
     return {value(Uy), value(Uz), value(Rx), value(Ry), value(Rz)};
@@ -186,15 +290,14 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
                            r.phi * (w12 % a.x2);
     return {X_GS_.R() * al, X_GS_.R() * SimTK::Vec3(0, ra.V, ra.W)};
   }
-  void addInStationGeneralizedForces(const StationDofs& d, const SimTK::Vec3& T, const SimTK::Vec3& Fo,
-                                     const std::vector<int>& offset,
-                                     SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>& bodyForcesInA,
-                                     SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& qForces) const {
+  // Adds the generalized forces of a spatial force at C to the per-coordinate forces fx.
+  void addStationGeneralizedForces(const StationDofs& d, const SimTK::Vec3& T, const SimTK::Vec3& Fo,
+                                   Eigen::VectorXd& fx) const {
     const StationAxes a = axes(d);
     const SimTK::Rotation& R = X_GS_.R();
     const double Q[6] = {0, ~Fo * (R * SimTK::Vec3(0, 1, 0)), ~Fo * (R * a.z), ~T * (R * a.x2), ~T * (R * a.y1), ~T * (R * a.z)};
     for (int dof : {Uy, Uz, Rx, Ry, Rz})
-      for (const Term& t : stationTerms_[dof]) addInForce(coordinates_[t.coordinate], t.c * Q[dof], offset, bodyForcesInA, qForces);
+      for (const Term& t : stationTerms_[dof]) fx(t.coordinate) += t.c * Q[dof];
   }
 
   static double f(const CenterlineSample& smp, int field, const Eigen::MatrixXd& q, int order) {
@@ -219,50 +322,57 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
       << " m in the rod frame, last station " << s << " m)";
     throw std::runtime_error(o.str());
   }
-  struct Pos {
-    SimTK::Rotation R;   // R_AF
-    SimTK::Vec3 d;       // P - A, in A
-    SimTK::Vec3 X;       // R^T d
-    SimTK::Vec3 z;       // pin axis in A
-    Eigen::MatrixXd q;
-    CenterlineSample smp;
-    double s = 0;
-    SimTK::Transform X_AC;  // the pin's frame
-    StationDofs pin;        // its dofs, for a pin on a modal station
-  };
-  Pos position(const SimTK::Transform& X_AF, const SimTK::Transform& X_AC, Eigen::MatrixXd q) const {
-    Pos P;
+  // Everything the velocity, acceleration and force calls share at one
+  // configuration, computed once per Position stage in a lazy cache entry.
+  // Each field f of the centreline at the station s is linear in the
+  // coordinates x: f(x) = row[f][order] . x (order 0, 1, 2: value, d/ds,
+  // d2/ds2), so every velocity- and acceleration-level call (Simbody makes one
+  // per constraint-matrix column) is a few dot products.
+  void fillPosition(Pos& P, const SimTK::Transform& X_AF, const SimTK::Transform& X_AC, const Eigen::VectorXd& x) const {
     P.R = X_AF.R();
     P.d = X_AC * p_ - X_AF.p();
     P.X = ~P.R * P.d;
     P.z = X_AC.R() * axis_;
-    P.q = std::move(q);
+    P.q = nodes(x);
     P.s = solve(P.X[0], P.q, P.smp);
     P.X_AC = X_AC;
-    return P;
+    const Eigen::Index n = static_cast<Eigen::Index>(coordinates_.size());
+    for (int field = 0; field < 4; ++field) {
+      P.row[field].setZero(n, 3);
+      for (const CenterlineTerm& t : P.smp.terms[field])
+        for (const Term& c : terms_[t.node][t.dof]) {
+          P.row[field](c.coordinate, 0) += c.c * t.n;
+          P.row[field](c.coordinate, 1) += c.c * t.ds;
+          P.row[field](c.coordinate, 2) += c.c * t.dss;
+        }
+      for (int order = 0; order < 3; ++order) P.value[field][order] = P.row[field].col(order).dot(x);
+    }
   }
-  // Everything the velocity, acceleration and force calls share at one
-  // configuration, computed once per Position stage in a lazy cache entry.
   void realizeTopology(SimTK::State& s) const override {
     positionCache_ = getMatterSubsystem().allocateLazyCacheEntry(s, SimTK::Stage::Position, new SimTK::Value<Pos>());
     rateCache_ = getMatterSubsystem().allocateLazyCacheEntry(s, SimTK::Stage::Velocity, new SimTK::Value<Rates>());
     layout_.allocate(getMatterSubsystem(), s);
   }
-  // Rates of the rod's node dofs and of the pin (Velocity stage) and the pin's
-  // frame velocity in A.
-  struct Rates {
-    Eigen::MatrixXd qd;
-    SimTK::SpatialVec V_AC;
-    StationDofs pinRates;
-  };
   const Rates& ratesFromCache(const SimTK::State& s) const {
     const SimTK::SimbodyMatterSubsystem& matter = getMatterSubsystem();
     if (!matter.isCacheValueRealized(s, rateCache_)) {
       Rates& r = SimTK::Value<Rates>::updDowncast(matter.updCacheEntry(s, rateCache_)).upd();
-      r.qd = nodes(rateReader(s));
+      const Pos& P = positionFromState(s);
+      const Eigen::VectorXd xd = rates(s, P);
+      r.sliderBias.assign(coordinates_.size(), 0.0);
+      for (size_t j = 0; j < coordinates_.size(); ++j) {
+        const Coordinate& c = coordinates_[j];
+        if (c.kind != Coordinate::SliderOnParent) continue;
+        const SimTK::SpatialVec& VP = getBodyVelocityFromState(s, c.parent);
+        const SimTK::Vec3 d = getBodyTransformFromState(s, c.body).p() - getBodyTransformFromState(s, c.parent).p();
+        const SimTK::Vec3 wa = VP[0] % P.axis[j];
+        r.sliderBias[j] = ~(VP[0] % wa) * d + 2 * (~wa * (getBodyVelocityFromState(s, c.body)[1] - VP[1]));
+      }
+      for (int field = 0; field < 4; ++field)
+        for (int order = 0; order < 2; ++order) r.value[field][order] = P.row[field].col(order).dot(xd);
       if (station_) {
-        const StationDofs rd = stationDofs(rateReader(s));
-        r.V_AC = stationVelocity(positionFromState(s).pin, rd);
+        const StationDofs rd = stationDofs(xd);
+        r.V_AC = stationVelocity(P.pin, rd);
         r.pinRates = rd;
       } else {
         r.V_AC = getBodyVelocityFromState(s, pin_);
@@ -279,12 +389,22 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     const SimTK::SimbodyMatterSubsystem& matter = getMatterSubsystem();
     if (!matter.isCacheValueRealized(s, positionCache_)) {
       Pos& P = SimTK::Value<Pos>::updDowncast(matter.updCacheEntry(s, positionCache_)).upd();
+      const Eigen::VectorXd x = positions(s);
       if (station_) {
-        const StationDofs d = stationDofs(positionReader(s));
-        P = position(getBodyTransformFromState(s, root_), stationTransform(d), nodes(positionReader(s)));
+        const StationDofs d = stationDofs(x);
+        fillPosition(P, getBodyTransformFromState(s, root_), stationTransform(d), x);
         P.pin = d;
       } else {
-        P = position(getBodyTransformFromState(s, root_), getBodyTransformFromState(s, pin_), nodes(positionReader(s)));
+        fillPosition(P, getBodyTransformFromState(s, root_), getBodyTransformFromState(s, pin_), x);
+      }
+      P.axis.resize(coordinates_.size());
+      P.moment.resize(coordinates_.size());
+      for (size_t j = 0; j < coordinates_.size(); ++j) {
+        const Coordinate& c = coordinates_[j];
+        if (c.kind != Coordinate::SliderOnParent) continue;
+        const SimTK::Transform& X_AP = getBodyTransformFromState(s, c.parent);
+        P.axis[j] = X_AP.R() * c.x_P;
+        P.moment[j] = P.axis[j] % (getBodyTransformFromState(s, c.body).p() - X_AP.p());
       }
       matter.markCacheValueRealized(s, positionCache_);
     }
@@ -295,60 +415,60 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
   mutable detail::ConstrainedQLayout layout_;
 
   // ---- errors ------------------------------------------------------------
-  void calcPositionErrors(const SimTK::State& s, const SimTK::Array_<SimTK::Transform, SimTK::ConstrainedBodyIndex>& X_AB,
-                          const SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& cq,
+  // Position errors from Simbody's arrays (they may differ from the State's
+  // during projection), so the configuration is solved afresh here.
+  void calcPositionErrors(const SimTK::State& s, const Transforms& X_AB, const Values& cq,
                           SimTK::Array_<SimTK::Real>& perr) const override {
-    const auto read = reader(s, X_AB, cq);
-    const Pos P = position(X_AB[root_], station_ ? stationTransform(stationDofs(read)) : X_AB[pin_], nodes(read));
-    perr[0] = f(P.smp, F::V, P.q, 0) - P.X[1];
-    perr[1] = f(P.smp, F::W, P.q, 0) - P.X[2];
-    if (rotational_) perr[2] = f(P.smp, F::Beta, P.q, 0) - (~P.R * P.z)[0];
+    const Eigen::VectorXd x = positions(s, &X_AB, &cq);
+    Pos P;
+    fillPosition(P, X_AB[root_], station_ ? stationTransform(stationDofs(x)) : X_AB[pin_], x);
+    perr[0] = P.value[F::V][0] - P.X[1];
+    perr[1] = P.value[F::W][0] - P.X[2];
+    if (rotational_) perr[2] = P.value[F::Beta][0] - (~P.R * P.z)[0];
   }
 
-  void calcPositionDotErrors(const SimTK::State& s, const SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>& V_AB,
-                             const SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& cqd,
+  void calcPositionDotErrors(const SimTK::State& s, const Velocities& V_AB, const Values& cqd,
                              SimTK::Array_<SimTK::Real>& pverr) const override {
     const Pos& P = positionFromState(s);
     const SimTK::Vec3& wF = V_AB[root_][0];
-    const auto read = reader(s, V_AB, cqd);
-    const SimTK::SpatialVec V_AC = station_ ? stationVelocity(P.pin, stationDofs(read)) : V_AB[pin_];
+    const Eigen::VectorXd xd = rates(s, P, &V_AB, &cqd);
+    const SimTK::SpatialVec V_AC = station_ ? stationVelocity(P.pin, stationDofs(xd)) : V_AB[pin_];
     const SimTK::Vec3 dd = pinPointVelocity(P, V_AC) - V_AB[root_][1];
     const SimTK::Vec3 Xd = ~P.R * (dd - wF % P.d);
-    const Eigen::MatrixXd qd = nodes(read);
-    const double sd = (Xd[0] - f(P.smp, F::U, qd, 0)) / (1 + f(P.smp, F::U, P.q, 1));
-    pverr[0] = f(P.smp, F::V, P.q, 1) * sd + f(P.smp, F::V, qd, 0) - Xd[1];
-    pverr[1] = f(P.smp, F::W, P.q, 1) * sd + f(P.smp, F::W, qd, 0) - Xd[2];
+    auto rate = [&](int field) { return P.row[field].col(0).dot(xd); };
+    const double sd = (Xd[0] - rate(F::U)) / (1 + P.value[F::U][1]);
+    pverr[0] = P.value[F::V][1] * sd + rate(F::V) - Xd[1];
+    pverr[1] = P.value[F::W][1] * sd + rate(F::W) - Xd[2];
     if (rotational_) {
       const SimTK::Vec3 nd = ~P.R * ((V_AC[0] - wF) % P.z);
-      pverr[2] = f(P.smp, F::Beta, P.q, 1) * sd + f(P.smp, F::Beta, qd, 0) - nd[0];
+      pverr[2] = P.value[F::Beta][1] * sd + rate(F::Beta) - nd[0];
     }
   }
 
-  void calcPositionDotDotErrors(const SimTK::State& s, const SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>& A_AB,
-                                const SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& cqdd,
+  void calcPositionDotDotErrors(const SimTK::State& s, const Velocities& A_AB, const Values& cqdd,
                                 SimTK::Array_<SimTK::Real>& paerr) const override {
     const Pos& P = positionFromState(s);
     const SimTK::SpatialVec& VF = getBodyVelocityFromState(s, root_);
-    const Rates& rates = ratesFromCache(s);
-    const SimTK::SpatialVec& VC = rates.V_AC;
-    const auto read = reader(s, A_AB, cqdd);
-    const SimTK::SpatialVec A_AC = station_ ? stationAcceleration(P.pin, rates.pinRates, stationDofs(read)) : A_AB[pin_];
+    const Rates& r = ratesFromCache(s);
+    const SimTK::SpatialVec& VC = r.V_AC;
+    const std::vector<int>& offset = layout_.getOffsets(getMatterSubsystem(), s);
+    Eigen::VectorXd xdd(coordinates_.size());
+    for (size_t j = 0; j < coordinates_.size(); ++j)
+      xdd(static_cast<Eigen::Index>(j)) = readAcceleration(P, r, j, A_AB, cqdd, offset);
+    const SimTK::SpatialVec A_AC = station_ ? stationAcceleration(P.pin, r.pinRates, stationDofs(xdd)) : A_AB[pin_];
     const SimTK::Vec3& wF = VF[0];
     const SimTK::Vec3& alF = A_AB[root_][0];
-    const SimTK::Vec3 r = P.X_AC.R() * p_;
+    const SimTK::Vec3 rp = P.X_AC.R() * p_;
     const SimTK::Vec3 dd = pinPointVelocity(P, VC) - VF[1];
-    const SimTK::Vec3 ddd = A_AC[1] + A_AC[0] % r + VC[0] % (VC[0] % r) - A_AB[root_][1];
+    const SimTK::Vec3 ddd = A_AC[1] + A_AC[0] % rp + VC[0] % (VC[0] % rp) - A_AB[root_][1];
     const SimTK::Vec3 Xd = ~P.R * (dd - wF % P.d);
     const SimTK::Vec3 Xdd = ~P.R * (ddd - alF % P.d - 2 * (wF % dd) + wF % (wF % P.d));
-    const Eigen::MatrixXd& qd = rates.qd;
-    const Eigen::MatrixXd qdd = nodes(read);
-    const double us = f(P.smp, F::U, P.q, 1);
-    const double sd = (Xd[0] - f(P.smp, F::U, qd, 0)) / (1 + us);
-    const double sdd = (Xdd[0] - f(P.smp, F::U, qdd, 0) - f(P.smp, F::U, P.q, 2) * sd * sd -
-                        2 * f(P.smp, F::U, qd, 1) * sd) / (1 + us);
+    auto accel = [&](int field) { return P.row[field].col(0).dot(xdd); };
+    const double us = P.value[F::U][1];
+    const double sd = (Xd[0] - r.value[F::U][0]) / (1 + us);
+    const double sdd = (Xdd[0] - accel(F::U) - P.value[F::U][2] * sd * sd - 2 * r.value[F::U][1] * sd) / (1 + us);
     auto second = [&](int field) {
-      return f(P.smp, field, P.q, 2) * sd * sd + 2 * f(P.smp, field, qd, 1) * sd +
-             f(P.smp, field, P.q, 1) * sdd + f(P.smp, field, qdd, 0);
+      return P.value[field][2] * sd * sd + 2 * r.value[field][1] * sd + P.value[field][1] * sdd + accel(field);
     };
     paerr[0] = second(F::V) - Xdd[1];
     paerr[1] = second(F::W) - Xdd[2];
@@ -363,39 +483,35 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
   }
 
   void addInPositionConstraintForces(const SimTK::State& s, const SimTK::Array_<SimTK::Real>& lambda,
-                                     SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>& bodyForcesInA,
-                                     SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& qForces) const override {
+                                     Velocities& bodyForcesInA, Values& qForces) const override {
     const Pos& P = positionFromState(s);
-    const double k = 1 / (1 + f(P.smp, F::U, P.q, 1));
+    const double k = 1 / (1 + P.value[F::U][1]);
     const int fields[3] = {F::V, F::W, F::Beta};
     const int m = rotational_ ? 3 : 2;
     SimTK::Vec3 c(0);
     for (int i = 0; i < m; ++i) {
-      c[0] += lambda[i] * f(P.smp, fields[i], P.q, 1) * k;
+      c[0] += lambda[i] * P.value[fields[i]][1] * k;
       if (i < 2) c[i + 1] -= lambda[i];
     }
     const SimTK::Vec3 fA = P.R * c;
-    const std::vector<int>& offset = layout_.getOffsets(getMatterSubsystem(), s);
     addInStationForce(s, root_, P.X, -fA, bodyForcesInA);
     const SimTK::Vec3 t = rotational_ ? SimTK::Vec3(P.z % P.R.x()) : SimTK::Vec3(0);
     if (rotational_) addInBodyTorque(s, root_, lambda[2] * t, bodyForcesInA);
+    // Generalized forces on the coordinates: lambda_i (N^f - f_s/(1+u_s) N^u) . (dof map).
+    Eigen::VectorXd fx = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(coordinates_.size()));
+    for (int i = 0; i < m; ++i)
+      fx += lambda[i] * (P.row[fields[i]].col(0) - (P.value[fields[i]][1] * k) * P.row[F::U].col(0));
     if (station_) {
       const SimTK::Vec3 T = (P.X_AC.R() * p_) % fA - (rotational_ ? lambda[2] : 0.0) * t;
-      addInStationGeneralizedForces(P.pin, T, fA, offset, bodyForcesInA, qForces);
+      addStationGeneralizedForces(P.pin, T, fA, fx);
     } else {
       addInStationForce(s, pin_, p_, fA, bodyForcesInA);
       if (rotational_) addInBodyTorque(s, pin_, -lambda[2] * t, bodyForcesInA);
     }
-    Eigen::MatrixXd coef = Eigen::MatrixXd::Zero(n_, 6);
-    for (int i = 0; i < m; ++i) {
-      for (const CenterlineTerm& t : P.smp.terms[fields[i]]) coef(t.node, t.dof) += lambda[i] * t.n;
-      const double r = f(P.smp, fields[i], P.q, 1) * k;
-      for (const CenterlineTerm& t : P.smp.terms[F::U]) coef(t.node, t.dof) -= lambda[i] * r * t.n;
-    }
-    for (int i = 0; i < n_; ++i)
-      for (int dof : kRodDofs)
-        if (coef(i, dof) != 0)
-          for (const Term& t : terms_[i][dof]) addInForce(coordinates_[t.coordinate], t.c * coef(i, dof), offset, bodyForcesInA, qForces);
+    const std::vector<int>& offset = layout_.getOffsets(getMatterSubsystem(), s);
+    for (size_t j = 0; j < coordinates_.size(); ++j)
+      if (fx(static_cast<Eigen::Index>(j)) != 0)
+        addInForce(P, j, fx(static_cast<Eigen::Index>(j)), offset, bodyForcesInA, qForces);
   }
 
   SlidingJointState calcState(const SimTK::State& s) const {
@@ -403,16 +519,15 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     SlidingJointState out;
     out.station = P.s;
     out.pinInRod = P.X;
-    out.errors[0] = f(P.smp, F::V, P.q, 0) - P.X[1];
-    out.errors[1] = f(P.smp, F::W, P.q, 0) - P.X[2];
-    out.errors[2] = rotational_ ? f(P.smp, F::Beta, P.q, 0) - (~P.R * P.z)[0] : 0.0;
+    out.errors[0] = P.value[F::V][0] - P.X[1];
+    out.errors[1] = P.value[F::W][0] - P.X[2];
+    out.errors[2] = rotational_ ? P.value[F::Beta][0] - (~P.R * P.z)[0] : 0.0;
     if (s.getSystemStage() >= SimTK::Stage::Velocity) {
       const SimTK::SpatialVec& VF = getBodyVelocityFromState(s, root_);
       const Rates& rates = ratesFromCache(s);
       const SimTK::Vec3 dd = pinPointVelocity(P, rates.V_AC) - VF[1];
       const SimTK::Vec3 Xd = ~P.R * (dd - VF[0] % P.d);
-      const Eigen::MatrixXd& qd = rates.qd;
-      out.stationRate = (Xd[0] - f(P.smp, F::U, qd, 0)) / (1 + f(P.smp, F::U, P.q, 1));
+      out.stationRate = (Xd[0] - rates.value[F::U][0]) / (1 + P.value[F::U][1]);
     }
     return out;
   }

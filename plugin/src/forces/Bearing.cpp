@@ -22,15 +22,17 @@ class Bearing::Impl : public SimTK::Force::Custom::Implementation {
  public:
   Impl(NodeLink node, SimTK::MobilizedBody housing, SimTK::Transform X_HB, bool toGround,
        Eigen::Matrix2d K, Eigen::Matrix2d C)
-      : node_(std::move(node)), housing_(std::move(housing)), X_HB_(X_HB), toGround_(toGround),
+      : node_(std::move(node)), links_({node_}), housing_(std::move(housing)), X_HB_(X_HB), toGround_(toGround),
         K_(K), C_(C) {}
+  void realizeTopology(SimTK::State& s) const override { links_.allocate(s); }
 
   // r = p_N - p_Bo in Ground, and the bearing frame's orientation in Ground.
   void kinematics(const SimTK::State& s, Eigen::Vector2d* d, Eigen::Vector2d* ddot,
                   SimTK::Vec3* p_GN) const {
     if (node_.isModal()) {  // a modal shaft's bearings are to Ground (checked at construction)
-      if (d) *d << node_.getQ(s, Uy), node_.getQ(s, Uz);
-      if (ddot) *ddot << node_.getU(s, Uy), node_.getU(s, Uz);
+      const ResolvedNodeLink& n = links_.resolve(s)[0];
+      if (d) *d << n.getQ(s.getQ(), Uy), n.getQ(s.getQ(), Uz);
+      if (ddot) *ddot << n.getU(s.getU(), Uy), n.getU(s.getU(), Uz);
       return;
     }
     const SimTK::Transform X_GB = housing_.getBodyTransform(s) * X_HB_;
@@ -55,8 +57,9 @@ class Bearing::Impl : public SimTK::Force::Custom::Implementation {
     if (node_.isModal()) {  // to Ground: d = (V, W), forces on the node's dofs (NodeLink.h)
       kinematics(s, &d, &dd, nullptr);
       const Eigen::Vector2d F = -(K_ * d + C_ * dd);
-      node_.addForce(s, Uy, F(0), mobilityForces);
-      node_.addForce(s, Uz, F(1), mobilityForces);
+      const ResolvedNodeLink& n = links_.resolve(s)[0];
+      n.addForce(Uy, F(0), mobilityForces);
+      n.addForce(Uz, F(1), mobilityForces);
       return;
     }
     SimTK::Vec3 pN;
@@ -82,6 +85,7 @@ class Bearing::Impl : public SimTK::Force::Custom::Implementation {
   }
 
   NodeLink node_;
+  NodeLinkSet links_;  // node_, resolved per State for the modal path
   SimTK::MobilizedBody housing_;
   SimTK::Transform X_HB_;
   bool toGround_;

@@ -88,21 +88,24 @@ double GearMeshParameters::calcTransmissionErrorRate(double t) const {
 class GearMesh::Impl : public SimTK::Force::Custom::Implementation {
  public:
   Impl(NodeLink g1, NodeLink g2, GearMeshParameters p)
-      : g1_(std::move(g1)), g2_(std::move(g2)), p_(std::move(p)), h_(p_.calcH()) {}
+      : g1_(std::move(g1)), g2_(std::move(g2)), links_({g1_, g2_}), p_(std::move(p)), h_(p_.calcH()) {}
+  void realizeTopology(SimTK::State& s) const override { links_.allocate(s); }
 
   Eigen::Matrix<double, 6, 1> q(const SimTK::State& s) const {
     Eigen::Matrix<double, 6, 1> x;
+    const std::vector<ResolvedNodeLink>& g = links_.resolve(s);
     for (int i = 0; i < 3; ++i) {
-      x(i) = g1_.getQ(s, kMeshDofs[i]);
-      x(3 + i) = g2_.getQ(s, kMeshDofs[i]);
+      x(i) = g[0].getQ(s.getQ(), kMeshDofs[i]);
+      x(3 + i) = g[1].getQ(s.getQ(), kMeshDofs[i]);
     }
     return x;
   }
   Eigen::Matrix<double, 6, 1> qdot(const SimTK::State& s) const {
     Eigen::Matrix<double, 6, 1> x;
+    const std::vector<ResolvedNodeLink>& g = links_.resolve(s);
     for (int i = 0; i < 3; ++i) {
-      x(i) = g1_.getU(s, kMeshDofs[i]);
-      x(3 + i) = g2_.getU(s, kMeshDofs[i]);
+      x(i) = g[0].getU(s.getU(), kMeshDofs[i]);
+      x(3 + i) = g[1].getU(s.getU(), kMeshDofs[i]);
     }
     return x;
   }
@@ -119,9 +122,10 @@ class GearMesh::Impl : public SimTK::Force::Custom::Implementation {
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
     const double f = force(s);
+    const std::vector<ResolvedNodeLink>& g = links_.resolve(s);
     for (int i = 0; i < 3; ++i) {
-      g1_.addForce(s, kMeshDofs[i], -h_(i) * f, mobilityForces);
-      g2_.addForce(s, kMeshDofs[i], -h_(3 + i) * f, mobilityForces);
+      g[0].addForce(kMeshDofs[i], -h_(i) * f, mobilityForces);
+      g[1].addForce(kMeshDofs[i], -h_(3 + i) * f, mobilityForces);
     }
   }
 
@@ -131,6 +135,7 @@ class GearMesh::Impl : public SimTK::Force::Custom::Implementation {
   }
 
   NodeLink g1_, g2_;
+  NodeLinkSet links_;  // g1_, g2_ resolved per State
   GearMeshParameters p_;
   Eigen::Matrix<double, 6, 1> h_;
 };

@@ -8,36 +8,40 @@ namespace flexmech {
 class ShaftElasticForce::Impl : public SimTK::Force::Custom::Implementation {
  public:
   Impl(std::vector<NodeLink> nodes, std::vector<Matrix12> K, std::string name)
-      : nodes_(std::move(nodes)), K_(std::move(K)), name_(std::move(name)) {}
+      : nodes_(std::move(nodes)), links_(nodes_), K_(std::move(K)), name_(std::move(name)) {}
+  void realizeTopology(SimTK::State& s) const override { links_.allocate(s); }
 
   Eigen::Matrix<double, 12, 1> elementVector(const SimTK::State& s, int e) const {
     Eigen::Matrix<double, 12, 1> q;
-    const NodeLink& a = nodes_[e];
-    const NodeLink& b = nodes_[e + 1];
+    const std::vector<ResolvedNodeLink>& nodes = links_.resolve(s);
+    const ResolvedNodeLink& a = nodes[e];
+    const ResolvedNodeLink& b = nodes[e + 1];
+    const SimTK::Vector& x = s.getQ();
     for (int d = 0; d < kDofsPerNode; ++d) {
       if (d == Rx) continue;
-      q(d) = a.getQ(s, d);
-      q(kDofsPerNode + d) = b.getQ(s, d);
+      q(d) = a.getQ(x, d);
+      q(kDofsPerNode + d) = b.getQ(x, d);
     }
     // Twist from the difference of the spin angles (see the header).
     q(Rx) = 0;
-    q(kDofsPerNode + Rx) = b.getQ(s, Rx) - a.getQ(s, Rx);
+    q(kDofsPerNode + Rx) = b.getQ(x, Rx) - a.getQ(x, Rx);
     return q;
   }
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
+    const std::vector<ResolvedNodeLink>& nodes = links_.resolve(s);
     for (int e = 0; e < static_cast<int>(K_.size()); ++e) {
       const Eigen::Matrix<double, 12, 1> f = -(K_[e] * elementVector(s, e));
       for (int d = 0; d < kDofsPerNode; ++d) {
         if (d == Rx) continue;
-        nodes_[e].addForce(s, d, f(d), mobilityForces);
-        nodes_[e + 1].addForce(s, d, f(kDofsPerNode + d), mobilityForces);
+        nodes[e].addForce(d, f(d), mobilityForces);
+        nodes[e + 1].addForce(d, f(kDofsPerNode + d), mobilityForces);
       }
       // The twist coordinate t = phi_b - phi_a: dU/dphi_b = dU/dt, dU/dphi_a = -dU/dt.
       const double torque = f(kDofsPerNode + Rx);
-      nodes_[e + 1].addForce(s, Rx, torque, mobilityForces);
-      nodes_[e].addForce(s, Rx, -torque, mobilityForces);
+      nodes[e + 1].addForce(Rx, torque, mobilityForces);
+      nodes[e].addForce(Rx, -torque, mobilityForces);
     }
   }
 
@@ -84,6 +88,7 @@ class ShaftElasticForce::Impl : public SimTK::Force::Custom::Implementation {
 
  private:
   std::vector<NodeLink> nodes_;
+  NodeLinkSet links_;  // nodes_, resolved per State
   std::vector<Matrix12> K_;
   std::string name_;
 };

@@ -8,17 +8,19 @@ namespace flexmech {
 
 class Unbalance::Impl : public SimTK::Force::Custom::Implementation {
  public:
-  Impl(NodeLink node, double me, double phase) : node_(std::move(node)), me_(me), phase_(phase) {}
+  Impl(NodeLink node, double me, double phase) : links_({std::move(node)}), me_(me), phase_(phase) {}
+  void realizeTopology(SimTK::State& s) const override { links_.allocate(s); }
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector& mobilityForces) const override {
-    const double angle = node_.getQ(s, Rx) + phase_, rate = node_.getU(s, Rx);
-    node_.addForce(s, Uy, me_ * rate * rate * std::cos(angle), mobilityForces);
-    node_.addForce(s, Uz, me_ * rate * rate * std::sin(angle), mobilityForces);
+    const ResolvedNodeLink& n = links_.resolve(s)[0];
+    const double angle = n.getQ(s.getQ(), Rx) + phase_, rate = n.getU(s.getU(), Rx);
+    n.addForce(Uy, me_ * rate * rate * std::cos(angle), mobilityForces);
+    n.addForce(Uz, me_ * rate * rate * std::sin(angle), mobilityForces);
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
  private:
-  NodeLink node_;
+  NodeLinkSet links_;
   double me_, phase_;
 };
 

@@ -136,8 +136,12 @@ const char* toString(NodeCoordinates coordinates);
 /// Element-layer dofs (Dofs.h) a node of this kind carries, in Dofs.h order.
 std::vector<int> carriedDofs(NodeCoordinates coordinates);
 
-/// How a Paper5 node removes the Bushing's axial coordinate.
-enum class Paper5Mobilizer { FunctionBased, BushingWithLockedAxial };
+/// How a Paper5 node removes the Bushing's axial coordinate: Custom (default) is
+/// the Bushing's kinematics without it, written out (bodies/NodeMobilizer.h in the
+/// sources); FunctionBased the same kinematics from Simbody's generic function-based
+/// mobilizer (about 1.5x dearer per node, kept for comparison); BushingWithLockedAxial
+/// a Bushing whose axial coordinate a constraint holds at zero (about 3x dearer).
+enum class Paper5Mobilizer { Custom, FunctionBased, BushingWithLockedAxial };
 
 struct ShaftDisk {
   int node = 0;
@@ -153,7 +157,7 @@ struct ShaftDescription {
   NodeCoordinates coordinates = NodeCoordinates::Paper5;       ///< every node's default
   std::vector<std::pair<int, NodeCoordinates>> nodeCoordinates;  ///< per-node overrides
   MassRepresentation mass = MassRepresentation::RigidHalfElements;
-  Paper5Mobilizer paper5Mobilizer = Paper5Mobilizer::FunctionBased;
+  Paper5Mobilizer paper5Mobilizer = Paper5Mobilizer::Custom;
   BeamRepresentation representation = BeamRepresentation::Nodes;
   ModalOptions modal;                       ///< Modal only
   std::vector<int> modalInterfaceNodes;     ///< Modal: nodes where forces act (static corrections)

@@ -17,7 +17,14 @@ All flexmech mobilizers have qdot = u, so the same map serves speeds, and a
 generalized force f on dof d enters the mobility forces as sign[d] f on the
 body's mobility and c_k f on each carrier: the map is linear, its transpose
 carries forces.
+
+NodeLink's own getQ/getU/addForce go through MobilizedBody's per-coordinate
+accessors, which look the mobilizer up in the State on every call. Force elements
+evaluated at every integrator stage use NodeLinkSet instead: the links resolved
+once per State into flat q and u indices (ResolvedNodeLink), so each evaluation
+is a few multiply-adds on State::getQ()/getU() and on the mobility forces.
 */
+#include <array>
 #include <vector>
 
 #include "flexmech/SimbodyHeaders.h"
@@ -68,6 +75,60 @@ struct NodeLink {
     for (const ModalTerm& t : modal[dof])
       t.carrier.applyOneMobilityForce(s, SimTK::MobilizerUIndex(t.mobility), t.coefficient * f, mobilityForces);
   }
+};
+
+/// One coordinate of a resolved link: dof += c * q[q], its rate c * u[u], and a
+/// force f on the dof adds c * f to mobilityForces[u]. Flat State indices.
+struct ResolvedCoordinate {
+  SimTK::QIndex q;
+  SimTK::UIndex u;
+  double c = 0;
+};
+
+/// A NodeLink resolved against a State's coordinate layout (Stage::Model fixes it).
+class ResolvedNodeLink {
+ public:
+  ResolvedNodeLink() = default;
+  ResolvedNodeLink(const NodeLink& link, const SimTK::State& s);
+  double getQ(const SimTK::Vector& q, int dof) const {
+    double v = 0;
+    for (const ResolvedCoordinate& c : dofs_[dof]) v += c.c * q[c.q];
+    return v;
+  }
+  double getU(const SimTK::Vector& u, int dof) const {
+    double v = 0;
+    for (const ResolvedCoordinate& c : dofs_[dof]) v += c.c * u[c.u];
+    return v;
+  }
+  void addForce(int dof, double f, SimTK::Vector& mobilityForces) const {
+    for (const ResolvedCoordinate& c : dofs_[dof]) mobilityForces[c.u] += c.c * f;
+  }
+  const std::vector<ResolvedCoordinate>& getCoordinates(int dof) const { return dofs_[dof]; }
+
+ private:
+  std::array<std::vector<ResolvedCoordinate>, 6> dofs_;
+};
+
+/// The node links one force element reads, with their resolved form kept in
+/// each State (a lazy cache entry of the matter subsystem, allocated by
+/// allocate() from the element's realizeTopology and filled on first use after
+/// Stage::Instance). Two States, or two threads, never share a resolution.
+class NodeLinkSet {
+ public:
+  NodeLinkSet() = default;
+  explicit NodeLinkSet(std::vector<NodeLink> links);
+  /// Call from realizeTopology of the element that owns the set.
+  void allocate(SimTK::State& s) const;
+  /// The resolved links, in the order given (State realized through Stage::Instance).
+  const std::vector<ResolvedNodeLink>& resolve(const SimTK::State& s) const;
+  const NodeLink& operator[](size_t i) const { return links_[i]; }
+  size_t size() const { return links_.size(); }
+
+ private:
+  std::vector<NodeLink> links_;
+  SimTK::MobilizedBody anchor_;  // any body of the links: the way to their matter subsystem
+  // Set once by realizeTopology: an index into every State's cache, not State data.
+  mutable SimTK::CacheEntryIndex cache_;
 };
 
 }  // namespace flexmech

@@ -64,9 +64,19 @@ held still came out 4.7 % stiff at 16 elements, and exact to 0.1 % with a node
 at the joint (test_QuickReturnMechanism). The in-plane support (v only) shows
 no such effect (0.004 % mid-element).
 
-Constrained bodies: the rod's root body (frame F) and the pin body; constrained
-mobilizers: every coordinate the rod's node dofs read (node bodies, or a modal
-rod's carriers: NodeLink.h), since s can reach any element.
+Constrained bodies: the rod's root body (frame F) and the pin body, plus every
+coordinate the rod's node dofs read (node bodies, or a modal rod's carriers:
+NodeLink.h), since s can reach any element. Node-body coordinates are read as
+constrained mobilizers; modal carriers as constrained bodies (a carrier on
+Ground along a Ground axis: that coordinate of its origin; a Slider carrier on
+the rocker: its origin's offset from the rocker's along the slider axis, and a
+force on the coordinate as equal and opposite body forces). Simbody converts
+each constrained mobilizer's forces and reads its coordinates through
+per-mobilizer look-ups in every column of the constraint matrix; the body form
+avoids that. The per-configuration work (the station, and each centreline
+field as a row over the coordinates) is computed once per Position stage, so
+the velocity- and acceleration-level calls are dot products (measured gain:
+validation/reports/work_precision/bench_step_lean.md).
 
 Pin on a modal shaft's station (the second constructor). A modal shaft has no
 body at its nodes (FlexibleShaft.h); the pin's frame C then moves with the

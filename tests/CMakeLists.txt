@@ -52,6 +52,10 @@ set_tests_properties(FlexmechPlot.MakesPngsFromCsv PROPERTIES LABELS "python;no-
 flexmech_add_simbody_test(test_RotorModal flexmech_validation_support)
 flexmech_add_simbody_test(test_GearMesh)
 flexmech_add_test(test_SimulationRunner)
+# The implicit generalized-alpha stepper (issue 14): order, energy, joint residual,
+# Newton failures, the stiff node rod.
+flexmech_add_test(test_GeneralizedAlphaStepper flexmech_scene)
+target_compile_definitions(test_GeneralizedAlphaStepper PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 flexmech_add_test(test_QuickReturnGeometry)
 flexmech_add_test(test_RodCenterline)
 flexmech_add_simbody_test(test_FlexibleRod)

@@ -218,14 +218,17 @@ nlohmann::json runRecord(const Common& c, const SceneDocument& doc, const SceneM
                           {"realizations", s.realizations},
                           {"q_projections", s.qProjections},
                           {"u_projections", s.uProjections},
-                          {"projection_failures", s.projectionFailures}};
+                          {"projection_failures", s.projectionFailures},
+                          {"newton_iterations", s.newtonIterations},
+                          {"jacobian_evaluations", s.jacobianEvaluations}};
+  if (integ.isGeneralizedAlpha()) record["integrator"]["rho_inf"] = integ.rhoInf;
   // Every row's time ends a step, so a fixed step beyond the output interval is
   // cut to it: the record says which step was used, not only which was asked for.
   if (integ.fixedStep > 0) {
-    // rk4-fixed splits each interval into equal steps (SimulationRunner); Simbody's
+    // rk4-fixed and generalized-alpha split each interval into equal steps (SimulationRunner); Simbody's
     // integrators step by fixed_step and shorten the one that meets an output time.
     const double interval = model.getRunSettings().outputInterval;
-    const double used = integ.isHandRolledRk4() ? interval / std::max(1.0, std::ceil(interval / integ.fixedStep - 1e-9))
+    const double used = integ.isSteppedByRunner() ? interval / std::max(1.0, std::ceil(interval / integ.fixedStep - 1e-9))
                                                 : std::min(integ.fixedStep, interval);
     record["integrator"]["fixed_step_used_s"] = used;
     if (integ.fixedStep > interval)

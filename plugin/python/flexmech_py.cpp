@@ -80,6 +80,8 @@ py::dict statisticsDict(const IntegratorStatistics& s) {
   d["q_projections"] = s.qProjections;
   d["u_projections"] = s.uProjections;
   d["projection_failures"] = s.projectionFailures;
+  d["newton_iterations"] = s.newtonIterations;
+  d["jacobian_evaluations"] = s.jacobianEvaluations;
   return d;
 }
 

@@ -1,2 +1,2 @@
-target_sources(flexmech PRIVATE IntegratorSettings.cpp ProgressBar.cpp SimulationRunner.cpp VtkSeriesWriter.cpp
+target_sources(flexmech PRIVATE GeneralizedAlphaStepper.cpp IntegratorSettings.cpp ProgressBar.cpp SimulationRunner.cpp VtkSeriesWriter.cpp
                                PolylineDecorations.cpp)

@@ -12,7 +12,7 @@ namespace flexmech {
 const std::vector<std::string>& IntegratorSettings::getTypeNames() {
   static const std::vector<std::string> names{"rk-merson", "rk-feldberg", "rk3",          "rk2",
                                               "cpodes",    "verlet",      "semi-explicit-euler2",
-                                              "explicit-euler", "rk4-fixed"};
+                                              "explicit-euler", "rk4-fixed", "generalized-alpha"};
   return names;
 }
 
@@ -36,6 +36,9 @@ void IntegratorSettings::validate() const {
   if (orderLimit < 0 || orderLimit > 5) bad("order_limit", orderLimit, "0 (default) or 1 to 5");
   if (orderLimit != 0 && type != "cpodes") bad("order_limit", orderLimit, "0 unless the type is cpodes");
   if (type == "rk4-fixed" && fixedStep <= 0) bad("fixed_step", fixedStep, "positive for rk4-fixed");
+  if (type == "generalized-alpha" && fixedStep <= 0) bad("fixed_step", fixedStep, "positive for generalized-alpha");
+  if (!(rhoInf >= 0 && rhoInf <= 1)) bad("rho_inf", rhoInf, "in [0, 1] (the spectral radius at infinite step)");
+  if (newtonIterationLimit < 1) bad("newton_iteration_limit", newtonIterationLimit, "at least 1");
 }
 
 std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system, const IntegratorSettings& s) {

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "flexmech/SimbodyHeaders.h"
+#include "flexmech/run/GeneralizedAlphaStepper.h"
 #include "flexmech/run/ProgressBar.h"
 
 namespace flexmech {
@@ -153,11 +154,20 @@ RunResult runSimulation(const SimTK::MultibodySystem& system, const SimTK::State
   SimTK::State s = initial;
   std::unique_ptr<SimTK::Integrator> integ;
   std::unique_ptr<SimTK::TimeStepper> stepper;
+  std::unique_ptr<GeneralizedAlphaStepper> alpha;
   try {
     if (settings.integrator.isHandRolledRk4()) {
       system.realize(s, SimTK::Stage::Time);
       system.prescribe(s);
       system.project(s, settings.integrator.constraintTolerance);
+    } else if (settings.integrator.isGeneralizedAlpha()) {
+      GeneralizedAlphaOptions o;
+      o.rhoInf = settings.integrator.rhoInf;
+      o.accuracy = settings.integrator.accuracy;
+      o.constraintTolerance = settings.integrator.constraintTolerance;
+      o.newtonIterationLimit = settings.integrator.newtonIterationLimit;
+      alpha = std::make_unique<GeneralizedAlphaStepper>(system, o);
+      alpha->initialize(s, result.statistics);
     } else {
       integ = makeIntegrator(system, settings.integrator);
       stepper = std::make_unique<SimTK::TimeStepper>(system, *integ);
@@ -211,8 +221,10 @@ RunResult runSimulation(const SimTK::MultibodySystem& system, const SimTK::State
         } else {
           const double span = target - s.getTime();
           const long n = std::max(1L, static_cast<long>(std::ceil(span / settings.integrator.fixedStep - 1e-9)));
-          for (long i = 0; i < n && !(i % kCpuCheckSteps == 0 && overCpuLimit()); ++i)
-            stepRk4(system, s, span / n, settings.integrator.constraintTolerance, result.statistics);
+          for (long i = 0; i < n && !(i % kCpuCheckSteps == 0 && overCpuLimit()); ++i) {
+            if (alpha) alpha->step(s, span / n, result.statistics);
+            else stepRk4(system, s, span / n, settings.integrator.constraintTolerance, result.statistics);
+          }
         }
       }
       if (result.failure.empty()) {

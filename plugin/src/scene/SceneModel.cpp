@@ -261,6 +261,17 @@ SceneModel::SceneModel(const SceneDocument& document, ScenePurpose purpose)
     throw integrator.makeError("order_limit", "applies to type 'cpodes' only (type is '" + integ.type + "')");
   if (integ.isHandRolledRk4() && integ.fixedStep <= 0)
     throw integrator.makeError("fixed_step", "missing: type 'rk4-fixed' needs a positive fixed_step [s]");
+  if (integ.isGeneralizedAlpha() && integ.fixedStep <= 0)
+    throw integrator.makeError("fixed_step", "missing: type 'generalized-alpha' needs a positive fixed_step [s]");
+  // As order_limit: a value other than the default says the user expects an effect,
+  // which only generalized-alpha gives.
+  const double rhoDefault = IntegratorSettings().rhoInf;
+  integ.rhoInf = integrator.getNumber("rho_inf", rhoDefault);
+  if (!(integ.rhoInf >= 0 && integ.rhoInf <= 1))
+    throw integrator.makeError("rho_inf", "must be in [0, 1] (the spectral radius at infinite step; got " +
+                                              format(integ.rhoInf) + ")");
+  if (integ.rhoInf != rhoDefault && !integ.isGeneralizedAlpha())
+    throw integrator.makeError("rho_inf", "applies to type 'generalized-alpha' only (type is '" + integ.type + "')");
   withContext(integrator, "type", [&] { integ.validate(); });
   const SceneTable run = root.getTable("run");
   run.requireOnly(keysOf("run"));

@@ -255,13 +255,21 @@ std::vector<TableSpec> makeTables() {
   t.push_back(table(
       "integrator", "The time integrator (IntegratorSettings.h).",
       {choice("type", {"rk-merson", "rk-feldberg", "rk3", "rk2", "cpodes", "verlet", "semi-explicit-euler2",
-                       "explicit-euler", "rk4-fixed"},
-              "\"rk-merson\"", "Simbody's integrators, or the hand-rolled fixed-step RK4"),
-       number("accuracy", "", {1e-14, 1, false, true}, "1e-6", "relative accuracy", "1e-6"),
+                       "explicit-euler", "rk4-fixed", "generalized-alpha"},
+              "\"rk-merson\"",
+              "Simbody's integrators, the hand-rolled fixed-step RK4, or the implicit fixed-step "
+              "generalized-alpha (GeneralizedAlphaStepper.h)"),
+       number("accuracy", "", {1e-14, 1, false, true}, "1e-6",
+              "relative accuracy (generalized-alpha: its Newton tolerance)", "1e-6"),
        number("constraint_tolerance", "", {1e-15, 1, false, true}, "1e-8", "constraint tolerance", "1e-8"),
-       number("fixed_step", "s", nonNegative(), "0", "a fixed step (0: variable; required for rk4-fixed)", "1e-5"),
+       number("fixed_step", "s", nonNegative(), "0",
+              "a fixed step (0: variable; required for rk4-fixed and generalized-alpha)", "1e-5"),
        number("max_step", "s", nonNegative(), "0", "the largest step (0: no bound)", "1e-4"),
-       integer("order_limit", closed(0, 5), "0", "cpodes only: the highest order (0: the integrator's own, 5)", "0")}));
+       integer("order_limit", closed(0, 5), "0", "cpodes only: the highest order (0: the integrator's own, 5)", "0"),
+       number("rho_inf", "", closed(0, 1), "0.9",
+              "generalized-alpha only: spectral radius at infinite step (1: no numerical damping; 0: the "
+              "highest modes removed in one step)",
+              "0.9")}));
   t.push_back(table("run", "Duration and output.",
                     {number("duration", "s", positive(1e5), "required", "simulated time", "0.2"),
                      number("output_interval", "s", positive(), "required",

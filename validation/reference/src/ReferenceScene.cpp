@@ -389,7 +389,7 @@ const std::vector<ReferenceKeyException>& getReferenceKeyExceptions() {
     // Refused where it matters, at drive.type = "constant-torque" (the drive's model).
     k.push_back({"drive", "torque", U::Noted, "used by a constant-torque drive only, which the reference has not"});
     k.push_back({"shafts[]", "origin", U::Noted, "placement only"});
-    for (const char* key : {"accuracy", "constraint_tolerance", "max_step", "order_limit"})
+    for (const char* key : {"accuracy", "constraint_tolerance", "max_step", "order_limit", "rho_inf"})
       k.push_back({"integrator", key, U::Noted, integrator});
     k.push_back({"run", "cpu_limit", U::Noted, "the Simbody run's CPU limit; the reference runs to the end"});
     for (const char* key : {"kind", "shaft", "station", "dof", "rate", "name", "quantity", "frame", "pair"})

@@ -64,6 +64,11 @@ constexpr int kCpuCheckSteps = 50;
 struct IntegratorStatistics {
   long stepsAttempted = 0, stepsTaken = 0, errorTestFailures = 0, convergenceTestFailures = 0;
   long realizations = 0, qProjections = 0, uProjections = 0, projectionFailures = 0;
+  /// generalized-alpha only (0 otherwise): Newton iterations over the run, and
+  /// Jacobians formed by finite differences (each costs nY realizations, counted in
+  /// realizations). convergenceTestFailures counts its Newton solves that did not
+  /// converge with an old Jacobian and were retried with a fresh one.
+  long newtonIterations = 0, jacobianEvaluations = 0;
 };
 
 struct RunResult {

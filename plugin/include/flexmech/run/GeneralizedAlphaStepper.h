@@ -1,0 +1,140 @@
+#pragma once
+/** @file
+An implicit, second-order, A-stable fixed-step integrator of the project's own:
+the generalized-alpha method for first-order systems (Jansen, Whiting & Hulbert,
+"A generalized-alpha method for integrating the filtered Navier-Stokes equations
+with a stabilized finite element method", CMAME 190 (2000) 305-319), applied to
+Simbody's full state y = Y = (q, u, z) with f = Simbody's constrained derivative
+(realize Time, prescribe, realize Acceleration, getYDot), as rk4-fixed is
+(SimulationRunner.cpp). Scene: [integrator] type = "generalized-alpha",
+fixed_step (required), rho_inf, accuracy (the Newton tolerance), constraint_tolerance.
+
+Equations (one step from t_n to t_{n+1} = t_n + h; v = ydot is the method's own
+rate variable, carried from step to step, not re-evaluated from f):
+
+    y_{n+1}       = y_n + h v_n + h gamma (v_{n+1} - v_n)
+    v_{n+alpha_m} = v_n + alpha_m (v_{n+1} - v_n)
+    y_{n+alpha_f} = y_n + alpha_f (y_{n+1} - y_n),   t_{n+alpha_f} = t_n + alpha_f h
+    residual      R(v_{n+1}) = v_{n+alpha_m} - f(t_{n+alpha_f}, y_{n+alpha_f}) = 0
+
+    alpha_m = (3 - rho_inf) / (2 (1 + rho_inf)),  alpha_f = 1 / (1 + rho_inf),
+    gamma   = 1/2 + alpha_m - alpha_f
+
+rho_inf in [0, 1] is the spectral radius of the amplification matrix as
+h*|lambda| -> infinity. gamma = 1/2 + alpha_m - alpha_f gives second order for any
+rho_inf; alpha_m >= alpha_f >= 1/2 gives A-stability (unconditional stability on
+y' = lambda y, Re lambda <= 0). rho_inf = 1: alpha_m = alpha_f = gamma = 1/2, the
+trapezoidal rule (no numerical dissipation: an undamped linear oscillator keeps
+its energy, its phase lags by about (h omega)^2 / 12 per radian). rho_inf = 0:
+alpha_m = 3/2, alpha_f = gamma = 1, modes with h*omega >> 1 are annihilated.
+
+Newton (modified): the unknown is v_{n+1}, started at v_n. Each iteration solves
+
+    (alpha_m I - alpha_f gamma h J) dv = -R,   J = df/dy
+
+with J formed by forward differences of f at (t_n, y_n), column j perturbed by
+sqrt(eps) * max(|y_j|, scale_j, 1e-6) (one realization per column, nY in all), and
+LU-factored by SimTK::FactorLU. J is kept across steps and refreshed (a) at the
+first step, (b) every jacobianRefreshSteps steps, (c) after a step whose Newton
+contraction rate exceeded kSlowContraction (0.9: convergence nearly stalled), and (d) when
+a solve with the kept J does not converge: the step is then retried from its start
+with a fresh J. A change of h refactors the iteration matrix from the kept J.
+
+Convergence: the correction of y_{n+1}, dy = h gamma dv, measured state by state
+against the state's own scale, |dy_i| / scale_i (maximum over i), where scale_i is
+the largest |y_i| seen so far in the run or in the iterate (at least kScaleFloor = 1e-9 in the
+state's SI unit: m, rad, m/s, rad/s, or a z's own unit; Simbody's unit weights
+(State::getUWeights) are 1 for every flexmech body, so they carry no scale). The
+solve has converged when theta / (1 - theta) * ||dy|| <= accuracy, theta being the
+observed contraction rate ||dy_k|| / ||dy_{k-1}|| (for the first iteration of a
+step, the last rate of the previous step; 1 at the start, which forces a second
+iteration). theta >= 1 (divergence) or newtonIterationLimit iterations without
+convergence fail the attempt; a failure with a fresh J throws std::runtime_error
+naming the time, the step, the iterations and the last correction and residual.
+The state is then given back as it was at t_n; the runner turns the exception into a
+failure of the run that keeps the rows written so far.
+
+After each step: realize(Time), prescribe, then System::projectQ and projectU to
+constraintTolerance in the infinity norm (rk4-fixed calls System::project, whose RMS
+norm lets the largest of m constraint errors reach sqrt(m) times the tolerance). The projection moves y_{n+1}; v_{n+1} is
+kept (the index-1 formulation with projection: the drift that projection removes
+is of the order of the step's truncation error).
+
+Cost per step: (Newton iterations) realizations, typically 1-2 for a nearly
+linear system with a current J, plus, at a refresh, nY + 1 realizations and one
+LU of an nY x nY matrix (O(nY^3)). The statistics (IntegratorStatistics) count
+steps, realizations, Newton iterations, convergence failures (retries with a fresh
+J) and Jacobian evaluations.
+
+Assumptions: f is smooth enough over a step for second order (a kink, e.g. the
+sliding joint crossing a node, costs local accuracy, not stability); the step is
+fixed by the caller (no error estimate). The stepper holds the method's history
+(v_n, J, its LU, the scales) for the one State it steps: one stepper per run.
+*/
+#include "flexmech/SimbodyHeaders.h"
+#include "flexmech/run/SimulationRunner.h"
+
+namespace flexmech {
+
+struct GeneralizedAlphaOptions {
+  double rhoInf = 0.9;               ///< spectral radius at infinite step, [0, 1]
+  double accuracy = 1e-6;            ///< Newton tolerance on ||dy|| (relative to each state's scale)
+  double constraintTolerance = 1e-8; ///< every constraint error after every step
+  int newtonIterationLimit = 10;     ///< per attempt
+  int jacobianRefreshSteps = 50;     ///< J is refreshed at least this often [steps]
+  /// Throws std::invalid_argument naming the option and its value.
+  void validate() const;
+};
+
+class GeneralizedAlphaStepper {
+ public:
+  /// Convergence slower than this (theta) refreshes J at the next step. High: on the
+  /// coupled scene J goes stale within a few steps (shafts spinning 0.01 rad per
+  /// 1e-4 s step, gear mesh stiffness changing with the tooth contact), and a refresh
+  /// costs nY + 1 realizations (175 there) against one per extra iteration; measured
+  /// over 0.02 s at h = 1e-4 s: 0.5 -> 40 refreshes, 1.41 s CPU; 0.9 -> 18, 0.82 s.
+  static constexpr double kSlowContraction = 0.9;
+  /// The smallest scale of a state in the convergence test (SI units).
+  static constexpr double kScaleFloor = 1e-9;
+
+  GeneralizedAlphaStepper(const SimTK::System& system, const GeneralizedAlphaOptions& options);
+
+  /// Makes `state` consistent (realize Time, prescribe, project) and sets v_0 = f(t_0, y_0).
+  void initialize(SimTK::State& state, IntegratorStatistics& stats);
+  /// Advances `state` (the one given to initialize) by h [s]; throws std::runtime_error
+  /// when the Newton solve does not converge even with a fresh Jacobian.
+  void step(SimTK::State& state, double h, IntegratorStatistics& stats);
+
+  double getAlphaM() const { return alphaM_; }
+  double getAlphaF() const { return alphaF_; }
+  double getGamma() const { return gamma_; }
+  const GeneralizedAlphaOptions& getOptions() const { return options_; }
+
+ private:
+  // f(t, y): the state is set to (t, y), prescribed, realized through Acceleration.
+  const SimTK::Vector& evaluate(SimTK::State& s, double t, const SimTK::Vector& y, IntegratorStatistics& stats) const;
+  void formJacobian(SimTK::State& s, double t, const SimTK::Vector& y, IntegratorStatistics& stats);
+  void factor(double h);
+  // One Newton solve from (t0, y0, v_) with the current J; returns whether it
+  // converged, with v1 the solution and the last norms for a message.
+  bool solve(SimTK::State& s, double t0, const SimTK::Vector& y0, double h, SimTK::Vector& v1, int& iterations,
+             double& correction, double& residual, IntegratorStatistics& stats);
+  double calcCorrectionNorm(const SimTK::Vector& dy, const SimTK::Vector& y1) const;
+  // projectQ then projectU to constraintTolerance in the infinity norm.
+  void project(SimTK::State& s) const;
+
+  const SimTK::System& system_;
+  GeneralizedAlphaOptions options_;
+  double alphaM_, alphaF_, gamma_;
+  // The method's history for the State it steps (not a cache of any State).
+  SimTK::Vector v_;       // v_n [units of y per s]
+  SimTK::Vector scale_;   // largest |y_i| so far, >= kScaleFloor
+  SimTK::Matrix jacobian_;
+  SimTK::FactorLU lu_;
+  double factoredStep_ = 0;  // h of lu_ (0: none)
+  bool haveJacobian_ = false, jacobianFresh_ = false, refreshNext_ = false;
+  long stepsSinceJacobian_ = 0;
+  double lastTheta_ = 1;  // contraction rate used for the first iteration's test
+};
+
+}  // namespace flexmech

@@ -1,0 +1,211 @@
+#include "flexmech/run/GeneralizedAlphaStepper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace flexmech {
+
+void GeneralizedAlphaOptions::validate() const {
+  auto bad = [](const std::string& what, double v, const std::string& rule) {
+    std::ostringstream out;
+    out << "generalized-alpha: " << what << " must be " << rule << " (got " << v << ")";
+    throw std::invalid_argument(out.str());
+  };
+  if (!(rhoInf >= 0 && rhoInf <= 1)) bad("rho_inf", rhoInf, "in [0, 1]");
+  if (!(accuracy > 0 && accuracy < 1)) bad("accuracy", accuracy, "in (0, 1)");
+  if (!(constraintTolerance > 0 && constraintTolerance < 1)) bad("constraint_tolerance", constraintTolerance, "in (0, 1)");
+  if (newtonIterationLimit < 1) bad("newton_iteration_limit", newtonIterationLimit, "at least 1");
+  if (jacobianRefreshSteps < 1) bad("jacobian_refresh_steps", jacobianRefreshSteps, "at least 1");
+}
+
+GeneralizedAlphaStepper::GeneralizedAlphaStepper(const SimTK::System& system, const GeneralizedAlphaOptions& options)
+    : system_(system), options_(options) {
+  options_.validate();
+  const double rho = options_.rhoInf;
+  alphaM_ = (3 - rho) / (2 * (1 + rho));
+  alphaF_ = 1 / (1 + rho);
+  gamma_ = 0.5 + alphaM_ - alphaF_;
+}
+
+const SimTK::Vector& GeneralizedAlphaStepper::evaluate(SimTK::State& s, double t, const SimTK::Vector& y,
+                                                       IntegratorStatistics& stats) const {
+  s.setTime(t);
+  s.updY() = y;
+  system_.realize(s, SimTK::Stage::Time);
+  system_.prescribe(s);
+  system_.realize(s, SimTK::Stage::Acceleration);
+  ++stats.realizations;
+  return s.getYDot();
+}
+
+void GeneralizedAlphaStepper::project(SimTK::State& s) const {
+  // Every constraint error within the tolerance (infinity norm): System::project's
+  // RMS norm leaves the largest of a joint's errors up to sqrt(m) times above it.
+  SimTK::ProjectOptions o(SimTK::ProjectOptions::UseInfinityNorm);
+  o.setRequiredAccuracy(options_.constraintTolerance);
+  SimTK::ProjectResults results;
+  SimTK::Vector noErrorEstimate;
+  system_.realize(s, SimTK::Stage::Position);
+  system_.projectQ(s, noErrorEstimate, o, results);
+  system_.realize(s, SimTK::Stage::Velocity);
+  system_.projectU(s, noErrorEstimate, o, results);
+}
+
+void GeneralizedAlphaStepper::initialize(SimTK::State& s, IntegratorStatistics& stats) {
+  system_.realize(s, SimTK::Stage::Time);
+  system_.prescribe(s);
+  project(s);
+  ++stats.qProjections;
+  ++stats.uProjections;
+  const SimTK::Vector y0 = s.getY();
+  v_ = evaluate(s, s.getTime(), y0, stats);
+  scale_.resize(y0.size());
+  for (int i = 0; i < y0.size(); ++i) scale_[i] = std::max(std::abs(y0[i]), kScaleFloor);
+  haveJacobian_ = jacobianFresh_ = false;
+  factoredStep_ = 0;
+  lastTheta_ = 1;
+}
+
+void GeneralizedAlphaStepper::formJacobian(SimTK::State& s, double t, const SimTK::Vector& y,
+                                           IntegratorStatistics& stats) {
+  const int n = y.size();
+  const SimTK::Vector f0 = evaluate(s, t, y, stats);
+  jacobian_.resize(n, n);
+  SimTK::Vector yp = y;
+  const double root = std::sqrt(std::numeric_limits<double>::epsilon());
+  for (int j = 0; j < n; ++j) {
+    // The state's own scale keeps the perturbation meaningful for a coordinate
+    // passing zero; the 1e-6 floor keeps it above roundoff for one that has not moved.
+    const double delta = root * std::max({std::abs(y[j]), scale_[j], 1e-6});
+    yp[j] = y[j] + delta;
+    const double d = yp[j] - y[j];  // the perturbation actually represented
+    const SimTK::Vector& fp = evaluate(s, t, yp, stats);
+    for (int i = 0; i < n; ++i) jacobian_(i, j) = (fp[i] - f0[i]) / d;
+    yp[j] = y[j];
+  }
+  ++stats.jacobianEvaluations;
+  haveJacobian_ = jacobianFresh_ = true;
+  refreshNext_ = false;
+  stepsSinceJacobian_ = 0;
+  factoredStep_ = 0;
+}
+
+void GeneralizedAlphaStepper::factor(double h) {
+  const int n = jacobian_.nrow();
+  SimTK::Matrix m = (-alphaF_ * gamma_ * h) * jacobian_;
+  for (int i = 0; i < n; ++i) m(i, i) += alphaM_;
+  lu_.factor(m);
+  if (lu_.isSingular()) {
+    std::ostringstream out;
+    out << "generalized-alpha: the iteration matrix alpha_m I - alpha_f gamma h J is singular (h = " << h
+        << " s, first zero pivot at state " << lu_.getSingularIndex() << ")";
+    throw std::runtime_error(out.str());
+  }
+  factoredStep_ = h;
+}
+
+double GeneralizedAlphaStepper::calcCorrectionNorm(const SimTK::Vector& dy, const SimTK::Vector& y1) const {
+  double norm = 0;
+  for (int i = 0; i < dy.size(); ++i) norm = std::max(norm, std::abs(dy[i]) / std::max(scale_[i], std::abs(y1[i])));
+  return norm;
+}
+
+bool GeneralizedAlphaStepper::solve(SimTK::State& s, double t0, const SimTK::Vector& y0, double h, SimTK::Vector& v1,
+                                    int& iterations, double& correction, double& residual,
+                                    IntegratorStatistics& stats) {
+  const double tf = t0 + alphaF_ * h;
+  v1 = v_;  // predictor: the rate of the last step
+  double previous = 0, theta = lastTheta_, worstTheta = 0;
+  SimTK::Vector dv;
+  for (iterations = 1; iterations <= options_.newtonIterationLimit; ++iterations) {
+    ++stats.newtonIterations;
+    const SimTK::Vector y1 = y0 + h * v_ + (h * gamma_) * (v1 - v_);
+    const SimTK::Vector yf = y0 + alphaF_ * (y1 - y0);
+    const SimTK::Vector& f = evaluate(s, tf, yf, stats);
+    const SimTK::Vector r = v_ + alphaM_ * (v1 - v_) - f;
+    residual = 0;
+    for (int i = 0; i < r.size(); ++i) residual = std::max(residual, std::abs(r[i]));
+    if (!std::isfinite(residual)) return false;
+    lu_.solve(SimTK::Vector(-r), dv);
+    v1 += dv;
+    correction = calcCorrectionNorm((h * gamma_) * dv, y1);
+    if (iterations > 1) {
+      theta = previous > 0 ? correction / previous : 0;
+      worstTheta = std::max(worstTheta, theta);
+      if (theta >= 1) return false;  // diverging
+    }
+    previous = correction;
+    // The error left after this correction is about theta / (1 - theta) of it.
+    if (correction == 0 || (theta < 1 && theta / (1 - theta) * correction <= options_.accuracy)) {
+      if (iterations > 1) lastTheta_ = std::max(theta, 1e-2);
+      if (worstTheta > kSlowContraction) refreshNext_ = true;
+      return true;
+    }
+  }
+  iterations = options_.newtonIterationLimit;
+  return false;
+}
+
+void GeneralizedAlphaStepper::step(SimTK::State& s, double h, IntegratorStatistics& stats) {
+  if (!(h > 0) || !std::isfinite(h)) {
+    std::ostringstream out;
+    out << "generalized-alpha: the step must be positive (got " << h << " s)";
+    throw std::invalid_argument(out.str());
+  }
+  if (v_.size() != s.getNY()) throw std::logic_error("generalized-alpha: step() before initialize()");
+  const double t0 = s.getTime();
+  const SimTK::Vector y0 = s.getY();
+  ++stats.stepsAttempted;
+  try {
+    if (!haveJacobian_ || refreshNext_ || stepsSinceJacobian_ >= options_.jacobianRefreshSteps)
+      formJacobian(s, t0, y0, stats);
+    SimTK::Vector v1;
+    int iterations = 0;
+    double correction = 0, residual = 0;
+    for (;;) {
+      // The iteration matrix only steers Newton: steps that differ by rounding (the
+      // runner splits each output interval) keep its LU.
+      if (!(std::abs(factoredStep_ - h) <= 1e-6 * h)) factor(h);
+      if (solve(s, t0, y0, h, v1, iterations, correction, residual, stats)) break;
+      ++stats.convergenceTestFailures;
+      if (jacobianFresh_) {
+        std::ostringstream out;
+        out.precision(9);
+        out << "generalized-alpha: the Newton solve did not converge at t = " << t0 << " s (step h = " << h
+            << " s, " << iterations << " iterations with a fresh Jacobian, limit " << options_.newtonIterationLimit
+            << "): last correction " << correction << " (relative to the states' scales; tolerance "
+            << options_.accuracy << "), residual " << residual
+            << " (largest |v_{n+alpha_m} - f|); a smaller fixed_step may help";
+        throw std::runtime_error(out.str());
+      }
+      // An old Jacobian may be what failed: start the step again with a fresh one.
+      formJacobian(s, t0, y0, stats);
+      lastTheta_ = 1;
+    }
+    s.setTime(t0 + h);
+    s.updY() = y0 + h * v_ + (h * gamma_) * (v1 - v_);
+    system_.realize(s, SimTK::Stage::Time);
+    system_.prescribe(s);
+    project(s);
+    v_ = v1;
+  } catch (...) {
+    // The evaluations leave trial states in `s`: a failure gives back the state the
+    // step started from, so the run's failure names that time and keeps that state.
+    s.setTime(t0);
+    s.updY() = y0;
+    system_.realize(s, SimTK::Stage::Time);
+    throw;
+  }
+  jacobianFresh_ = false;
+  ++stepsSinceJacobian_;
+  ++stats.stepsTaken;
+  ++stats.qProjections;
+  ++stats.uProjections;
+  const SimTK::Vector& y = s.getY();
+  for (int i = 0; i < y.size(); ++i) scale_[i] = std::max(scale_[i], std::abs(y[i]));
+}
+
+}  // namespace flexmech

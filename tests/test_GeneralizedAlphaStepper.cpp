@@ -310,12 +310,15 @@ struct SceneRun {
   RunResult result;
   std::vector<double> t, v, residual;
 };
-SceneRun runUncoupled(const IntegratorSettings& integrator, double duration) {
-  const scene::SceneModel scene(scene::SceneDocument::load((kExamples / "paper_uncoupled.toml").string()));
+SceneRun runUncoupled(const IntegratorSettings& integrator, double duration, int elements = 6,
+                      double interval = 1e-4) {
+  scene::SceneDocument doc = scene::SceneDocument::load((kExamples / "paper_uncoupled.toml").string());
+  doc.applyOverride("mechanism.rod.elements=" + std::to_string(elements));
+  const scene::SceneModel scene(doc);
   RunSettings settings = scene.getRunSettings();
   settings.integrator = integrator;
   settings.duration = duration;
-  settings.outputInterval = 1e-4;
+  settings.outputInterval = interval;
   settings.showProgress = false;
   const QuickReturnMechanism* m = &scene.getMechanism();
   std::ostringstream csv;
@@ -355,4 +358,49 @@ TEST(GeneralizedAlphaStepper, HoldsTheSlidingJointOnTheUncoupledScene) {
   double peak = 0;
   for (const double v : r.v) peak = std::max(peak, std::abs(v));
   EXPECT_GT(peak, 1e-5);
+}
+
+TEST(GeneralizedAlphaStepper, StiffNodeRodRunsTenTimesAboveTheExplicitLimit) {
+  // The uncoupled scene with a 24-element node rod: its top modes are at 2.4e5 rad/s
+  // (validation/reports/work_precision/stiff_modes.csv), so classical RK4 is stable
+  // only below h = 2.83 / 2.4e5 = 1.2e-5 s. Shown here: rk4-fixed at 1.25e-5 s blows
+  // up within the window (the run fails, keeping its rows). Generalized-alpha at
+  // 1.2e-4 s (h omega_max = 28, ten times RK4's limit) runs stably, holds the joint,
+  // and its tip v agrees with RK-Merson at accuracy 1e-7 within 1e-2 of the peak over
+  // 5 ms: its error is the second-order phase error of the rod's first mode
+  // (omega_1 ~ 1e3 rad/s, h omega_1 = 0.12), (h omega_1)^2 / 12 = 1.2e-3 per radian
+  // over omega_1 t = 5 rad, i.e. at most 6e-3 of the free vibration's amplitude.
+  const double window = 0.005;
+  IntegratorSettings rk4;
+  rk4.type = "rk4-fixed";
+  rk4.fixedStep = 1.25e-5;
+  const SceneRun unstable = runUncoupled(rk4, window, 24);
+  EXPECT_FALSE(unstable.result.completed);
+  EXPECT_LT(unstable.result.endTime, window);
+  EXPECT_GT(unstable.result.rowsWritten, 1);
+  EXPECT_EQ(unstable.t.size(), static_cast<size_t>(unstable.result.rowsWritten));  // rows kept
+  // The growing rod leaves the sliding joint's station solve without a solution: the
+  // joint reports its Newton solve's non-convergence and the run fails on it (issue 14:
+  // never a station that did not converge).
+  EXPECT_NE(unstable.result.failure.find("sliding joint: the station where the pin meets the rod did not converge"),
+            std::string::npos)
+      << unstable.result.failure;
+
+  IntegratorSettings merson;
+  merson.accuracy = 1e-7;
+  const SceneRun ref = runUncoupled(merson, window, 24, 1.2e-4);
+  ASSERT_TRUE(ref.result.completed) << ref.result.failure;
+  const SceneRun alpha = runUncoupled(alphaIntegrator(1.2e-4), window, 24, 1.2e-4);
+  ASSERT_TRUE(alpha.result.completed) << alpha.result.failure;
+  ASSERT_EQ(alpha.t.size(), ref.t.size());
+  EXPECT_LT(alpha.result.statistics.stepsTaken * 5, ref.result.statistics.stepsTaken);
+  double peak = 0, error = 0;
+  for (size_t i = 0; i < ref.t.size(); ++i) {
+    ASSERT_NEAR(alpha.t[i], ref.t[i], 1e-12);
+    peak = std::max(peak, std::abs(ref.v[i]));
+    error = std::max(error, std::abs(alpha.v[i] - ref.v[i]));
+    EXPECT_LE(alpha.residual[i], alphaIntegrator(1.2e-4).constraintTolerance) << "t = " << alpha.t[i];
+  }
+  EXPECT_GT(peak, 1e-5);
+  EXPECT_LT(error, 1e-2 * peak) << "peak " << peak;
 }

@@ -296,3 +296,34 @@ TEST(SlidingJoint, NodeCrossingCostIsSmall) {
   EXPECT_LE(plain.worstResidual, 1e-8);
   EXPECT_LT(nearSmooth, 2 * awaySmooth + 0.5);
 }
+
+TEST(SlidingJoint, StationSolveThatDoesNotConvergeIsAnError) {
+  // Issue 14: the joint's Newton solve for the station s with s + u(s) = X must not
+  // be used when it has not converged. NaN axial displacements of the rod (its
+  // rotations finite, so Simbody's own checks pass) make it run out of iterations:
+  // realizing the state throws naming the joint, the pin's position and the last
+  // station, never returning a station. (In a run the runner turns this into a
+  // failure keeping its rows: test_GeneralizedAlphaStepper,
+  // StiffNodeRodRunsTenTimesAboveTheExplicitLimit, where RK4 above its stability
+  // limit blows the rod up and the joint reports it.)
+  fm::QuickReturnOptions o;
+  o.rod = fm::RodDescription::paper(6);
+  Scene sc(o);
+  SimTK::State bad = sc.state;
+  for (int n = 1; n < sc.mech->getRod().getNumNodes(); ++n)
+    sc.mech->getRod().setNodeDisplacement(bad, n, fm::Ux, SimTK::NaN);
+  try {
+    sc.system.realize(bad, SimTK::Stage::Acceleration);
+    ADD_FAILURE() << "NaN coordinates accepted";
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("sliding joint: the station where the pin meets the rod did not converge (pin at x = "),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("last station"), std::string::npos) << what;
+  }
+  // The same state with finite displacements realizes (the check is not the error).
+  SimTK::State good = sc.state;
+  for (int n = 1; n < sc.mech->getRod().getNumNodes(); ++n) sc.mech->getRod().setNodeDisplacement(good, n, fm::Ux, 1e-5);
+  EXPECT_NO_THROW(sc.system.realize(good, SimTK::Stage::Acceleration));
+}

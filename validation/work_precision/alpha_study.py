@@ -66,7 +66,9 @@ def main(argv):
         print(f"{scene}: reference cpu {ref['cpu']:.3g} s, {ref['steps']} steps, peak {peak:.6g} m", flush=True)
         runs = [(lab, ov, None) for lab, ov in EXPLICIT.get(scene, [])]
         runs += [(f"generalized-alpha rho {rho:g} h {h:g}",
-                  ['integrator.type="generalized-alpha"', f"integrator.fixed_step={h}", f"integrator.rho_inf={rho}"], h)
+                  ['integrator.type="generalized-alpha"', f"integrator.fixed_step={h}", f"integrator.rho_inf={rho}"]
+                  # every output time ends a step: rows no closer than the step
+                  + ([f"run.output_interval={h}"] if h > 1e-4 else []), h)
                  for h in steps]
         for label, ov, h in runs:
             out = os.path.join(work, f"{scene}_" + label.replace(" ", "_"))

@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace flexmech {
 
@@ -64,30 +65,77 @@ void GeneralizedAlphaStepper::initialize(SimTK::State& s, IntegratorStatistics& 
   v_ = evaluate(s, s.getTime(), y0, stats);
   scale_.resize(y0.size());
   for (int i = 0; i < y0.size(); ++i) scale_[i] = std::max(std::abs(y0[i]), kScaleFloor);
-  haveJacobian_ = jacobianFresh_ = false;
+  haveJacobian_ = jacobianFresh_ = jacobianFull_ = false;
+  pattern_.clear();
+  groups_.clear();
+  refreshesSinceFull_ = 0;
   factoredStep_ = 0;
   lastTheta_ = 1;
 }
 
 void GeneralizedAlphaStepper::formJacobian(SimTK::State& s, double t, const SimTK::Vector& y,
-                                           IntegratorStatistics& stats) {
+                                           IntegratorStatistics& stats, bool full) {
   const int n = y.size();
   const SimTK::Vector f0 = evaluate(s, t, y, stats);
-  jacobian_.resize(n, n);
-  SimTK::Vector yp = y;
   const double root = std::sqrt(std::numeric_limits<double>::epsilon());
-  for (int j = 0; j < n; ++j) {
-    // The state's own scale keeps the perturbation meaningful for a coordinate
-    // passing zero; the 1e-6 floor keeps it above roundoff for one that has not moved.
-    const double delta = root * std::max({std::abs(y[j]), scale_[j], 1e-6});
-    yp[j] = y[j] + delta;
-    const double d = yp[j] - y[j];  // the perturbation actually represented
-    const SimTK::Vector& fp = evaluate(s, t, yp, stats);
-    for (int i = 0; i < n; ++i) jacobian_(i, j) = (fp[i] - f0[i]) / d;
-    yp[j] = y[j];
+  // The state's own scale keeps the perturbation meaningful for a coordinate
+  // passing zero; the 1e-6 floor keeps it above roundoff for one that has not moved.
+  auto perturbation = [&](int j) { return root * std::max({std::abs(y[j]), scale_[j], 1e-6}); };
+  full = full || pattern_.size() != static_cast<size_t>(n) || refreshesSinceFull_ + 1 >= kFullJacobianEvery;
+  SimTK::Vector yp = y;
+  if (full) {
+    jacobian_.resize(n, n);
+    for (int j = 0; j < n; ++j) {
+      yp[j] = y[j] + perturbation(j);
+      const double d = yp[j] - y[j];  // the perturbation actually represented
+      const SimTK::Vector& fp = evaluate(s, t, yp, stats);
+      for (int i = 0; i < n; ++i) jacobian_(i, j) = (fp[i] - f0[i]) / d;
+      yp[j] = y[j];
+    }
+    // The pattern: every entry ever seen non-zero (a coupling that vanishes at one
+    // state, e.g. a velocity term at rest, is kept once it has shown).
+    pattern_.resize(n);
+    for (int j = 0; j < n; ++j) {
+      std::vector<int>& rows = pattern_[j];
+      for (int i = 0; i < n; ++i)
+        if (jacobian_(i, j) != 0 && !std::binary_search(rows.begin(), rows.end(), i))
+          rows.insert(std::upper_bound(rows.begin(), rows.end(), i), i);
+    }
+    // Greedy colouring: columns that share no row are perturbed together.
+    groups_.clear();
+    std::vector<std::vector<char>> used;
+    for (int j = 0; j < n; ++j) {
+      size_t c = 0;
+      for (; c < groups_.size(); ++c) {
+        bool free = true;
+        for (const int i : pattern_[j])
+          if (used[c][i]) { free = false; break; }
+        if (free) break;
+      }
+      if (c == groups_.size()) {
+        groups_.emplace_back();
+        used.emplace_back(n, 0);
+      }
+      groups_[c].push_back(j);
+      for (const int i : pattern_[j]) used[c][i] = 1;
+    }
+    refreshesSinceFull_ = 0;
+  } else {
+    jacobian_ = 0;
+    for (const std::vector<int>& group : groups_) {
+      for (const int j : group) yp[j] = y[j] + perturbation(j);
+      const SimTK::Vector& fp = evaluate(s, t, yp, stats);
+      for (const int j : group) {
+        const double d = yp[j] - y[j];
+        for (const int i : pattern_[j]) jacobian_(i, j) = (fp[i] - f0[i]) / d;
+        yp[j] = y[j];
+      }
+    }
+    ++refreshesSinceFull_;
   }
   ++stats.jacobianEvaluations;
   haveJacobian_ = jacobianFresh_ = true;
+  jacobianFull_ = full;
   refreshNext_ = false;
   stepsSinceJacobian_ = 0;
   factoredStep_ = 0;
@@ -108,9 +156,14 @@ void GeneralizedAlphaStepper::factor(double h) {
 }
 
 double GeneralizedAlphaStepper::calcCorrectionNorm(const SimTK::Vector& dy, const SimTK::Vector& y1) const {
-  double norm = 0;
-  for (int i = 0; i < dy.size(); ++i) norm = std::max(norm, std::abs(dy[i]) / std::max(scale_[i], std::abs(y1[i])));
-  return norm;
+  // RMS (as CVODE's and Hairer's codes): one state near its floor scale does not
+  // make the contraction estimate jump between iterations as the largest one did.
+  double sum = 0;
+  for (int i = 0; i < dy.size(); ++i) {
+    const double r = dy[i] / std::max(scale_[i], std::abs(y1[i]));
+    sum += r * r;
+  }
+  return std::sqrt(sum / std::max(1, dy.size()));
 }
 
 bool GeneralizedAlphaStepper::solve(SimTK::State& s, double t0, const SimTK::Vector& y0, double h, SimTK::Vector& v1,
@@ -161,7 +214,7 @@ void GeneralizedAlphaStepper::step(SimTK::State& s, double h, IntegratorStatisti
   ++stats.stepsAttempted;
   try {
     if (!haveJacobian_ || refreshNext_ || stepsSinceJacobian_ >= options_.jacobianRefreshSteps)
-      formJacobian(s, t0, y0, stats);
+      formJacobian(s, t0, y0, stats, false);
     SimTK::Vector v1;
     int iterations = 0;
     double correction = 0, residual = 0;
@@ -171,7 +224,7 @@ void GeneralizedAlphaStepper::step(SimTK::State& s, double h, IntegratorStatisti
       if (!(std::abs(factoredStep_ - h) <= 1e-6 * h)) factor(h);
       if (solve(s, t0, y0, h, v1, iterations, correction, residual, stats)) break;
       ++stats.convergenceTestFailures;
-      if (jacobianFresh_) {
+      if (jacobianFresh_ && jacobianFull_) {
         std::ostringstream out;
         out.precision(9);
         out << "generalized-alpha: the Newton solve did not converge at t = " << t0 << " s (step h = " << h
@@ -181,8 +234,9 @@ void GeneralizedAlphaStepper::step(SimTK::State& s, double h, IntegratorStatisti
             << " (largest |v_{n+alpha_m} - f|); a smaller fixed_step may help";
         throw std::runtime_error(out.str());
       }
-      // An old Jacobian may be what failed: start the step again with a fresh one.
-      formJacobian(s, t0, y0, stats);
+      // An old Jacobian may be what failed, or a coupling the pattern had not seen:
+      // start the step again with a fresh one (a full one after a fresh coloured one).
+      formJacobian(s, t0, y0, stats, jacobianFresh_);
       lastTheta_ = 1;
     }
     s.setTime(t0 + h);

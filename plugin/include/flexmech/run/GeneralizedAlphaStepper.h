@@ -71,6 +71,8 @@ sliding joint crossing a node, costs local accuracy, not stability); the step is
 fixed by the caller (no error estimate). The stepper holds the method's history
 (v_n, J, its LU, the scales) for the one State it steps: one stepper per run.
 */
+#include <vector>
+
 #include "flexmech/SimbodyHeaders.h"
 #include "flexmech/run/SimulationRunner.h"
 
@@ -94,6 +96,8 @@ class GeneralizedAlphaStepper {
   /// costs nY + 1 realizations (175 there) against one per extra iteration; measured
   /// over 0.02 s at h = 1e-4 s: 0.5 -> 40 refreshes, 1.41 s CPU; 0.9 -> 18, 0.82 s.
   static constexpr double kSlowContraction = 0.9;
+  /// One Jacobian refresh in this many is full (re-learns the pattern).
+  static constexpr int kFullJacobianEvery = 8;
   /// The smallest scale of a state in the convergence test (SI units).
   static constexpr double kScaleFloor = 1e-9;
 
@@ -113,7 +117,9 @@ class GeneralizedAlphaStepper {
  private:
   // f(t, y): the state is set to (t, y), prescribed, realized through Acceleration.
   const SimTK::Vector& evaluate(SimTK::State& s, double t, const SimTK::Vector& y, IntegratorStatistics& stats) const;
-  void formJacobian(SimTK::State& s, double t, const SimTK::Vector& y, IntegratorStatistics& stats);
+  // full: every column perturbed alone (and the pattern and colouring updated);
+  // otherwise one evaluation per colour group of the pattern.
+  void formJacobian(SimTK::State& s, double t, const SimTK::Vector& y, IntegratorStatistics& stats, bool full);
   void factor(double h);
   // One Newton solve from (t0, y0, v_) with the current J; returns whether it
   // converged, with v1 the solution and the last norms for a message.
@@ -132,7 +138,10 @@ class GeneralizedAlphaStepper {
   SimTK::Matrix jacobian_;
   SimTK::FactorLU lu_;
   double factoredStep_ = 0;  // h of lu_ (0: none)
-  bool haveJacobian_ = false, jacobianFresh_ = false, refreshNext_ = false;
+  bool haveJacobian_ = false, jacobianFresh_ = false, jacobianFull_ = false, refreshNext_ = false;
+  std::vector<std::vector<int>> pattern_;  // per column: the rows ever seen non-zero
+  std::vector<std::vector<int>> groups_;   // columns perturbed together (no shared row)
+  int refreshesSinceFull_ = 0;
   long stepsSinceJacobian_ = 0;
   double lastTheta_ = 1;  // contraction rate used for the first iteration's test
 };

@@ -30,6 +30,7 @@ REF_ACCURACY = 1e-9
 TARGET = 1e-3
 STEPS = [2e-4, 1e-4, 5e-5, 2.5e-5]
 SCENES = ["coupled", "uncoupled", "coupled_modal", "uncoupled_modal"]
+EXTRA_STEPS = {"coupled": [2e-4], "uncoupled": [5e-5], "coupled_modal": [2e-4], "uncoupled_modal": [5e-5]}
 EXPLICIT = {  # (label, overrides): the explicit runs to stand beside
     "coupled": [("rk4-fixed 1e-5", ['integrator.type="rk4-fixed"', "integrator.fixed_step=1e-5"])],
     "uncoupled": [("rk4-fixed 2e-5", ['integrator.type="rk4-fixed"', "integrator.fixed_step=2e-5"])],
@@ -70,6 +71,14 @@ def main(argv):
                   # every output time ends a step: rows no closer than the step
                   + ([f"run.output_interval={h}"] if h > 1e-4 else []), h)
                  for h in steps]
+        # Newton tolerance (accuracy) 1e-4 instead of the scene's 1e-6, and no numerical
+        # damping (rho_inf = 1), at one step each
+        for h in EXTRA_STEPS.get(scene, []):
+            base = ['integrator.type="generalized-alpha"', f"integrator.fixed_step={h}"] + \
+                   ([f"run.output_interval={h}"] if h > 1e-4 else [])
+            runs.append((f"generalized-alpha rho {rho:g} h {h:g} accuracy 1e-4",
+                         base + [f"integrator.rho_inf={rho}", "integrator.accuracy=1e-4"], h))
+            runs.append((f"generalized-alpha rho 1 h {h:g}", base + ["integrator.rho_inf=1.0"], h))
         for label, ov, h in runs:
             out = os.path.join(work, f"{scene}_" + label.replace(" ", "_"))
             r = wp.run_flexmech(flexmech, path, out, ov, DURATION)

@@ -43,6 +43,10 @@ CANDIDATES = [
     # stiffness-bound steps (h omega_max ~ 3 for rk-merson): fixed steps just inside the limit, no rejections
     ("rk-merson fixed 1.2e-5", ['integrator.type="rk-merson"', "integrator.fixed_step=1.2e-5"]),
     ("rk4-fixed (runner) 1e-5", ['integrator.type="rk4-fixed"', "integrator.fixed_step=1e-5"]),
+    # implicit (issue 14), not held by omega_max: the step set by accuracy alone
+    ("generalized-alpha 2e-4", ['integrator.type="generalized-alpha"', "integrator.fixed_step=2e-4",
+                                "run.output_interval=2e-4"]),
+    ("generalized-alpha 1e-4", ['integrator.type="generalized-alpha"', "integrator.fixed_step=1e-4"]),
 ]
 MODAL_REFERENCE = ["mechanism.rod.modes=12", "shafts[0].modes=6", "shafts[1].modes=6",
                    "mechanism.rod.basis_elements=80", "shafts[0].basis_elements=80", "shafts[1].basis_elements=80",
@@ -56,6 +60,7 @@ MODAL_CANDIDATES = [
     ("modal, rod 8 modes, rk-merson 1e-5", ["mechanism.rod.modes=8", "integrator.accuracy=1e-5"]),
     ("modal, rod 8 modes, rk4-fixed 1.5e-4", ["mechanism.rod.modes=8", 'integrator.type="rk4-fixed"',
                                               "integrator.fixed_step=1.5e-4", "run.output_interval=1.5e-4"]),
+    ("modal, generalized-alpha 2e-4", ['integrator.type="generalized-alpha"', "integrator.fixed_step=2e-4"]),
 ]
 
 

@@ -51,6 +51,9 @@ LOW_ORDER = ("cpodes-1", "verlet", "semi-explicit-euler2")  # not asked for 1e-8
 FIXED = [  # (label, type, steps)
     ("rk4-fixed (runner)", "rk4-fixed", [2e-5, 1e-5, 5e-6]),
     ("rk-merson fixed step", "rk-merson", [2e-5, 1e-5]),
+    # implicit (issue 14): the step is set by accuracy, not by omega_max; full 0.2 s rows
+    # in alpha_study.py (generalized_alpha.md)
+    ("generalized-alpha", "generalized-alpha", [1e-4, 5e-5, 2.5e-5]),
 ]
 REFERENCE_STEPS = {"uncoupled": [2e-5, 1e-5, 5e-6, 2.5e-6], "coupled": [7e-6, 5e-6, 4e-6, 2.5e-6]}
 
@@ -235,6 +238,10 @@ def main(argv):
             simbody("coupled", label, "integrators", ov + [f"integrator.accuracy={a}"], acc=a)
     for h in ([1e-5, 5e-6] if not quick else [1e-5]):
         simbody("coupled", "rk4-fixed (runner)", "integrators", ['integrator.type="rk4-fixed"', f"integrator.fixed_step={h}"],
+                fixed=h)
+    for h in ([2e-4, 1e-4, 5e-5] if not quick else [1e-4]):
+        simbody("coupled", "generalized-alpha", "integrators",
+                ['integrator.type="generalized-alpha"', f"integrator.fixed_step={h}", f"run.output_interval={max(h, 1e-4)}"],
                 fixed=h)
     for coords in (["full6", "torsion"] if not quick else []):
         simbody("coupled", "rk-merson", "coordinates",

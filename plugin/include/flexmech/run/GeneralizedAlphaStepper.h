@@ -33,38 +33,53 @@ Newton (modified): the unknown is v_{n+1}, started at v_n. Each iteration solves
     (alpha_m I - alpha_f gamma h J) dv = -R,   J = df/dy
 
 with J formed by forward differences of f at (t_n, y_n), column j perturbed by
-sqrt(eps) * max(|y_j|, scale_j, 1e-6) (one realization per column, nY in all), and
-LU-factored by SimTK::FactorLU. J is kept across steps and refreshed (a) at the
+sqrt(eps) * max(|y_j|, scale_j, 1e-6), and LU-factored by SimTK::FactorLU. A full J
+costs nY + 1 realizations; it also records J's pattern (every entry ever seen
+non-zero) and colours its columns greedily so that columns sharing no row are
+perturbed together: later refreshes cost one realization per colour group (coupled
+paper scene: 45-60 groups for nY = 174; uncoupled: 31 for 66). Every
+kFullJacobianEvery-th refresh is full again (a coupling that appears later, e.g.
+the joint station entering another element, joins the pattern), and so is the
+retry after a coloured J failed. J is kept across steps and refreshed (a) at the
 first step, (b) every jacobianRefreshSteps steps, (c) after a step whose Newton
-contraction rate exceeded kSlowContraction (0.9: convergence nearly stalled), and (d) when
-a solve with the kept J does not converge: the step is then retried from its start
-with a fresh J. A change of h refactors the iteration matrix from the kept J.
+contraction rate exceeded kSlowContraction (0.9: convergence nearly stalled), and
+(d) when a solve with the kept J does not converge: the step is then retried from
+its start with a fresh J. A change of h refactors the iteration matrix from the
+kept J. J only steers the iteration: an inexact J slows Newton, it does not change
+the solution it converges to.
 
 Convergence: the correction of y_{n+1}, dy = h gamma dv, measured state by state
-against the state's own scale, |dy_i| / scale_i (maximum over i), where scale_i is
-the largest |y_i| seen so far in the run or in the iterate (at least kScaleFloor = 1e-9 in the
-state's SI unit: m, rad, m/s, rad/s, or a z's own unit; Simbody's unit weights
-(State::getUWeights) are 1 for every flexmech body, so they carry no scale). The
+against the state's own scale, ||dy|| = RMS_i(dy_i / scale_i), where scale_i is the
+largest |y_i| seen so far in the run or in the iterate (at least kScaleFloor = 1e-9
+in the state's SI unit: m, rad, m/s, rad/s, or a z's own unit; Simbody's unit
+weights (State::getUWeights) are 1 for every flexmech body, so they carry no
+scale). RMS as in CVODE and Hairer's RADAU: the largest ratio (tried first) jumped
+between iterations on states near their floor scale and faked divergence. The
 solve has converged when theta / (1 - theta) * ||dy|| <= accuracy, theta being the
 observed contraction rate ||dy_k|| / ||dy_{k-1}|| (for the first iteration of a
-step, the last rate of the previous step; 1 at the start, which forces a second
-iteration). theta >= 1 (divergence) or newtonIterationLimit iterations without
-convergence fail the attempt; a failure with a fresh J throws std::runtime_error
-naming the time, the step, the iterations and the last correction and residual.
-The state is then given back as it was at t_n; the runner turns the exception into a
-failure of the run that keeps the rows written so far.
+step, the last rate of the previous step, at least 0.01; 1 at the start, which
+forces a second iteration). theta >= 1 (divergence) or newtonIterationLimit
+iterations without convergence fail the attempt; a failure with a fresh full J
+throws std::runtime_error naming the time, the step, the iterations and the last
+correction and residual. The state is then given back as it was at t_n; the
+runner turns the exception into a failure of the run that keeps the rows written
+so far.
 
 After each step: realize(Time), prescribe, then System::projectQ and projectU to
-constraintTolerance in the infinity norm (rk4-fixed calls System::project, whose RMS
-norm lets the largest of m constraint errors reach sqrt(m) times the tolerance). The projection moves y_{n+1}; v_{n+1} is
-kept (the index-1 formulation with projection: the drift that projection removes
-is of the order of the step's truncation error).
+constraintTolerance in the infinity norm (rk4-fixed calls System::project, whose
+RMS norm lets the largest of m constraint errors reach sqrt(m) times the
+tolerance). The projection moves y_{n+1}; v_{n+1} is kept (the index-1
+formulation with projection: the drift that projection removes is of the order of
+the step's truncation error).
 
-Cost per step: (Newton iterations) realizations, typically 1-2 for a nearly
-linear system with a current J, plus, at a refresh, nY + 1 realizations and one
-LU of an nY x nY matrix (O(nY^3)). The statistics (IntegratorStatistics) count
-steps, realizations, Newton iterations, convergence failures (retries with a fresh
-J) and Jacobian evaluations.
+Cost per step: one realization per Newton iteration (2 for a linear system with a
+current J: the second confirms the first; 4-8 measured on the coupled scene, whose
+J goes stale within a few steps as the shafts spin and the gear contact changes),
+plus, at a refresh, the J above and one LU of an nY x nY matrix (O(nY^3)). The
+statistics (IntegratorStatistics) count steps, realizations (all of them,
+Jacobians included), Newton iterations, convergence failures (retries with a fresh
+J) and Jacobian evaluations. Measured over the paper's 0.2 s scenes:
+validation/reports/work_precision/generalized_alpha.md.
 
 Assumptions: f is smooth enough over a step for second order (a kink, e.g. the
 sliding joint crossing a node, costs local accuracy, not stability); the step is

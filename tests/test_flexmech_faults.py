@@ -2,7 +2,8 @@
 """Faults during a run, against the README's promise (exit 1, every row kept, the record
 says when and why): SIGTERM part way (Slurm's time limit) and SIGINT in a sweep, an
 output that cannot be written (/dev/full, a folder in the way), and a CPU limit on a
-run whose output intervals need few steps each.
+run whose output intervals need few steps each; a Newton solve that does not converge
+(the sliding joint's, generalized-alpha's).
 
    test_flexmech_faults.py FLEXMECH_EXE SCENES_DIR"""
 import json
@@ -127,5 +128,33 @@ with tempfile.TemporaryDirectory() as d:
     check(code == 1 and "CPU limit of 0.2 s" in record["failure"] and record["end_time_s"] < 0.02,
           f"cpu_limit holds when each interval needs few steps ({code}, {record['failure'][:100]}, "
           f"{time.time() - t0:.1f} s)")
+
+    # Issue 14: a Newton solve that does not converge is a failure (exit 1, rows kept), never
+    # a result. The sliding joint's station solve: RK4 just above its stability limit on a
+    # 24-element node rod (h omega_max = 3) blows the rod up within 2 ms and the station
+    # s + u(s) = X has no solution any more.
+    UNCOUPLED = os.path.join(SCENES, "paper_uncoupled.toml")
+    out = os.path.join(d, "joint_newton")
+    code, text = run("run", UNCOUPLED, "-o", out, "--set", "mechanism.rod.elements=24", "--set", "run.duration=0.005",
+                     "--set", 'integrator.type="rk4-fixed"', "--set", "integrator.fixed_step=1.25e-5")
+    record = json.load(open(os.path.join(out, "record.json")))
+    ok, table = valid_csv(os.path.join(out, "run.csv"))
+    check(code == 1 and record["status"] == "failed" and "sliding joint: the station where the pin meets the rod did "
+          "not converge" in record["failure"] and ok and len(table) - 1 == record["rows"] > 1,
+          f"the joint's station solve not converging: exit 1, rows kept ({code}, {record['rows']} rows, "
+          f"{record['failure'][:120]!r})")
+    # The generalized-alpha stepper's own Newton solve: without numerical damping
+    # (rho_inf = 1) the coupled node scene's unresolved modes (h omega ~ 50 at 2e-4 s) make
+    # it diverge at about 11 ms.
+    out = os.path.join(d, "alpha_newton")
+    code, text = run("run", os.path.join(SCENES, "paper_coupled.toml"), "-o", out, "--set", "run.duration=0.02",
+                     "--set", 'integrator.type="generalized-alpha"', "--set", "integrator.fixed_step=2e-4",
+                     "--set", "run.output_interval=2e-4", "--set", "integrator.rho_inf=1.0")
+    record = json.load(open(os.path.join(out, "record.json")))
+    ok, table = valid_csv(os.path.join(out, "run.csv"))
+    check(code == 1 and "generalized-alpha: the Newton solve did not converge at t = " in record["failure"] and ok
+          and len(table) - 1 == record["rows"] > 1 and record["integrator"]["newton_iterations"] > 0,
+          f"generalized-alpha's Newton solve not converging: exit 1, rows kept ({code}, {record['rows']} rows, "
+          f"{record['failure'][:120]!r})")
 
 sys.exit(checks.finish())

@@ -31,6 +31,7 @@
 #include "flexmech/bodies/RodCenterline.h"
 #include "flexmech/constraints/SlidingJoint.h"
 #include "flexmech/run/BodyPolyline.h"
+#include "flexmech/run/GeneralizedAlphaStepper.h"
 #include "flexmech/run/IntegratorSettings.h"
 #include "flexmech/run/PolylineDecorations.h"
 #include "flexmech/run/ProgressBar.h"

@@ -203,3 +203,10 @@ if(TARGET flexmech_python)
                        Python.ExamplesRun
                        PROPERTIES LABELS "python;no-sanitize" TIMEOUT 300 ENVIRONMENT "${python_env}")
 endif()
+# The tutorial (examples/tutorial, issue 16): every code block is a source file's region,
+# every program and command it shows runs (short runs), and each chapter's physics holds.
+add_test(NAME Tutorial.CodeBlocksAreSourcesAndProgramsRun
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/tutorial/check_tutorial.py
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(Tutorial.CodeBlocksAreSourcesAndProgramsRun PROPERTIES
+                     LABELS "tutorial;python;cli;no-sanitize" TIMEOUT 300)

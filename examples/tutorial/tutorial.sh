@@ -1,0 +1,77 @@
+#!/bin/sh
+# Every command of the tutorial (examples/tutorial/*.md), chapter by chapter; the
+# chapters show these lines verbatim and examples/tutorial/check_tutorial.py runs them.
+#
+#   examples/tutorial/tutorial.sh CHAPTER...     (1 2 3 4 5 or all; from the repository root)
+#
+# Environment:
+#   BUILD    the build directory (default: build)
+#   OUT      where results go (default: tutorial-output)
+#   FIGURES  where the figures go (default: examples/tutorial/figures, the committed ones)
+#   QUICK    extra overrides for short runs, e.g. "--set run.duration=0.03" (default: none,
+#            the full runs the figures were made from)
+set -eu
+BUILD=${BUILD:-build}
+OUT=${OUT:-tutorial-output}
+FIGURES=${FIGURES:-examples/tutorial/figures}
+QUICK=${QUICK:-}
+fm=$BUILD/plugin/cli/flexmech
+plot="/usr/bin/python3 examples/flexmech_plot.py"
+export MPLBACKEND=Agg
+
+chapter1() {
+# [tutorial:ch1]
+$BUILD/examples/tutorial/tutorial_shaft_modes $OUT/ch1
+/usr/bin/python3 examples/tutorial/plot_shaft_modes.py $OUT/ch1/frequencies.csv $FIGURES
+# [/tutorial:ch1]
+}
+
+chapter2() {
+# [tutorial:ch2-modes]
+$fm modes examples/scenes/paper_geared_rotor.toml --count 10 -o $OUT/ch2/modes
+# [/tutorial:ch2-modes]
+# [tutorial:ch2-campbell]
+$fm campbell examples/scenes/paper_geared_rotor.toml \
+    --set bearing.c=0 --set 'gear_pairs[0].mesh_damping=0' \
+    --speeds 0:3000:31 --count 8 --orders 1 -o $OUT/ch2/campbell
+$plot campbell $FIGURES/campbell.png $OUT/ch2/campbell/campbell.csv --orders 1
+# [/tutorial:ch2-campbell]
+}
+
+chapter3() {
+# [tutorial:ch3]
+$fm run examples/scenes/paper_uncoupled.toml $QUICK -o $OUT/ch3/run
+$BUILD/examples/tutorial/tutorial_sliding_joint examples/scenes/paper_uncoupled.toml $OUT/ch3/joint $QUICK
+/usr/bin/python3 examples/tutorial/plot_sliding_joint.py $OUT/ch3/joint/joint.csv $FIGURES
+$plot timeseries $FIGURES/uncoupled_tip.png $OUT/ch3/run/run.csv --y tip_v_m --y tip_gamma_rad
+# [/tutorial:ch3]
+}
+
+chapter4() {
+# [tutorial:ch4]
+$fm run examples/scenes/paper_coupled.toml $QUICK -o $OUT/ch4/nodes
+$fm run examples/scenes/paper_coupled_modal.toml $QUICK -o $OUT/ch4/modal
+$plot timeseries $FIGURES/coupled_node_vs_modal.png \
+    $OUT/ch4/nodes/run.csv:nodes $OUT/ch4/modal/run.csv:modal $OUT/ch3/run/run.csv:uncoupled \
+    --y tip_v_m --y tip_v_pin_m --y tip_w_m
+# [/tutorial:ch4]
+}
+
+chapter5() {
+# [tutorial:ch5]
+$BUILD/validation/compare/compare_models examples/scenes/paper_uncoupled.toml $QUICK -o $OUT/ch5/uncoupled
+$BUILD/validation/compare/compare_models examples/scenes/paper_coupled.toml $QUICK -o $OUT/ch5/coupled
+cp $OUT/ch5/uncoupled/comparison.png $FIGURES/reference_uncoupled.png
+cp $OUT/ch5/coupled/comparison.png $FIGURES/reference_coupled.png
+# [/tutorial:ch5]
+}
+
+[ $# -gt 0 ] || { sed -n 2,12p "$0"; exit 2; }
+mkdir -p "$OUT" "$FIGURES"
+for c in "$@"; do
+  case $c in
+    1|2|3|4|5) chapter$c ;;
+    all) chapter1; chapter2; chapter3; chapter4; chapter5 ;;
+    *) echo "tutorial.sh: no chapter '$c' (1-5 or all)" >&2; exit 2 ;;
+  esac
+done

@@ -30,8 +30,8 @@ def main(argv):
     ax[0].plot(t, c["station_m"] * 1e3, "C0-", lw=1, label="joint station s (flexible rod)")
     ax[0].set_ylabel("mm from A")
     ax[0].legend(fontsize=8)
-    ax[1].plot(t, (c["station_m"] - c["x_r1_m"]) * 1e6, "C1-")
-    ax[1].set_ylabel("s - x_r1 [um]")
+    ax[1].plot(t, (c["station_m"] - c["x_r1_m"]) * 1e9, "C1-")
+    ax[1].set_ylabel("s - x_r1 [nm]")
     for key, label in (("max_position_error", "position [m]"), ("max_velocity_error", "velocity [m/s]"),
                        ("max_acceleration_error", "acceleration [m/s^2]")):
         ax[2].semilogy(t, np.maximum(np.abs(c[key]), 1e-18), label=label)

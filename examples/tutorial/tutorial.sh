@@ -43,8 +43,12 @@ chapter3() {
 $fm run examples/scenes/paper_uncoupled.toml $QUICK -o $OUT/ch3/run
 $BUILD/examples/tutorial/tutorial_sliding_joint examples/scenes/paper_uncoupled.toml $OUT/ch3/joint $QUICK
 /usr/bin/python3 examples/tutorial/plot_sliding_joint.py $OUT/ch3/joint/joint.csv $FIGURES
-$plot timeseries $FIGURES/uncoupled_tip.png $OUT/ch3/run/run.csv --y tip_v_m --y tip_gamma_rad
+$plot timeseries $FIGURES/uncoupled_tip.png $OUT/ch3/run/run.csv:uncoupled --y tip_v_m --y tip_gamma_rad
 # [/tutorial:ch3]
+# [tutorial:ch3-modes]
+$fm modes examples/scenes/paper_uncoupled.toml --count 3 -o $OUT/ch3/modes
+$fm modes examples/scenes/paper_uncoupled.toml --count 3 --set mechanism.rod.elements=10 -o $OUT/ch3/modes10
+# [/tutorial:ch3-modes]
 }
 
 chapter4() {
@@ -59,10 +63,19 @@ $plot timeseries $FIGURES/coupled_node_vs_modal.png \
 
 chapter5() {
 # [tutorial:ch5]
-$BUILD/validation/compare/compare_models examples/scenes/paper_uncoupled.toml $QUICK -o $OUT/ch5/uncoupled
-$BUILD/validation/compare/compare_models examples/scenes/paper_coupled.toml $QUICK -o $OUT/ch5/coupled
-cp $OUT/ch5/uncoupled/comparison.png $FIGURES/reference_uncoupled.png
-cp $OUT/ch5/coupled/comparison.png $FIGURES/reference_coupled.png
+$BUILD/validation/compare/compare_models examples/scenes/paper_uncoupled.toml $QUICK --no-plot -o $OUT/ch5/uncoupled
+$BUILD/validation/compare/compare_models examples/scenes/paper_uncoupled.toml $QUICK \
+    --set mechanism.rod.elements=12 --no-plot -o $OUT/ch5/uncoupled12
+$BUILD/validation/compare/compare_models examples/scenes/paper_uncoupled.toml $QUICK \
+    --set mechanism.rod.elements=12 --reference-mass rigid-half-elements --no-plot -o $OUT/ch5/uncoupled12_lumped
+$BUILD/validation/compare/compare_models examples/scenes/paper_coupled.toml $QUICK --no-plot -o $OUT/ch5/coupled
+$plot timeseries $FIGURES/reference_uncoupled.png \
+    $OUT/ch5/uncoupled/simbody.csv:Simbody $OUT/ch5/uncoupled/reference.csv:reference --y tip_v_m --y tip_u_m
+$plot timeseries $FIGURES/reference_difference.png $OUT/ch5/uncoupled/difference.csv:"6 elements" \
+    $OUT/ch5/uncoupled12/difference.csv:"12 elements" \
+    $OUT/ch5/uncoupled12_lumped/difference.csv:"12, reference with lumped mass" --y d_tip_v_m
+$plot timeseries $FIGURES/reference_coupled.png $OUT/ch5/coupled/simbody.csv:Simbody \
+    $OUT/ch5/coupled/reference.csv:reference --y tip_v_m --y tip_v_pin_m --y tip_w_m
 # [/tutorial:ch5]
 }
 

@@ -205,8 +205,11 @@ if(TARGET flexmech_python)
 endif()
 # The tutorial (examples/tutorial, issue 16): every code block is a source file's region,
 # every program and command it shows runs (short runs), and each chapter's physics holds.
-add_test(NAME Tutorial.CodeBlocksAreSourcesAndProgramsRun
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/tutorial/check_tutorial.py
-                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(Tutorial.CodeBlocksAreSourcesAndProgramsRun PROPERTIES
-                     LABELS "tutorial;python;cli;no-sanitize" TIMEOUT 300)
+# Needs the example and validation programs (tutorial_*, compare_models).
+if(FLEXMECH_BUILD_EXAMPLES AND FLEXMECH_BUILD_VALIDATION)
+  add_test(NAME Tutorial.CodeBlocksAreSourcesAndProgramsRun
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/tutorial/check_tutorial.py
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(Tutorial.CodeBlocksAreSourcesAndProgramsRun PROPERTIES
+                       LABELS "tutorial;python;cli;no-sanitize" TIMEOUT 300)
+endif()

@@ -9,7 +9,8 @@
    "[/tutorial:REGION]" in it (marker lines excluded), or to the lines from the first
    one that starts with FIRST up to the next one that starts with END (excluded; for
    files the tutorial shows but does not own, e.g. the scenes). A block without a
-   marker, a missing file, region or anchor, or a difference fails.
+   marker, a missing file, region or anchor, or a difference fails, and so does an
+   indented (unmarked) code block.
 2. Every figure a chapter shows (![...](figures/NAME.png)) is committed, and every
    committed figure is shown.
 3. examples/tutorial/tutorial.sh runs every chapter's commands, the ones the chapters
@@ -76,6 +77,8 @@ def check_code_blocks(source, chapters):
         lines = open(md).read().split("\n")
         i = 0
         while i < len(lines):
+            if lines[i].startswith("    ") and (i == 0 or not lines[i - 1].strip()):
+                fail(f"{md}:{i + 1}: an indented code block (equations go in '> ' quotes, code in marked fences)")
             if lines[i].startswith("```"):
                 m = marker.match(lines[i - 1]) if i > 0 else None
                 if not m:

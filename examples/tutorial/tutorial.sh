@@ -3,6 +3,7 @@
 # chapters show these lines verbatim and examples/tutorial/check_tutorial.py runs them.
 #
 #   examples/tutorial/tutorial.sh CHAPTER...     (1 2 3 4 5 or all; from the repository root)
+#   examples/tutorial/tutorial.sh build          (configure and build the programs it needs)
 #
 # Environment:
 #   BUILD    the build directory (default: build)
@@ -18,6 +19,13 @@ QUICK=${QUICK:-}
 fm=$BUILD/plugin/cli/flexmech
 plot="/usr/bin/python3 examples/flexmech_plot.py"
 export MPLBACKEND=Agg
+
+programs() {
+# [tutorial:build]
+cmake -S . -B $BUILD -DCMAKE_BUILD_TYPE=Release
+cmake --build $BUILD -j2 --target flexmech_cli tutorial_shaft_modes tutorial_sliding_joint compare_models
+# [/tutorial:build]
+}
 
 chapter1() {
 # [tutorial:ch1]
@@ -79,12 +87,13 @@ $plot timeseries $FIGURES/reference_coupled.png $OUT/ch5/coupled/simbody.csv:Sim
 # [/tutorial:ch5]
 }
 
-[ $# -gt 0 ] || { sed -n 2,12p "$0"; exit 2; }
+[ $# -gt 0 ] || { sed -n 2,13p "$0"; exit 2; }
 mkdir -p "$OUT" "$FIGURES"
 for c in "$@"; do
   case $c in
+    build) programs ;;
     1|2|3|4|5) chapter$c ;;
     all) chapter1; chapter2; chapter3; chapter4; chapter5 ;;
-    *) echo "tutorial.sh: no chapter '$c' (1-5 or all)" >&2; exit 2 ;;
+    *) echo "tutorial.sh: no chapter '$c' (build, 1-5 or all)" >&2; exit 2 ;;
   esac
 done

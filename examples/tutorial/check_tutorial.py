@@ -185,7 +185,46 @@ def chapter1(out):
 
 
 # --------------------------------------------------------------------------- chapter 2
+def overhung_disk(spin):
+    """Closed form: rigid disk (m, I_p, I_d) on a massless Euler-Bernoulli cantilever, tip
+    stiffness [[12, -6L], [-6L, 4L^2]] EI/L^3; whirl at omega: (k11 - m w^2)(k22 - I_d w^2
+    + s I_p spin w) - k12^2 = 0, s = +1 forward, -1 backward. Positive roots, ascending."""
+    import numpy as np
+    EI, L = 207e9 * math.pi * 0.01 ** 4 / 4, 0.3
+    m, Ip, Id = 1.84, 0.0018, 0.0009
+    k11, k12, k22 = 12 * EI / L ** 3, -6 * EI / L ** 2, 4 * EI / L
+    out = {}
+    for s, name in ((1, "forward"), (-1, "backward")):
+        c = [m * Id, -m * s * Ip * spin, -(m * k22 + k11 * Id), s * k11 * Ip * spin, k11 * k22 - k12 ** 2]
+        out[name] = sorted(x.real for x in np.roots(c) if abs(x.imag) <= 1e-9 * abs(x) and x.real > 0)
+    return out
+
+
 def chapter2(out):
+    _, rows = read_csv(os.path.join(out, "ch2", "disk", "campbell.csv"))
+    speeds = sorted({float(r["speed_rad_s"]) for r in rows})
+    worst = 0
+    for w in speeds:
+        exact = overhung_disk(w)
+        fe = {}
+        for r in rows:
+            if float(r["speed_rad_s"]) == w:
+                fe.setdefault(r["whirl"], []).append(float(r["damped_frequency_rad_s"]))
+        if w == 0:  # degenerate pairs: the labels are arbitrary, compare the frequencies
+            got, ref = sorted(sum(fe.values(), [])), sorted(exact["forward"] + exact["backward"])
+        else:
+            if sorted(fe) != ["backward", "forward"] or len(fe["forward"]) != 2:
+                fail(f"overhung disk at {w} rad/s: whirl labels {fe}")
+            got, ref = sorted(fe["forward"]) + sorted(fe["backward"]), exact["forward"] + exact["backward"]
+        worst = max(worst, max(abs(a / b - 1) for a, b in zip(got, ref)))
+    check(worst < 1e-3, f"overhung disk, 0-3000 rad/s: forward and backward whirl of both pairs = closed form "
+                        f"({worst:.1e})")
+    at = lambda w, whirl: sorted(float(r["damped_frequency_rad_s"]) for r in rows
+                                 if float(r["speed_rad_s"]) == w and r["whirl"] == whirl)
+    slope_tilt = (at(100.0, "forward")[1] - at(100.0, "backward")[1]) / (2 * 100.0)
+    slope_trans = (at(100.0, "forward")[0] - at(100.0, "backward")[0]) / (2 * 100.0)
+    check(0.9 < slope_tilt <= 1.0 and slope_trans < 0.05,
+          f"initial splitting rate: tilt mode {slope_tilt:.3f} (I_p / 2 I_d = 1), translation mode {slope_trans:.3f}")
     modes, _ = read_csv(os.path.join(out, "ch2", "modes", "modes.csv"))
     over = sum(1 for z in modes["damping_ratio"] if z > 0.99)
     check(over >= 4, f"paper's bearing damping (c = 3000 N s/m): {over} of the first 10 modes overdamped")

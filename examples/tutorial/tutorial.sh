@@ -23,7 +23,8 @@ export MPLBACKEND=Agg
 programs() {
 # [tutorial:build]
 cmake -S . -B $BUILD -DCMAKE_BUILD_TYPE=Release
-cmake --build $BUILD -j2 --target flexmech_cli tutorial_shaft_modes tutorial_sliding_joint compare_models
+cmake --build $BUILD -j2 --target flexmech_cli compare_models \
+    tutorial_shaft_modes tutorial_overhung_rotor tutorial_sliding_joint
 # [/tutorial:build]
 }
 
@@ -35,6 +36,10 @@ $BUILD/examples/tutorial/tutorial_shaft_modes $OUT/ch1
 }
 
 chapter2() {
+# [tutorial:ch2-disk]
+$BUILD/examples/tutorial/tutorial_overhung_rotor $OUT/ch2/disk
+$plot campbell $FIGURES/campbell_disk.png $OUT/ch2/disk/campbell.csv --orders 1
+# [/tutorial:ch2-disk]
 # [tutorial:ch2-modes]
 $fm modes examples/scenes/paper_geared_rotor.toml --count 10 -o $OUT/ch2/modes
 # [/tutorial:ch2-modes]

@@ -182,6 +182,16 @@ def chapter1(out):
     check(3.8 < p_eb < 4.2 and 3.8 < p_ray < 4.2,
           f"EB and Rayleigh elements converge with order 4 (observed {p_eb:.2f}, {p_ray:.2f})")
     check(1.8 < p_timo < 2.3, f"Timoshenko elements with shear converge with order 2 (observed {p_timo:.2f})")
+    above = all(float(r["fe_timoshenko_hz"]) > closed_forms(float(r["length_m"]), int(r["mode"]))[2] for r in rows)
+    check(above, "consistent mass: every element frequency lies above the closed form (Rayleigh-Ritz upper bound)")
+    # the same shaft as Simbody node bodies (16 elements, rigid-half-element node inertia)
+    m, _ = read_csv(os.path.join(out, "ch1", "simbody", "modes.csv"))
+    f = m["damped_frequency_hz"]
+    pairs = max(abs(f[2 * k + 1] / f[2 * k] - 1) for k in range(4))
+    check(pairs < 1e-6, f"Simbody shaft: each bending frequency twice, one per plane ({pairs:.1e})")
+    errs = [f[2 * (n - 1)] / closed_forms(0.254, n)[2] - 1 for n in (1, 2, 3, 4)]
+    check(all(-0.025 < e < 0 for e in errs) and errs == sorted(errs, reverse=True),
+          "Simbody node bodies (lumped mass): below Timoshenko theory, by " + ", ".join(f"{e:+.2%}" for e in errs))
 
 
 # --------------------------------------------------------------------------- chapter 2

@@ -33,6 +33,9 @@ chapter1() {
 $BUILD/examples/tutorial/tutorial_shaft_modes $OUT/ch1
 /usr/bin/python3 examples/tutorial/plot_shaft_modes.py $OUT/ch1/frequencies.csv $FIGURES
 # [/tutorial:ch1]
+# [tutorial:ch1-simbody]
+$fm modes examples/tutorial/simply_supported_shaft.toml --speed 0 --count 8 -o $OUT/ch1/simbody
+# [/tutorial:ch1-simbody]
 }
 
 chapter2() {

@@ -19,6 +19,8 @@
    come out of them.
 4. The physics each chapter states is asserted on those outputs, against closed
    forms and independent computations written here (not the library's).
+
+Chapters run in the order given; chapter 4 also reads chapter 3's uncoupled run.
 """
 import csv
 import glob
@@ -473,7 +475,10 @@ def main(argv):
     env = dict(os.environ, BUILD=build, OUT=out, FIGURES=figures, QUICK=f"--set run.duration={QUICK_DURATION}",
                MPLBACKEND="Agg")
     produced = set()
-    for c in chapters_to_run.split(","):
+    order = chapters_to_run.split(",")
+    if "4" in order and ("3" not in order or order.index("3") > order.index("4")):
+        fail("chapter 4 compares with chapter 3's uncoupled run: run 3 before 4")
+    for c in order:
         print(f"chapter {c}: examples/tutorial/tutorial.sh {c}")
         t0 = time.time()
         p = subprocess.run(["/bin/sh", os.path.join(tutorial, "tutorial.sh"), c], cwd=source, env=env,

@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
       document.applyOverride(argv[i + 1]);
     }
     const fm::scene::SceneModel scene(document);
+    if (!scene.hasMechanism()) throw std::invalid_argument(std::string(argv[1]) + ": the scene has no mechanism");
     const SimTK::MultibodySystem& system = scene.getSystem();
     const fm::QuickReturnMechanism& mechanism = scene.getMechanism();
     const fm::RunSettings& run = scene.getRunSettings();

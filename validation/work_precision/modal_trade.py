@@ -61,6 +61,17 @@ def grid():
             "basis_elements": 20})
     yield ("rod 6 modes, shafts 1 mode, output every 1e-4 s, rk-merson 1e-5", base + ["run.output_interval=1e-4"]
            + INTEGRATORS[1][1], {"rod_modes": 6, "shaft_modes": 1, "integrator": "rk-merson 1e-5", "static_corrections": True})
+    # The fast end: generalized-alpha (implicit, second order) at steps above the
+    # explicit methods' stability limit (the 2.4 kHz gear-mesh mode holds them near
+    # 2e-4 s); its Newton tolerance loose (accuracy 1e-4), rows at every step.
+    for rod in (3, 4):
+        for h in (5e-4, 3e-4):
+            yield (f"rod {rod} modes, shafts 0 modes, generalized-alpha h {h:g}",
+                   [f"mechanism.rod.modes={rod}", "shafts[0].modes=0", "shafts[1].modes=0",
+                    'integrator.type="generalized-alpha"', f"integrator.fixed_step={h}", "integrator.accuracy=1e-4",
+                    f"run.output_interval={h}"],
+                   {"rod_modes": rod, "shaft_modes": 0, "integrator": f"generalized-alpha h {h:g}",
+                    "static_corrections": True})
     # The accurate end of the trade: the reference's own coordinates at looser tolerances.
     for accuracy in (1e-6, 1e-7, 1e-8):
         yield (f"rod 12 modes, shafts 6 modes, 80-element bases, rk-merson {accuracy:g}",

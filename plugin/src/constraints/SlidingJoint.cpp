@@ -160,7 +160,8 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
   using Transforms = SimTK::Array_<SimTK::Transform, SimTK::ConstrainedBodyIndex>;
   using Velocities = SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>;
   using Values = SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>;
-  double readPosition(const SimTK::State& s, const Coordinate& c, const Transforms* X, const Values* x) const {
+  double readPosition(const SimTK::State& s, const Coordinate& c, const Transforms* X, const Values* x,
+                      const std::vector<int>* offset) const {
     auto X_A = [&](SimTK::ConstrainedBodyIndex b) -> const SimTK::Transform& {
       return X ? (*X)[b] : getBodyTransformFromState(s, b);
     };
@@ -171,13 +172,13 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
         return ~(P.R() * c.x_P) * (X_A(c.body).p() - P.p()) - c.offset;
       }
       default:
-        return x ? (*x)[SimTK::ConstrainedQIndex(layout_.getOffsets(getMatterSubsystem(), s)[c.mobilizer] + c.q)]
-                 : getOneQFromState(s, c.mobilizer, c.q);
+        return x ? (*x)[SimTK::ConstrainedQIndex((*offset)[c.mobilizer] + c.q)] : getOneQFromState(s, c.mobilizer, c.q);
     }
   }
   // V: the velocities to read (Simbody's array or the State's); a slider's
   // axis a and moment arm a x d at this configuration from the Position cache.
-  double readRate(const SimTK::State& s, const Pos& P, size_t j, const Velocities* V, const Values* x) const {
+  double readRate(const SimTK::State& s, const Pos& P, size_t j, const Velocities* V, const Values* x,
+                  const std::vector<int>* offset) const {
     const Coordinate& c = coordinates_[j];
     auto V_A = [&](SimTK::ConstrainedBodyIndex b) -> const SimTK::SpatialVec& {
       return V ? (*V)[b] : getBodyVelocityFromState(s, b);
@@ -189,8 +190,7 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
         return ~VP[0] * P.moment[j] + ~P.axis[j] * (V_A(c.body)[1] - VP[1]);
       }
       default:
-        return x ? (*x)[SimTK::ConstrainedQIndex(layout_.getOffsets(getMatterSubsystem(), s)[c.mobilizer] + c.q)]
-                 : getOneQDotFromState(s, c.mobilizer, c.q);
+        return x ? (*x)[SimTK::ConstrainedQIndex((*offset)[c.mobilizer] + c.q)] : getOneQDotFromState(s, c.mobilizer, c.q);
     }
   }
   // A: Simbody's acceleration array; the velocity-dependent part of a slider's
@@ -225,13 +225,17 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     for (size_t j = 0; j < coordinates_.size(); ++j) x(static_cast<Eigen::Index>(j)) = read(coordinates_[j]);
     return x;
   }
+  // Simbody's arrays (X, x) or, without them, the State. The layout of the
+  // constrained q's is looked up once per call.
   Eigen::VectorXd positions(const SimTK::State& s, const Transforms* X = nullptr, const Values* x = nullptr) const {
-    return readAll([&](const Coordinate& c) { return readPosition(s, c, X, x); });
+    const std::vector<int>* offset = x ? &layout_.getOffsets(getMatterSubsystem(), s) : nullptr;
+    return readAll([&](const Coordinate& c) { return readPosition(s, c, X, x, offset); });
   }
   Eigen::VectorXd rates(const SimTK::State& s, const Pos& P, const Velocities* V = nullptr,
                         const Values* x = nullptr) const {
+    const std::vector<int>* offset = x ? &layout_.getOffsets(getMatterSubsystem(), s) : nullptr;
     Eigen::VectorXd xd(coordinates_.size());
-    for (size_t j = 0; j < coordinates_.size(); ++j) xd(static_cast<Eigen::Index>(j)) = readRate(s, P, j, V, x);
+    for (size_t j = 0; j < coordinates_.size(); ++j) xd(static_cast<Eigen::Index>(j)) = readRate(s, P, j, V, x, offset);
     return xd;
   }
   // Node dofs (n x 6) from the coordinates.

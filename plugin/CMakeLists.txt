@@ -48,6 +48,7 @@ add_library(flexmech
   src/forces/ShaftElasticForce.cpp
   src/forces/Unbalance.cpp
   src/forces/PowerMeter.cpp
+  src/forces/EnergyAccount.cpp
   # constraints: the sliding joint and linear coordinate constraints
   src/constraints/SlidingJoint.cpp
   src/constraints/LinearCoordinateConstraint.cpp

@@ -4,6 +4,17 @@
 cmake_minimum_required(VERSION 3.20)
 project(flexmech_consumer LANGUAGES CXX)
 find_package(flexmech REQUIRED)
+# This project never asks for toml11 (nor Eigen, nor Simbody): their targets exist here
+# only because flexmech's config found them for it.
+foreach(target toml11::toml11 Eigen3::Eigen SimTKsimbody)
+  if(NOT TARGET ${target})
+    message(FATAL_ERROR "flexmech's config did not provide ${target}, which its exported targets need")
+  endif()
+endforeach()
+if(NOT toml11_DIR)
+  message(FATAL_ERROR "toml11's CMake package was not found through flexmech's config")
+endif()
+message(STATUS "toml11 found through flexmech's config at ${toml11_DIR}")
 foreach(target flexmech::element flexmech::flexmech flexmech::scene)
   get_target_property(options ${target} INTERFACE_COMPILE_OPTIONS)
   get_target_property(definitions ${target} INTERFACE_COMPILE_DEFINITIONS)

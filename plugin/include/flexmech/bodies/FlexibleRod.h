@@ -96,6 +96,7 @@ planes together.
 #include "flexmech/bodies/FlexibleBeam.h"
 #include "flexmech/bodies/ModalCarriers.h"
 #include "flexmech/bodies/NodeLink.h"
+#include "flexmech/forces/EnergyAccount.h"
 
 namespace flexmech {
 
@@ -126,7 +127,7 @@ struct RodDescription {
 
 enum class RodRoot { Pin, Weld };
 
-class FlexibleRod : public FlexibleBeam {
+class FlexibleRod : public FlexibleBeam, public EnergyAccount {
  public:
   FlexibleRod(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
               const RodDescription& description, const SimTK::MobilizedBody& parent,
@@ -160,9 +161,11 @@ class FlexibleRod : public FlexibleBeam {
   // getNodeLink, carries, get/setNodeDisplacement(s), get/setNodeVelocity,
   // addInNodeForce in FlexibleBeam.h; set works on node bodies only.
 
-  /// Strain energy [J] and power dissipated by the stiffness damping [W].
-  double calcPotentialEnergy(const SimTK::State& state) const;
-  double calcDissipatedPower(const SimTK::State& state) const;
+  /// Strain energy [J] and power dissipated by the stiffness damping [W]
+  /// (EnergyAccount.h; P_in = 0).
+  double calcPotentialEnergy(const SimTK::State& state) const override;
+  double calcDissipatedPower(const SimTK::State& state) const override;
+  double calcInputPower(const SimTK::State&) const override { return 0; }
   /// Element stiffness matrices (Dofs.h order, 12x12).
   const std::vector<Matrix12>& getElementStiffness() const { return stiffness_; }
 

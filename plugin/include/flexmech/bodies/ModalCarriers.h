@@ -65,6 +65,7 @@ second-order term in the deflection rates).
 #include "flexmech/element/ModalBasis.h"
 #include "flexmech/bodies/BeamRepresentation.h"
 #include "flexmech/bodies/NodeLink.h"
+#include "flexmech/forces/EnergyAccount.h"
 
 namespace flexmech {
 
@@ -140,15 +141,17 @@ double calcStaticCorrectionLimit(const std::vector<Eigen::VectorXd>& elasticFreq
                                  const std::vector<int>& counts, const ModalOptions& options);
 
 /// K_r, C_r and G_r on one or more blocks of carriers (see the file comment).
-class ModalElasticForce : public SimTK::Force::Custom {
+class ModalElasticForce : public SimTK::Force::Custom, public EnergyAccount {
  public:
   ModalElasticForce() = default;
   /// `spinBody`/`spinMobility`: the coordinate whose rate is Omega (invalid
   /// body: no gyroscopic term). `gyroscopic[b]` says whether block b feels it.
   ModalElasticForce(SimTK::GeneralForceSubsystem& forces, std::vector<const ModalCarriers*> blocks,
                     std::vector<bool> gyroscopic, const SimTK::MobilizedBody& spinBody, int spinMobility);
-  double calcPotentialEnergy(const SimTK::State& state) const;
-  double calcDissipatedPower(const SimTK::State& state) const;
+  /// Strain energy [J] and power of the modal damping [W] (EnergyAccount.h); P_in = 0.
+  double calcPotentialEnergy(const SimTK::State& state) const override;
+  double calcDissipatedPower(const SimTK::State& state) const override;
+  double calcInputPower(const SimTK::State&) const override { return 0; }
 
  private:
   class Impl;

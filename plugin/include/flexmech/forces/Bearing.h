@@ -32,11 +32,12 @@ Ground, and then d = (V, W) exactly.
 
 #include "flexmech/SimbodyHeaders.h"
 #include "flexmech/bodies/FlexibleShaft.h"
+#include "flexmech/forces/EnergyAccount.h"
 #include "flexmech/forces/LinearForce.h"
 
 namespace flexmech {
 
-class Bearing : public SimTK::Force::Custom {
+class Bearing : public SimTK::Force::Custom, public EnergyAccount {
  public:
   Bearing() = default;
   /// Bearing to Ground at the node's undeformed position (H = the shaft frame
@@ -57,9 +58,10 @@ class Bearing : public SimTK::Force::Custom {
   /// d and d. in H (see the file comment). Stage::Velocity for the rate.
   Eigen::Vector2d calcDeflection(const SimTK::State& state) const;
   Eigen::Vector2d calcDeflectionRate(const SimTK::State& state) const;
-  /// U [J] and P_d [W] of the file comment.
-  double calcPotentialEnergy(const SimTK::State& state) const;
-  double calcDissipatedPower(const SimTK::State& state) const;
+  /// U [J] and P_d [W] of the file comment (EnergyAccount.h); P_in = 0.
+  double calcPotentialEnergy(const SimTK::State& state) const override;
+  double calcDissipatedPower(const SimTK::State& state) const override;
+  double calcInputPower(const SimTK::State&) const override { return 0; }
   /// K, C on the node's (V, W). Only for a bearing to Ground (throws otherwise).
   LinearForceMatrices calcLinearMatrices() const;
 

@@ -23,11 +23,12 @@ Units: rad/s, N m, W.
 
 #include "flexmech/SimbodyHeaders.h"
 #include "flexmech/bodies/FlexibleShaft.h"
+#include "flexmech/forces/EnergyAccount.h"
 #include "flexmech/forces/LinearForce.h"
 
 namespace flexmech {
 
-class Drive {
+class Drive : public EnergyAccount {
  public:
   enum class Kind { PrescribedSpeed, ConstantTorque, Free };
 
@@ -51,6 +52,11 @@ class Drive {
   double calcTorque(const SimTK::State& state) const;
   /// Power delivered to the rotor [W] = torque * spin rate.
   double calcPower(const SimTK::State& state) const;
+  /// As an EnergyAccount (EnergyAccount.h): no potential, no dissipation, and the
+  /// input power is calcPower (Stage::Acceleration for a prescribed speed).
+  double calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+  double calcDissipatedPower(const SimTK::State&) const override { return 0; }
+  double calcInputPower(const SimTK::State& state) const override { return calcPower(state); }
   /// Coordinates the drive removes from the free ones (the prescribed spin).
   std::vector<MobilityRef> getPrescribedMobilities() const;
   /// The driven node's spin coordinate.

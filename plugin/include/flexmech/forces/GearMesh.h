@@ -41,6 +41,7 @@ delta); small displacements.
 
 #include "flexmech/SimbodyHeaders.h"
 #include "flexmech/bodies/FlexibleShaft.h"
+#include "flexmech/forces/EnergyAccount.h"
 #include "flexmech/forces/LinearForce.h"
 
 namespace flexmech {
@@ -80,7 +81,7 @@ struct GearMeshParameters {
   double calcTransmissionErrorRate(double t) const;
 };
 
-class GearMesh : public SimTK::Force::Custom {
+class GearMesh : public SimTK::Force::Custom, public EnergyAccount {
  public:
   GearMesh() = default;
   /// Throws std::invalid_argument for bad parameters, non-parallel shafts, or
@@ -95,9 +96,12 @@ class GearMesh : public SimTK::Force::Custom {
   double calcDeflection(const SimTK::State& state) const;      ///< delta [m]
   double calcDeflectionRate(const SimTK::State& state) const;  ///< delta. [m/s]
   double calcMeshForce(const SimTK::State& state) const;       ///< k_h delta + c_h delta. [N]
-  double calcPotentialEnergy(const SimTK::State& state) const;
-  double calcDissipatedPower(const SimTK::State& state) const;
+  /// U, P_d and P_e of the file comment; as an EnergyAccount (EnergyAccount.h)
+  /// the input power is the excitation power P_e.
+  double calcPotentialEnergy(const SimTK::State& state) const override;
+  double calcDissipatedPower(const SimTK::State& state) const override;
   double calcExcitationPower(const SimTK::State& state) const;
+  double calcInputPower(const SimTK::State& state) const override { return calcExcitationPower(state); }
   /// k_h h h^T and c_h h h^T on the six node dofs (carried ones only).
   LinearForceMatrices calcLinearMatrices() const;
 

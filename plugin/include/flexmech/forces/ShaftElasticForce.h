@@ -28,12 +28,13 @@ Units: N, N m per coordinate; potential energy J. No structural damping
 
 #include "flexmech/SimbodyHeaders.h"
 #include "flexmech/element/Dofs.h"
+#include "flexmech/forces/EnergyAccount.h"
 #include "flexmech/forces/LinearForce.h"
 #include "flexmech/bodies/NodeLink.h"
 
 namespace flexmech {
 
-class ShaftElasticForce : public SimTK::Force::Custom {
+class ShaftElasticForce : public SimTK::Force::Custom, public EnergyAccount {
  public:
   /// Empty handle.
   ShaftElasticForce() = default;
@@ -45,10 +46,12 @@ class ShaftElasticForce : public SimTK::Force::Custom {
 
   /// Element vector q_e of element e in the state (see the file comment).
   Eigen::Matrix<double, 12, 1> calcElementVector(const SimTK::State& state, int element) const;
-  /// Strain energy of the whole shaft [J].
-  double calcPotentialEnergy(const SimTK::State& state) const;
+  /// Strain energy of the whole shaft [J] (EnergyAccount.h).
+  double calcPotentialEnergy(const SimTK::State& state) const override;
   /// Always 0: the shaft model has no structural damping [W].
-  double calcDissipatedPower(const SimTK::State& state) const;
+  double calcDissipatedPower(const SimTK::State& state) const override;
+  /// Always 0: nothing enters from outside [W].
+  double calcInputPower(const SimTK::State&) const override { return 0; }
   /// Assembled stiffness on all carried node dofs (C = 0).
   LinearForceMatrices calcLinearMatrices() const;
 

@@ -51,6 +51,7 @@ add_test(NAME FlexmechPlot.MakesPngsFromCsv
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_flexmech_plot.py)
 set_tests_properties(FlexmechPlot.MakesPngsFromCsv PROPERTIES LABELS "python;no-sanitize" TIMEOUT 300)
 flexmech_add_simbody_test(test_RotorModal flexmech_validation_support)
+flexmech_add_simbody_test(test_RotorModel)
 flexmech_add_simbody_test(test_GearMesh)
 flexmech_add_test(test_SimulationRunner)
 flexmech_add_test(test_QuickReturnGeometry)

@@ -233,22 +233,27 @@ TEST(FlexibleShaft, BadInputsThrowNamingTheValue) {
   EXPECT_THROW(torsion.getNodeBody(3), std::out_of_range);
 }
 
-// The linearization refuses what it cannot handle: a constraint it was not
-// told about, and a non-shaft coordinate with the ForceElements method.
-TEST(FlexibleShaft, LinearizationRejectsUnknownConstraintsAndForeignCoordinates) {
+// The linearization reduces a constraint it was not told about through the null
+// space of its Jacobian (the held mobility drops out of every mode), and refuses a
+// non-shaft coordinate with the ForceElements method.
+TEST(FlexibleShaft, LinearizationReducesUnknownConstraintsAndRejectsForeignCoordinates) {
   {
     Rig rig;
     FlexibleShaft shaft(rig.matter, rig.forces, ShaftDescription::uniform(0.5, 4, steel(0.02)));
     SimTK::MobilizedBody node = shaft.updNodeBody(2);
     SimTK::Constraint::ConstantSpeed(node, SimTK::MobilizerUIndex(2), 10.0);
+    flexmech::Bearing::isotropic(rig.forces, shaft, 0, 1e6, 0);
+    flexmech::Bearing::isotropic(rig.forces, shaft, 4, 1e6, 0);
     flexmech::RotorModel model(rig.system);
     model.addShaft(shaft);
-    try {
-      model.linearize(0);
-      FAIL();
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("1 enabled constraints"), std::string::npos) << e.what();
-    }
+    const flexmech::LinearizedRotor lin = model.linearize(0);
+    const int n = static_cast<int>(lin.coordinates.size());
+    ASSERT_EQ(lin.basis.rows(), n);
+    EXPECT_EQ(lin.basis.cols(), n - 1);
+    const int held = lin.indexOfMobility(node.getMobilizedBodyIndex(), 2);
+    ASSERT_GE(held, 0);
+    for (const flexmech::ComplexMode& m : flexmech::calcRotorModes(lin))
+      EXPECT_LT(std::abs(m.shape(held)), 1e-9);
   }
   {
     Rig rig;

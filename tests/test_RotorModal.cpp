@@ -19,6 +19,7 @@
 #include "flexmech/bodies/FlexibleShaft.h"
 #include "flexmech/machines/PaperGearedRotor.h"
 #include "flexmech/analyses/RotorModel.h"
+#include "flexmech/analyses/ConstrainedLinearization.h"
 
 namespace {
 
@@ -459,9 +460,11 @@ TEST(RotorModal, PublishedBenchmarkFriswellExample591) {
   }
 }
 
-// A constraint of the user's own is refused, and the message names the linearizer
-// that handles it (issue 16: a user must not have to find linearizeConstrained alone).
-TEST(RotorModal, UserConstraintIsRefusedNamingLinearizeConstrained) {
+// A constraint of the user's own is reduced through the null space of its Jacobian
+// (issue 16; it used to be refused): the modes equal those of linearizeConstrained
+// (ConstrainedLinearization.h, unloaded) about the same steady-spin state, and come
+// back on the labelled coordinates with the held mobility at rest and whirl labels.
+TEST(RotorModal, UserConstraintIsReducedAsLinearizeConstrainedDoes) {
   const BeamProperties p = BeamProperties::from(flexmech::Material::fromModuli(207e9, 79.5e9, 7800),
                                                 flexmech::CrossSection::solidCircle(0.015, 0.3));
   Rig rig;
@@ -473,11 +476,28 @@ TEST(RotorModal, UserConstraintIsRefusedNamingLinearizeConstrained) {
   model.addShaft(shaft);
   model.addBearing(b0);
   model.addBearing(b4);
-  try {
-    model.linearize(100.0);
-    FAIL() << "a user constraint was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("linearizeConstrained"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("1 enabled constraints"), std::string::npos) << e.what();
+  const flexmech::LinearizedRotor lin = model.linearize(100.0);
+  const int n = static_cast<int>(lin.coordinates.size());
+  ASSERT_EQ(lin.basis.cols(), n - 1);
+  const std::vector<flexmech::ComplexMode> modes = flexmech::calcRotorModes(lin);
+
+  flexmech::ConstrainedLinearizationOptions options;
+  options.operatingLoads = false;
+  const flexmech::ConstrainedLinearization c =
+      flexmech::linearizeConstrained(rig.system, model.calcSteadySpinState(100.0), options);
+  const std::vector<flexmech::ComplexMode> reference = flexmech::calcStateSpaceModes(c.Mr, c.Cr, c.Kr);
+  const int held = lin.indexOfMobility(shaft.getNodeBody(2).getMobilizedBodyIndex(), 0);
+  ASSERT_GE(held, 0);
+  int compared = 0, labelled = 0;
+  for (size_t k = 0; k < modes.size() && compared < 8; ++k) {
+    if (modes[k].dampedFrequency <= 0) continue;
+    EXPECT_NEAR(modes[k].dampedFrequency, reference[k].dampedFrequency, 1e-6 * reference[k].dampedFrequency) << k;
+    EXPECT_NEAR(modes[k].dampingRatio, reference[k].dampingRatio, 1e-6 * std::abs(reference[k].dampingRatio) + 1e-9)
+        << k;
+    EXPECT_LT(std::abs(modes[k].shape(held)), 1e-9) << k;
+    labelled += modes[k].whirl != flexmech::Whirl::None;
+    ++compared;
   }
+  EXPECT_EQ(compared, 8);
+  EXPECT_GT(labelled, 0);
 }

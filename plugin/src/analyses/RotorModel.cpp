@@ -1,5 +1,8 @@
 #include "flexmech/analyses/RotorModel.h"
 
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -15,27 +18,66 @@ int LinearizedRotor::indexOf(int shaft, int node, int dof) const {
   return -1;
 }
 
+int LinearizedRotor::indexOfMobility(SimTK::MobilizedBodyIndex body, int mobility) const {
+  for (size_t i = 0; i < coordinates.size(); ++i)
+    if (coordinates[i].mobility.body == body && coordinates[i].mobility.mobility == mobility) return static_cast<int>(i);
+  return -1;
+}
+
 RotorModel::RotorModel(const SimTK::MultibodySystem& system) : system_(system) {}
+
+RotorModel::ForceKey RotorModel::keyOf(const SimTK::Force& force) {
+  return {int(force.getForceSubsystem().getMySubsystemIndex()), int(force.getForceIndex())};
+}
 
 int RotorModel::addShaft(const FlexibleShaft& shaft, double ratio) {
   if (!std::isfinite(ratio))
     throw std::invalid_argument("RotorModel::addShaft: speed ratio of shaft '" + shaft.getName() +
                                 "' must be finite (got " + std::to_string(ratio) + ")");
   shafts_.push_back({shaft, ratio});
-  if (!shaft.isModal()) forces_.push_back([f = shaft.getElasticForce()]() { return f.calcLinearMatrices(); });
+  if (!shaft.isModal()) {
+    forces_.push_back([f = shaft.getElasticForce()]() { return f.calcLinearMatrices(); });
+    knownForces_.push_back(keyOf(shaft.getElasticForce()));
+  }
   return static_cast<int>(shafts_.size()) - 1;
 }
 
 void RotorModel::addBearing(const Bearing& b) {
   forces_.push_back([b]() { return b.calcLinearMatrices(); });
+  knownForces_.push_back(keyOf(b));
 }
 
 void RotorModel::addGearMesh(const GearMesh& g) {
   forces_.push_back([g]() { return g.calcLinearMatrices(); });
+  knownForces_.push_back(keyOf(g));
 }
 
 void RotorModel::addLinearForce(std::function<LinearForceMatrices()> m) {
   forces_.push_back(std::move(m));
+}
+
+void RotorModel::addLinearForce(const SimTK::Force& force, std::function<LinearForceMatrices()> m) {
+  forces_.push_back(std::move(m));
+  knownForces_.push_back(keyOf(force));
+}
+
+void RotorModel::addDifferencedForce(const SimTK::Force& force) {
+  differenced_.push_back(force);
+  knownForces_.push_back(keyOf(force));
+}
+
+void RotorModel::addExcitation(const SimTK::Force& force) { excitations_.push_back(keyOf(force)); }
+
+void RotorModel::addRotatingBody(const SimTK::MobilizedBody& body, int mobility, double ratio) {
+  if (!std::isfinite(ratio))
+    throw std::invalid_argument("RotorModel::addRotatingBody: speed ratio must be finite (got " +
+                                std::to_string(ratio) + ")");
+  if (body.getMobilizedBodyIndex() == 0)
+    throw std::invalid_argument("RotorModel::addRotatingBody: Ground does not rotate");
+  if (mobility < 0)
+    throw std::invalid_argument("RotorModel::addRotatingBody: mobility " + std::to_string(mobility) +
+                                " of body " + std::to_string(int(body.getMobilizedBodyIndex())) + " does not exist");
+  rotating_.push_back({body.getMobilizedBodyIndex(), mobility, ratio});
 }
 
 void RotorModel::setDrive(const Drive& drive, double ratio) {
@@ -64,6 +106,15 @@ SimTK::State RotorModel::calcSteadySpinState(double speed) const {
   s.setTime(0);
   for (const ShaftEntry& e : shafts_) e.shaft.setSpinRate(s, e.ratio * speed);
   if (drive_.getKind() == Drive::Kind::PrescribedSpeed) drive_.setSpeed(s, driveRatio_ * speed);
+  const SimTK::SimbodyMatterSubsystem& matter = system_.getMatterSubsystem();
+  for (const RotatingBody& r : rotating_) {
+    const SimTK::MobilizedBody& mb = matter.getMobilizedBody(r.body);
+    if (r.mobility >= mb.getNumU(s))
+      throw std::invalid_argument("RotorModel::addRotatingBody: body " + std::to_string(int(r.body)) + " has " +
+                                  std::to_string(mb.getNumU(s)) + " mobilities, no mobility " +
+                                  std::to_string(r.mobility));
+    mb.setOneU(s, SimTK::MobilizerUIndex(r.mobility), r.ratio * speed);
+  }
   system_.realize(s, SimTK::Stage::Velocity);
   return s;
 }
@@ -77,6 +128,34 @@ SimTK::Vector residual(const SimTK::MultibodySystem& system, const SimTK::State&
       s, system.getMobilityForces(s, SimTK::Stage::Dynamics),
       system.getRigidBodyForces(s, SimTK::Stage::Dynamics), SimTK::Vector(s.getNU(), 0.0), r);
   return r;
+}
+
+// One force's generalized forces on all mobilities (its mobility forces plus J^T
+// of its body forces), at a state realized here to Stage::Dynamics.
+SimTK::Vector forceOf(const SimTK::MultibodySystem& system, const SimTK::Force& force, const SimTK::State& s) {
+  system.realize(s, SimTK::Stage::Dynamics);
+  SimTK::Vector_<SimTK::SpatialVec> bodyForces;
+  SimTK::Vector_<SimTK::Vec3> particleForces;
+  SimTK::Vector mobilityForces, f;
+  force.calcForceContribution(s, bodyForces, particleForces, mobilityForces);
+  system.getMatterSubsystem().multiplyBySystemJacobianTranspose(s, bodyForces, f);
+  return f + mobilityForces;
+}
+
+// What a Simbody force is, for messages.
+std::string describe(const SimTK::Force& f) {
+  std::string kind = "a force";
+  if (SimTK::Force::Gravity::isInstanceOf(f)) kind = "Force::Gravity";
+  else if (SimTK::Force::UniformGravity::isInstanceOf(f)) kind = "Force::UniformGravity";
+  else if (SimTK::Force::LinearBushing::isInstanceOf(f)) kind = "Force::LinearBushing";
+  else if (SimTK::Force::MobilityLinearSpring::isInstanceOf(f)) kind = "Force::MobilityLinearSpring";
+  else if (SimTK::Force::MobilityLinearDamper::isInstanceOf(f)) kind = "Force::MobilityLinearDamper";
+  else if (SimTK::Force::MobilityConstantForce::isInstanceOf(f)) kind = "Force::MobilityConstantForce";
+  else if (SimTK::Force::TwoPointLinearSpring::isInstanceOf(f)) kind = "Force::TwoPointLinearSpring";
+  else if (SimTK::Force::TwoPointLinearDamper::isInstanceOf(f)) kind = "Force::TwoPointLinearDamper";
+  else if (SimTK::Force::Custom::isInstanceOf(f)) kind = "a Force::Custom";
+  return "force " + std::to_string(int(f.getForceIndex())) + " (" + kind + ") of force subsystem " +
+         std::to_string(int(f.getForceSubsystem().getMySubsystemIndex()));
 }
 
 }  // namespace
@@ -97,17 +176,6 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
     held[{int(m.body), m.mobility}] = true;
     ++known;
   }
-  int enabled = 0;
-  for (SimTK::ConstraintIndex c(0); c < matter.getNumConstraints(); ++c)
-    if (!matter.getConstraint(c).isDisabled(s)) ++enabled;
-  if (enabled != known)
-    throw std::invalid_argument("RotorModel::linearize: the system has " + std::to_string(enabled) +
-                                " enabled constraints but the model accounts for " +
-                                std::to_string(known) +
-                                " (locked axial coordinates and a prescribed-speed drive); "
-                                "linearize a machine with its own constraints with "
-                                "linearizeConstrained (flexmech/analyses/ConstrainedLinearization.h)");
-
   // Physical labels of shaft coordinates, keyed by (body, mobility).
   std::map<std::pair<int, int>, RotorCoordinate> label;
   for (int si = 0; si < getNumShafts(); ++si) {
@@ -231,6 +299,94 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
     };
     for (const auto& f : forces_) assemble(f(), 1.0, true);
     for (const ShaftEntry& e : shafts_) assemble(e.shaft.calcGyroscopicMatrices(), e.ratio * speed, false);
+
+    // Every other force of the system: differenced on its own generalized forces;
+    // added when asked for (addDifferencedForce), otherwise refused if it acts on the
+    // free coordinates, never ignored.
+    double maxSpin = 1;
+    for (const ShaftEntry& e : shafts_) maxSpin = std::max(maxSpin, std::abs(e.ratio * speed));
+    const double hu = uStep_ * maxSpin;
+    auto difference = [&](const SimTK::Force& force, MatrixXd& Kf, MatrixXd& Cf) {
+      Kf = MatrixXd::Zero(n, n);
+      Cf = MatrixXd::Zero(n, n);
+      for (int j = 0; j < n; ++j)
+        for (int level = 0; level < 2; ++level) {
+          const double h = level == 0 ? qStep_ : hu;
+          SimTK::State sp = s, sm = s;
+          if (level == 0) {
+            sp.updQ()[qIndex[j]] += h;
+            sm.updQ()[qIndex[j]] -= h;
+          } else {
+            sp.updU()[lin.coordinates[j].uIndex] += h;
+            sm.updU()[lin.coordinates[j].uIndex] -= h;
+          }
+          const SimTK::Vector fp = forceOf(system_, force, sp), fm = forceOf(system_, force, sm);
+          MatrixXd& A = level == 0 ? Kf : Cf;
+          for (int i = 0; i < n; ++i)  // f = -K x - C x.
+            A(i, j) = -S(i) * S(j) * (fp[lin.coordinates[i].uIndex] - fm[lin.coordinates[i].uIndex]) / (2 * h);
+        }
+    };
+    const double kScale = std::max(lin.K.cwiseAbs().maxCoeff(), 1e-300);
+    const double mScale = std::max(lin.M.diagonal().cwiseAbs().maxCoeff(), 1e-300);
+    const double omegaScale = std::sqrt(kScale / mScale);  // [rad/s]: C omega compares with K
+    std::vector<std::string> refused;
+    for (SimTK::SubsystemIndex sub(0); sub < system_.getNumSubsystems(); ++sub) {
+      const SimTK::Subsystem& subsystem = system_.getSubsystem(sub);
+      if (!SimTK::ForceSubsystem::isInstanceOf(subsystem)) continue;
+      const SimTK::ForceSubsystem& anyForces = SimTK::ForceSubsystem::downcast(subsystem);
+      if (!SimTK::GeneralForceSubsystem::isInstanceOf(anyForces))
+        throw std::invalid_argument("RotorModel::linearize (ForceElements): subsystem " +
+                                    std::to_string(int(sub)) +
+                                    " is a force subsystem other than a GeneralForceSubsystem, whose forces the model "
+                                    "cannot enumerate; use FiniteDifference");
+      const auto& forceSubsystem = SimTK::GeneralForceSubsystem::downcast(anyForces);
+      for (SimTK::ForceIndex fi(0); fi < forceSubsystem.getNumForces(); ++fi) {
+        const SimTK::Force& force = forceSubsystem.getForce(fi);
+        if (force.isDisabled(s)) continue;
+        const ForceKey key = keyOf(force);
+        const bool asked =
+            std::any_of(differenced_.begin(), differenced_.end(), [&](const SimTK::Force& f) { return keyOf(f) == key; });
+        if (!asked && (std::count(knownForces_.begin(), knownForces_.end(), key) ||
+                       std::count(excitations_.begin(), excitations_.end(), key)))
+          continue;
+        MatrixXd Kf, Cf;
+        difference(force, Kf, Cf);
+        if (asked) {
+          lin.K += Kf;
+          lin.C += Cf;
+        } else if (Kf.cwiseAbs().maxCoeff() > 1e-9 * kScale || Cf.cwiseAbs().maxCoeff() * omegaScale > 1e-9 * kScale) {
+          refused.push_back(describe(force));
+        }
+      }
+    }
+    if (!refused.empty()) {
+      std::string list;
+      for (const std::string& r : refused) list += (list.empty() ? "" : "; ") + r;
+      throw std::invalid_argument(
+          "RotorModel::linearize (ForceElements): " + std::to_string(refused.size()) +
+          " force(s) act on the free coordinates but the model has no matrices for them: " + list +
+          ". Give them with addLinearForce(force, matrices), have them differenced with addDifferencedForce(force), "
+          "declare an excitation with addExcitation(force), or use FiniteDifference");
+    }
+  }
+
+  // The user's constraints: the null space of their Jacobian on the free speeds.
+  int enabled = 0;
+  for (SimTK::ConstraintIndex c(0); c < matter.getNumConstraints(); ++c)
+    if (!matter.getConstraint(c).isDisabled(s)) ++enabled;
+  if (enabled > known) {
+    SimTK::Matrix Gfull;
+    matter.calcG(s, Gfull);
+    MatrixXd G(Gfull.nrow(), n);
+    for (int r = 0; r < Gfull.nrow(); ++r)
+      for (int j = 0; j < n; ++j) G(r, j) = Gfull(r, lin.coordinates[j].uIndex) * S(j);
+    Eigen::FullPivLU<MatrixXd> lu(G);
+    lu.setThreshold(1e-10);
+    if (lu.rank() > 0) {
+      const MatrixXd kernel = lu.kernel();
+      Eigen::HouseholderQR<MatrixXd> qr(kernel);
+      lin.basis = qr.householderQ() * MatrixXd::Identity(n, kernel.cols());
+    }
   }
 
   // Modal shafts: the physical V, W of every node of the basis model (the same
@@ -275,7 +431,24 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
 }
 
 std::vector<ComplexMode> calcRotorModes(const LinearizedRotor& lin) {
-  std::vector<ComplexMode> modes = calcStateSpaceModes(lin.M, lin.C, lin.K, lin.whirlPairs);
+  std::vector<ComplexMode> modes;
+  if (lin.basis.size() == 0) {
+    modes = calcStateSpaceModes(lin.M, lin.C, lin.K, lin.whirlPairs);
+  } else {
+    const MatrixXd& N = lin.basis;
+    MatrixXd Mr = N.transpose() * lin.M * N;
+    Mr = 0.5 * (Mr + Mr.transpose());
+    modes = calcStateSpaceModes(Mr, N.transpose() * lin.C * N, N.transpose() * lin.K * N);
+    const Eigen::VectorXd massDiagonal = lin.M.diagonal().cwiseAbs();
+    for (ComplexMode& m : modes) {
+      Eigen::VectorXcd x = N * m.shape;
+      Eigen::Index imax = 0;
+      x.cwiseAbs().maxCoeff(&imax);
+      if (std::abs(x(imax)) > 0) x /= x(imax);
+      m.shape = x;
+      if (m.dampedFrequency > 0) m.whirl = classifyWhirl(x, lin.whirlPairs, massDiagonal);
+    }
+  }
   if (lin.physicalLateral.rows() == 0) return modes;
   const Eigen::VectorXd weights = Eigen::VectorXd::Ones(lin.physicalLateral.rows());
   for (ComplexMode& m : modes)

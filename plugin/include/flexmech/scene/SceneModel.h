@@ -69,9 +69,12 @@ class SceneModel {
   /// shaft's node bodies through updShaft(i).updNodeBody(n), forces, constraints,
   /// probes), then run it with runSimulation. After adding parts, call
   /// rebuildInitialState(): the initial state made at construction belongs to the
-  /// system as read. getRotor() linearizes the extended system by finite
-  /// differences (the user's bodies at rest at the steady spin, RotorModel.h) and
-  /// refuses a user constraint; getMechanismModes() was set up for the scene as read.
+  /// system as read. getRotor() linearizes the extended system (RotorModel.h): by
+  /// finite differences, user constraints through the constrained reduction; tell
+  /// it of user bodies that turn with the rotor (updRotor().addRotatingBody, else
+  /// they are at rest in the reference) and, for the ForceElements method, of user
+  /// forces on shaft coordinates (else it refuses them). getMechanismModes() was set
+  /// up for the scene as read.
   SimTK::MultibodySystem& updSystem() { return system_; }
   SimTK::SimbodyMatterSubsystem& updMatterSubsystem() { return matter_; }
   SimTK::GeneralForceSubsystem& updForceSubsystem() { return forces_; }
@@ -91,6 +94,8 @@ class SceneModel {
   /// scene has no shafts, or a mechanism (use getMechanismModes: the rotor's own
   /// linearization does not handle the joint's constraints).
   const RotorModel& getRotor() const;
+  /// The same rotor, to declare the user's rotating bodies and forces (RotorModel.h).
+  RotorModel& updRotor() { return const_cast<RotorModel&>(getRotor()); }
   /// Modes of a scene with a mechanism at a given crank angle (CoupledModes.h):
   /// coupled to the rotor, or the uncoupled mechanism alone. Throws SceneError if
   /// the scene has no mechanism.

@@ -12,3 +12,16 @@ target_compile_options(geared_rotor_modes PRIVATE -Wall -Wextra)
 add_executable(quick_return_uncoupled quick_return_uncoupled.cpp)
 target_link_libraries(quick_return_uncoupled PRIVATE flexmech)
 target_compile_options(quick_return_uncoupled PRIVATE -Wall -Wextra)
+
+# Machines of one's own from flexmech parts and plain Simbody ones (issue 16), each a
+# TimeStepper run with an asserted energy balance and its modes. Installed with a
+# CMakeLists.txt of their own, and built against the installed package by the test
+# InstalledExamples.BuildAgainstThePrefixAndRun.
+foreach(example motor_slider_crank three_shaft_gearbox)
+  add_executable(${example} ${example}.cpp)
+  target_link_libraries(${example} PRIVATE flexmech)
+  target_compile_options(${example} PRIVATE -Wall -Wextra)
+endforeach()
+include(GNUInstallDirs)
+install(FILES motor_slider_crank.cpp three_shaft_gearbox.cpp installed/CMakeLists.txt
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/flexmech/examples)

@@ -34,6 +34,16 @@ add_test(NAME InstallConsumer.FindPackageBuildAndRun
                  -DPYTHON=${FLEXMECH_PYTHON_EXECUTABLE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
 set_tests_properties(InstallConsumer.FindPackageBuildAndRun PROPERTIES LABELS "install;no-sanitize" TIMEOUT 600)
+# The installed C++ examples (examples/motor_slider_crank.cpp, three_shaft_gearbox.cpp)
+# built against the installed package and run: each asserts its energy balance.
+if(FLEXMECH_BUILD_EXAMPLES)
+  add_test(NAME InstalledExamples.BuildAgainstThePrefixAndRun
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed_examples
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_examples.cmake)
+  set_tests_properties(InstalledExamples.BuildAgainstThePrefixAndRun PROPERTIES
+                       LABELS "install;examples;no-sanitize" TIMEOUT 900)
+endif()
 
 # The element layer's promise, no Simbody, checked on the built library (issue 16).
 add_test(NAME ElementLayer.BuiltLibraryHasNoSimbody

@@ -94,7 +94,7 @@ std::vector<ComplexMode> referenceModes(MotorMachine& m, bool motorHeld) {
   EXPECT_NEAR(m.coupling.getQDot(s)[0], 0, 1e-12) << "motor and shaft turn together";
   flexmech::ConstrainedLinearizationOptions options;
   options.operatingLoads = false;  // the unloaded reference RotorModel linearizes about
-  options.qStep = 1e-6;  // ten times RotorModel's steps: the agreement is not the same arithmetic
+  options.qStep = 1e-6;            // ten times RotorModel's steps: the agreement is not the same arithmetic
   options.relativeUStep = 1e-6;
   const flexmech::ConstrainedLinearization lin = flexmech::linearizeConstrained(m.system, s, options);
   EXPECT_EQ(lin.N.cols(), lin.M.rows() - (motorHeld ? 1 : 0));

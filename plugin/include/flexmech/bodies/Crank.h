@@ -4,7 +4,7 @@ The rigid crank O-J of the quick-return mechanism (paper section 2.2.1).
 
 Crank frame C: origin at the crank centre O, z along the crank (rotation) axis,
 x along the crank; the pin J sits at (l_c, 0, 0). Inertia (not given by the
-paper, NOTES.md): a slender bar of mass m_c and length l_c from O to J, i.e.
+paper, an assumption): a slender bar of mass m_c and length l_c from O to J, i.e.
 mass centre (l_c/2, 0, 0), inertia about O: I_xx = 0 (about its own axis),
 I_yy = I_zz = m_c l_c^2 / 3 (m_c l_c^2 / 12 about its centre).
 

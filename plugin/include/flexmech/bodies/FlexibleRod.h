@@ -113,7 +113,7 @@ struct RodDescription {
 
   static RodDescription uniform(double length, int numElements, const BeamProperties& properties,
                                 std::string name = "rod");
-  /// The paper's rod (NOTES.md): L = 1 m, E = 70 GPa, G = 80 GPa, K' = 0.886,
+  /// The paper's rod: L = 1 m, E = 70 GPa, G = 80 GPa, K' = 0.886,
   /// I = 0.5208e-6 m^4, rhoA = 7.15 kg/m (square d = 0.05 m), numElements equal elements.
   static BeamProperties paperRodProperties();
   static RodDescription paper(int numElements);

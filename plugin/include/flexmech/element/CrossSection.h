@@ -18,8 +18,8 @@ Default shear factors are Cowper's (1966) values, which depend on Poisson's rati
     hollow circle    k = 6(1+nu)(1+m^2)^2 /
                          ((7+6nu)(1+m^2)^2 + (20+12nu) m^2),  m = r_i/r_o
     rectangle        k = 10(1+nu)/(12+11nu)                (0.850 at nu = 0.3)
-The paper gives K' = 0.886 for the rod and nothing for the shaft (NOTES.md):
-the solid-circle default at nu = 0.3 matches. Every factor can be overridden.
+The paper gives K' = 0.886 for the rod and no shear factor for the shaft: the
+solid-circle default at nu = 0.3 matches 0.886. Every factor can be overridden.
 
 Rectangle torsion constant: J = beta b h^3 with the series of Timoshenko &
 Goodier (b >= h), summed to convergence.

@@ -22,7 +22,8 @@ struct Material {
   static Material fromPoisson(double E, double nu, double rho, std::string name = "material");
 
   /// Poisson's ratio implied by E and G: nu = E/(2G) - 1. The paper's printed
-  /// shaft data (E = 20.7 GPa, G = 79.5 GPa) gives nu = -0.87 (NOTES.md item 4).
+  /// shaft data (E = 20.7 GPa, G = 79.5 GPa) gives nu = -0.87, impossible for
+  /// steel; E = 207 GPa gives nu = 0.30.
   double calcPoissonRatio() const { return youngsModulus / (2 * shearModulus) - 1; }
 
   /// Throws std::invalid_argument if a modulus or the density is not positive.

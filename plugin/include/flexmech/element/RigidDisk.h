@@ -1,7 +1,8 @@
 #pragma once
 /** @file
-Rigid disk or gear attached at a shaft node (the paper's Eq. (3), with
-misprint 3 of NOTES.md corrected: I_D (B.^2 + Gamma.^2)).
+Rigid disk or gear attached at a shaft node (the paper's Eq. (3); its
+print reads I_D [(Gamma B.)^2 + Gamma.^2] where the tilting kinetic energy is
+I_D (B.^2 + Gamma.^2), used here).
 
     T = 1/2 m (v.^2 + w.^2) + 1/2 I_P (Omega + alpha.)^2 + 1/2 I_D (beta.^2 + gamma.^2)
         + I_P Omega (gamma beta. - beta gamma.)/2

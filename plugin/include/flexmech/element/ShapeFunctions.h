@@ -1,8 +1,9 @@
 #pragma once
 /** @file
 Static-unit-displacement shape functions of a two-node Timoshenko element,
-the paper's Eqs. (8)-(9) with misprint 1 of NOTES.md corrected (the fourth
-rotation function is N_Gamma4 = (3a^2 - 2a + phi a)/(1 + phi)).
+the paper's Eqs. (8)-(9) with a misprint corrected: the printed fourth row
+repeats N_Gamma2; the standard Timoshenko static function, used here, is
+N_Gamma4 = (3a^2 - 2a + phi a)/(1 + phi).
 
 With a = s/l in [0, 1] and phi = 12 EI / (k G A l^2), bending in the x-y plane:
 

@@ -1,12 +1,13 @@
 #pragma once
 /** @file
-What holds a shaft's speed (NOTES.md, "Gaps": the paper does not say).
+What holds a shaft's speed (the paper does not say).
 
     PrescribedSpeed  phi. = Omega at one node (the paper's scenes use station 1,
                      i.e. node 0 of the driving shaft, by default). Realised as a
                      Constraint::ConstantSpeed on that node's spin mobility only:
                      a Simbody Motion would prescribe all of the node's
-                     mobilities at once (simbody-pitfalls.md) and so would also
+                     mobilities at once (Simbody's Motion has no per-coordinate
+                     lock) and so would also
                      freeze its lateral V, W, B, Gamma, which the paper leaves
                      free at station 1 (bearing there). The constraint's torque
                      is the motor torque; its power is the motor power.

@@ -25,6 +25,8 @@ The terms:
 Every flexmech force element is an account: Bearing, GearMesh,
 ShaftElasticForce, ModalElasticForce, FlexibleRod (its elastic and damping
 forces), Drive. Simbody's own forces join through SimbodyForceAccount.
+Unbalance is not one: its force stands for a mass that is not one of the
+system's bodies, so its power is not part of E (Unbalance.h).
 
 Force elements are Simbody handles: a copy refers to the same element, so an
 EnergyBalance holds copies (EnergyBalance::add) and stays valid however the

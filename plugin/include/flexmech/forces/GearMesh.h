@@ -1,7 +1,8 @@
 #pragma once
 /** @file
 Spur gear mesh between two gear nodes of two parallel shafts (Rao et al., the
-paper's Eq. (10), with misprint 2 of NOTES.md fixed: S_h = h h^T).
+paper's Eq. (10); its printed entry (6,3) of S_h reads r1 r, corrected here to
+r1 r2, i.e. S_h = h h^T).
 
 Coordinates of the two gear nodes in their shaft frames (FlexibleShaft.h; both
 shafts must have the same frame orientation, i.e. parallel axes in the same

@@ -1,8 +1,9 @@
 #pragma once
 /** @file
-The paper's geared rotor-bearing system (section 2.1, data of section 3 as
-collected in NOTES.md), assembled from the flexmech Simbody parts. Used by
-the example and the tests; every number can be changed through the parameters.
+The paper's geared rotor-bearing system (section 2.1, data of its section 3
+with its misprinted shaft modulus corrected, below), assembled from the
+flexmech Simbody parts. Used by the example and the tests; every number can be
+changed through the parameters.
 
 Layout (paper station -> shaft node, with elementsPerSpan = 1):
     driving shaft  stations 1..5  at 0, 63.5, 127, 190.5, 254 mm -> nodes 0..4
@@ -11,14 +12,15 @@ Layout (paper station -> shaft node, with elementsPerSpan = 1):
     gears          stations 3 and 8: m = 1.84 kg, I_P = 0.0018, I_D = 0.0009 kg m^2,
                    28 teeth each, base radius 44.5 mm
     mesh           k_h = 1e8 N/m, c_h = 191.8 N s/m, pressure angle 0
-    shaft          solid circle r = 18.5 mm, E = 207 GPa (NOTES.md misprint 4:
-                   the printed 20.7 GPa is selectable through youngsModulus),
+    shaft          solid circle r = 18.5 mm, E = 207 GPa (the printed 20.7 GPa,
+                   which would imply a Poisson ratio of -0.87, is selectable
+                   through youngsModulus),
                    G = 79.5 GPa, rho = 7800 kg/m^3, shear factor 0.886
                    (Cowper's solid circle at nu = 0.3; the paper gives none)
     speed          100 rad/s on the driving shaft; the driven shaft turns at
                    -(N1/N2) times that about the same axis direction
 
-Assumptions, each a gap of the paper (NOTES.md):
+Assumptions, each filling a gap of the paper (it does not say):
  - drive: prescribed constant speed at station 1 (node 0 of the driving shaft)
    by default; constant torque or free selectable;
  - the driven shaft lies at the centre distance (r1 + r2)/cos(phi_p) along

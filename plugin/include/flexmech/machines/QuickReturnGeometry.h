@@ -10,7 +10,7 @@ along j_s = cos(phi0) j + sin(phi0) k; the rod axis i_r = sin(phi) j - cos(phi) 
 
     x_r1 = |AJ| = sqrt(l_g^2 + l_c^2 - 2 l_c l_g sin(phi0))          Eq. (27)
     LawOfSines:  phi = atan2(l_c cos(phi0), l_g - l_c sin(phi0)),
-                 i.e. sin(phi) = l_c cos(phi0) / x_r1     (NOTES.md misprint 6; exact)
+                 i.e. sin(phi) = l_c cos(phi0) / x_r1     (exact; the printed Eq. (28) below is not)
     PrintedEq28: phi = asin(l_c cos(phi0) / l_g)          (the paper's print; ~1 % off
                  at l_c = 0.01 l_g, up to ~10 % at 0.1 l_g; for comparison only)
 

@@ -24,8 +24,9 @@ Probes
        gamma = gamma_N + delta,  beta = beta_N   (small-angle, as the paper's).
    phi0 is read from the crank's orientation (atan2 of its x axis in O-XYZ).
    calcTipDeflectionInPinFrame uses instead the frame through A and the actual
-   (displaced) pin J (NOTES.md, "Gaps": report both in the coupled case; in the
-   uncoupled case with the exact geometry the two coincide).
+   (displaced) pin J (the paper does not say which frame it uses: both are
+   reported in the coupled case; in the uncoupled case with the exact geometry the
+   two coincide).
  - Joint station s along the rod and its rate; constraint residuals.
  - Reaction forces: joint on the rod, pin A on the rod (Ground frame).
  - Energy: kinetic of the mechanism's bodies, rod strain energy, drive work

@@ -13,7 +13,7 @@ the file (checkSceneKeys), also in tables no body uses.
 
 Stations are given in metres and must be nodes of their shaft. Initial state:
 undeformed, every shaft spinning at its nominal speed, the rod on the rigid
-kinematics of its crank (the paper does not give one; NOTES.md "Gaps"). A scene
+kinematics of its crank (the paper does not give an initial state). A scene
 with an uncoupled mechanism needs no shafts.
 */
 #include <memory>
@@ -91,8 +91,9 @@ class SceneModel {
   /// Undeformed, spinning at the nominal speeds, realized to Stage::Velocity.
   const SimTK::State& getInitialState() const { return initial_; }
   /// The rotor for modal analysis and Campbell diagrams. Throws SceneError if the
-  /// scene has no shafts, or a mechanism (use getMechanismModes: the rotor's own
-  /// linearization does not handle the joint's constraints).
+  /// scene has no shafts, or a mechanism (use getMechanismModes: it linearizes
+  /// about the mechanism's operating point at a crank angle, with the operating
+  /// loads of the joint, which the rotor's steady-spin reference does not have).
   const RotorModel& getRotor() const;
   /// The same rotor, to declare the user's rotating bodies and forces (RotorModel.h).
   RotorModel& updRotor() { return const_cast<RotorModel&>(getRotor()); }

@@ -6,7 +6,7 @@ target_compile_options(rod_modes PRIVATE -Wall -Wextra)
 # The paper's geared rotor: first ten natural frequencies at 100 rad/s, Campbell
 # diagram and critical speeds (CSV in the directory given on the command line).
 add_executable(geared_rotor_modes geared_rotor_modes.cpp)
-target_link_libraries(geared_rotor_modes PRIVATE flexmech)
+target_link_libraries(geared_rotor_modes PRIVATE flexmech_paper)
 target_compile_options(geared_rotor_modes PRIVATE -Wall -Wextra)
 
 add_executable(quick_return_uncoupled quick_return_uncoupled.cpp)

@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "flexmech/analyses/Campbell.h"
-#include "flexmech/machines/PaperGearedRotor.h"
+#include "paper/PaperGearedRotor.h"
 
 namespace {
 

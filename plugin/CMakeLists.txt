@@ -57,8 +57,8 @@ add_library(flexmech
   src/analyses/Campbell.cpp
   src/analyses/ConstrainedLinearization.cpp
   src/analyses/CoupledModes.cpp
-  # machines: the paper's geared rotor and quick-return mechanism assembled from the parts
-  src/machines/PaperGearedRotor.cpp
+  # machines: the quick-return mechanism assembled from the parts (the paper's geared
+  # rotor, paper data only, is validation/paper/, library flexmech_paper)
   src/machines/QuickReturnGeometry.cpp
   src/machines/QuickReturnMechanism.cpp
 )

@@ -53,23 +53,23 @@ add_test(NAME ElementLayer.BuiltLibraryHasNoSimbody
 set_tests_properties(ElementLayer.BuiltLibraryHasNoSimbody PROPERTIES LABELS "element;install")
 
 flexmech_add_simbody_test(test_FlexibleShaft)
-flexmech_add_simbody_test(test_EnergyAccount)
+flexmech_add_simbody_test(test_EnergyAccount flexmech_paper)
 flexmech_add_test(test_SceneReader flexmech_scene)
 
 # The plot script (Debian's python3 with matplotlib) makes its PNGs from CSV.
 add_test(NAME FlexmechPlot.MakesPngsFromCsv
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_flexmech_plot.py)
 set_tests_properties(FlexmechPlot.MakesPngsFromCsv PROPERTIES LABELS "python;no-sanitize" TIMEOUT 300)
-flexmech_add_simbody_test(test_RotorModal flexmech_validation_support)
+flexmech_add_simbody_test(test_RotorModal flexmech_validation_support flexmech_paper)
 flexmech_add_simbody_test(test_RotorModel)
-flexmech_add_simbody_test(test_GearMesh)
+flexmech_add_simbody_test(test_GearMesh flexmech_paper)
 flexmech_add_test(test_SimulationRunner)
 flexmech_add_test(test_QuickReturnGeometry)
 flexmech_add_test(test_RodCenterline)
 flexmech_add_simbody_test(test_FlexibleRod)
 flexmech_add_simbody_test(test_SlidingJoint flexmech_validation_support)
 flexmech_add_test(test_ReferenceFormulation flexmech_reference)
-flexmech_add_test(test_SceneModel flexmech_scene)
+flexmech_add_test(test_SceneModel flexmech_scene flexmech_paper)
 target_compile_definitions(test_SceneModel PRIVATE
   FLEXMECH_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
   FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
@@ -124,7 +124,7 @@ add_test(NAME StabilityStudy.ReducedGridEndsInResultsOrClearFailures
 set_tests_properties(StabilityStudy.ReducedGridEndsInResultsOrClearFailures
                      PROPERTIES LABELS "study;no-sanitize" TIMEOUT 300)
 # Modes of the quick-return mechanism coupled to the geared rotor (CoupledModes.h).
-flexmech_add_simbody_test(test_CoupledModes flexmech_scene)
+flexmech_add_simbody_test(test_CoupledModes flexmech_scene flexmech_paper)
 target_compile_definitions(test_CoupledModes PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 
 # The parameter study's claim measures (RMS, amplitude at a frequency, residual

@@ -13,7 +13,7 @@
 
 #include "flexmech/analyses/CoupledModes.h"
 #include "flexmech/scene/SceneModel.h"
-#include "flexmech/machines/PaperGearedRotor.h"
+#include "paper/PaperGearedRotor.h"
 
 namespace fm = flexmech;
 

@@ -11,7 +11,7 @@
 
 #include "flexmech/forces/EnergyAccount.h"
 #include "flexmech/forces/PowerMeter.h"
-#include "flexmech/machines/PaperGearedRotor.h"
+#include "paper/PaperGearedRotor.h"
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include <cstdlib>
 
 #include "flexmech/forces/GearMesh.h"
-#include "flexmech/machines/PaperGearedRotor.h"
+#include "paper/PaperGearedRotor.h"
 #include "flexmech/forces/PowerMeter.h"
 #include "flexmech/analyses/RotorModel.h"
 

@@ -17,7 +17,7 @@
 #include "flexmech/forces/Bearing.h"
 #include "flexmech/analyses/Campbell.h"
 #include "flexmech/bodies/FlexibleShaft.h"
-#include "flexmech/machines/PaperGearedRotor.h"
+#include "paper/PaperGearedRotor.h"
 #include "flexmech/analyses/RotorModel.h"
 #include "flexmech/analyses/ConstrainedLinearization.h"
 

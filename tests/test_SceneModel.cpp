@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "flexmech/scene/SceneModel.h"
-#include "flexmech/machines/PaperGearedRotor.h"
+#include "paper/PaperGearedRotor.h"
 #include "flexmech/machines/QuickReturnMechanism.h"
 #include "flexmech/run/SimulationRunner.h"
 

@@ -7,6 +7,13 @@ add_library(flexmech_validation_support INTERFACE)
 target_include_directories(flexmech_validation_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexmech_validation_support INTERFACE flexmech flexmech_analytic)
 
+# The paper's geared rotor (its data, assembled from flexmech parts): not part of the
+# installed library; used by the tests, the geared_rotor_modes example and the studies.
+add_library(flexmech_paper STATIC paper/PaperGearedRotor.cpp)
+target_include_directories(flexmech_paper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(flexmech_paper PUBLIC flexmech)
+target_compile_options(flexmech_paper PRIVATE -Wall -Wextra -Wpedantic)
+
 if(FLEXMECH_BUILD_VALIDATION)
   foreach(program element_convergence mass_representation)
     add_executable(${program} ${program}.cpp)

@@ -1,4 +1,4 @@
-#include "flexmech/machines/PaperGearedRotor.h"
+#include "paper/PaperGearedRotor.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -50,6 +50,7 @@ add_library(flexmech
   src/forces/ShaftElasticForce.cpp
   src/forces/Unbalance.cpp
   src/forces/PowerMeter.cpp
+  src/forces/EnergyAccount.cpp
   # constraints: the sliding joint and linear coordinate constraints
   src/constraints/SlidingJoint.cpp
   src/constraints/LinearCoordinateConstraint.cpp
@@ -58,8 +59,8 @@ add_library(flexmech
   src/analyses/Campbell.cpp
   src/analyses/ConstrainedLinearization.cpp
   src/analyses/CoupledModes.cpp
-  # machines: the paper's geared rotor and quick-return mechanism assembled from the parts
-  src/machines/PaperGearedRotor.cpp
+  # machines: the quick-return mechanism assembled from the parts (the paper's geared
+  # rotor, paper data only, is validation/paper/, library flexmech_paper)
   src/machines/QuickReturnGeometry.cpp
   src/machines/QuickReturnMechanism.cpp
 )

@@ -1,12 +1,13 @@
 #pragma once
 /** @file
-What holds a shaft's speed (NOTES.md, "Gaps": the paper does not say).
+What holds a shaft's speed (the paper does not say).
 
     PrescribedSpeed  phi. = Omega at one node (the paper's scenes use station 1,
                      i.e. node 0 of the driving shaft, by default). Realised as a
                      Constraint::ConstantSpeed on that node's spin mobility only:
                      a Simbody Motion would prescribe all of the node's
-                     mobilities at once (simbody-pitfalls.md) and so would also
+                     mobilities at once (Simbody's Motion has no per-coordinate
+                     lock) and so would also
                      freeze its lateral V, W, B, Gamma, which the paper leaves
                      free at station 1 (bearing there). The constraint's torque
                      is the motor torque; its power is the motor power.
@@ -23,11 +24,12 @@ Units: rad/s, N m, W.
 
 #include "flexmech/SimbodyHeaders.h"
 #include "flexmech/bodies/FlexibleShaft.h"
+#include "flexmech/forces/EnergyAccount.h"
 #include "flexmech/forces/LinearForce.h"
 
 namespace flexmech {
 
-class Drive {
+class Drive : public EnergyAccount {
  public:
   enum class Kind { PrescribedSpeed, ConstantTorque, Free };
 
@@ -51,6 +53,11 @@ class Drive {
   double calcTorque(const SimTK::State& state) const;
   /// Power delivered to the rotor [W] = torque * spin rate.
   double calcPower(const SimTK::State& state) const;
+  /// As an EnergyAccount (EnergyAccount.h): no potential, no dissipation, and the
+  /// input power is calcPower (Stage::Acceleration for a prescribed speed).
+  double calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+  double calcDissipatedPower(const SimTK::State&) const override { return 0; }
+  double calcInputPower(const SimTK::State& state) const override { return calcPower(state); }
   /// Coordinates the drive removes from the free ones (the prescribed spin).
   std::vector<MobilityRef> getPrescribedMobilities() const;
   /// The driven node's spin coordinate.

@@ -1,7 +1,8 @@
 #pragma once
 /** @file
 Spur gear mesh between two gear nodes of two parallel shafts (Rao et al., the
-paper's Eq. (10), with misprint 2 of NOTES.md fixed: S_h = h h^T).
+paper's Eq. (10); its printed entry (6,3) of S_h reads r1 r, corrected here to
+r1 r2, i.e. S_h = h h^T).
 
 Coordinates of the two gear nodes in their shaft frames (FlexibleShaft.h; both
 shafts must have the same frame orientation, i.e. parallel axes in the same
@@ -41,6 +42,7 @@ delta); small displacements.
 
 #include "flexmech/SimbodyHeaders.h"
 #include "flexmech/bodies/FlexibleShaft.h"
+#include "flexmech/forces/EnergyAccount.h"
 #include "flexmech/forces/LinearForce.h"
 
 namespace flexmech {
@@ -80,7 +82,7 @@ struct GearMeshParameters {
   double calcTransmissionErrorRate(double t) const;
 };
 
-class GearMesh : public SimTK::Force::Custom {
+class GearMesh : public SimTK::Force::Custom, public EnergyAccount {
  public:
   GearMesh() = default;
   /// Throws std::invalid_argument for bad parameters, non-parallel shafts, or
@@ -95,9 +97,12 @@ class GearMesh : public SimTK::Force::Custom {
   double calcDeflection(const SimTK::State& state) const;      ///< delta [m]
   double calcDeflectionRate(const SimTK::State& state) const;  ///< delta. [m/s]
   double calcMeshForce(const SimTK::State& state) const;       ///< k_h delta + c_h delta. [N]
-  double calcPotentialEnergy(const SimTK::State& state) const;
-  double calcDissipatedPower(const SimTK::State& state) const;
+  /// U, P_d and P_e of the file comment; as an EnergyAccount (EnergyAccount.h)
+  /// the input power is the excitation power P_e.
+  double calcPotentialEnergy(const SimTK::State& state) const override;
+  double calcDissipatedPower(const SimTK::State& state) const override;
   double calcExcitationPower(const SimTK::State& state) const;
+  double calcInputPower(const SimTK::State& state) const override { return calcExcitationPower(state); }
   /// k_h h h^T and c_h h h^T on the six node dofs (carried ones only).
   LinearForceMatrices calcLinearMatrices() const;
 

@@ -14,6 +14,8 @@
 #include "flexmech/machines/QuickReturnMechanism.h"
 #include "flexmech/run/SimulationRunner.h"
 
+#include <complex>
+#include <iostream>
 #include <sstream>
 
 using namespace flexmech;
@@ -266,5 +268,195 @@ TEST(SceneModel, AnalysisKeepsStaticCorrectionsAtTheirTrueMass) {
       EXPECT_EQ(int(scaled[b].getCarrierBodies().size()), n / 3 + n % 3) << "three coordinates per Translation";
     }
     EXPECT_GT(largest, 10.0) << "shaft " << i << ": the scene's stiff static corrections are scaled in a run";
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Issue 17: unbalance and gravity in scenes.
+namespace {
+
+constexpr double kPi17 = 3.14159265358979323846;
+
+// Steel and the Timoshenko shear factor the references below use.
+constexpr double kE = 207e9, kG = 79.5e9, kRho = 7800, kKappa = 0.886;
+
+std::string steelAndSection(double radius) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "[materials.steel]\nE = " << kE << "\nG = " << kG << "\ndensity = " << kRho << "\n"
+    << "[sections.round]\nshape = \"solid-circle\"\nradius = " << radius << "\nshear_factor = " << kKappa << "\n";
+  return s.str();
+}
+
+std::string runTables(double duration, double interval, double accuracy) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "[integrator]\ntype = \"rk-merson\"\naccuracy = " << accuracy << "\n[run]\nduration = " << duration
+    << "\noutput_interval = " << interval << "\n[[probes]]\nkind = \"energy\"\n";
+  return s.str();
+}
+
+// Least-squares fit of y = a cos(phi) + b sin(phi) to samples.
+std::pair<double, double> fitHarmonic(const std::vector<double>& phi, const std::vector<double>& y) {
+  double cc = 0, ss = 0, cs = 0, yc = 0, ys = 0;
+  for (size_t i = 0; i < phi.size(); ++i) {
+    const double c = std::cos(phi[i]), s = std::sin(phi[i]);
+    cc += c * c, ss += s * s, cs += c * s, yc += y[i] * c, ys += y[i] * s;
+  }
+  const double det = cc * ss - cs * cs;
+  return {(yc * ss - ys * cs) / det, (ys * cc - yc * cs) / det};
+}
+
+}  // namespace
+
+TEST(SceneModel, UnbalancedJeffcottRotorMatchesTheDampedClosedForm) {
+  // A Jeffcott rotor as a scene: a uniform steel shaft (L = 0.5 m, r = 10 mm, eight
+  // Timoshenko elements) on two stiff, lightly damped bearings (k_b = 1e8 N/m,
+  // c_b = 800 N s/m), a 20 kg disk at mid-span with an unbalance m e = 1e-4 kg m at
+  // 30 deg, an external viscous damper c_d = 1400 N s/m (zeta = 0.19) at the disk (a [[bearings]]
+  // entry with k = 0), the speed held by the prescribed-speed drive at x = 0.
+  // Reference, derived here independently of the FE model (one degree of freedom,
+  // complex amplitude X of V + iW = X e^{i phi}):
+  //   X = m e w^2 e^{i theta0} / (k(w) - M w^2 + i w c_d),
+  //   1/k(w) = L^3/(48 E I) + L/(4 kappa G A) + 1/(2 (k_b + i w c_b)),
+  // the mid-span stiffness of a simply supported Timoshenko beam in series with the
+  // two bearings (each carries half the load; with c_b = 0 this is the brief's
+  // 48 E I / L^3 in series with the bearings, plus the shear term), and
+  //   M = m_disk + (17/35) m_shaft,
+  // the shaft's equivalent mass in its static deflection shape (Rayleigh).
+  // Assumptions: the symmetric whirl leaves the disk untilted, so its diametral and
+  // polar inertia (and the shaft's gyroscopic terms, small) do not enter; the
+  // higher symmetric modes (> 10x the speeds here) contribute through the static
+  // stiffness only, which the series k holds exactly for a load at the node.
+  // Mesh: the node bodies' rigid-half-element inertia (NodeMass.h) gives each node a
+  // diametral inertia m_node l^2/12, which the tilting shaft carries and a continuous
+  // shaft does not (rho I int y'^2 holds r^2/4 only): an equivalent mass of about
+  // rho A l^2/12 int y'^2 dx, 0.031 kg (+0.15 % of M) with four elements, measured
+  // there as +0.13 % amplitude below and -0.28 % above the critical (both = +0.14 %
+  // of M). It falls as l^2: with eight elements about 0.04 % of M.
+  const double L = 0.5, r = 0.01, mDisk = 20, kb = 1e8, cb = 800, cd = 1400, me = 1e-4, theta0 = 30 * kPi17 / 180;
+  const double A = kPi17 * r * r, I = kPi17 * std::pow(r, 4) / 4, mShaft = kRho * A * L;
+  const double M = mDisk + 17.0 / 35.0 * mShaft;
+  const double flexShaft = L * L * L / (48 * kE * I) + L / (4 * kKappa * kG * A);
+  const double kStatic = 1 / (flexShaft + 1 / (2 * kb));
+  const double critical = std::sqrt(kStatic / M);  // about 173 rad/s
+  for (const double w : {120.0, 250.0}) {
+    SCOPED_TRACE("speed " + std::to_string(w) + " rad/s (critical " + std::to_string(critical) + ")");
+    std::ostringstream text;
+    text.precision(17);
+    text << steelAndSection(r) << "[[shafts]]\nname = \"rotor\"\nstations = [0.0, 0.0625, 0.125, 0.1875, 0.25, 0.3125, 0.375, 0.4375, 0.5]\n"
+         << "material = \"steel\"\nsection = \"round\"\ncoordinates = \"paper5\"\n"
+         << "[[disks]]\nshaft = \"rotor\"\nstation = 0.25\nmass = " << mDisk << "\npolar_inertia = 0.1\ndiametral_inertia = 0.05\n"
+         << "[[bearings]]\nshaft = \"rotor\"\nstation = 0.0\nk = " << kb << "\nc = " << cb << "\n"
+         << "[[bearings]]\nshaft = \"rotor\"\nstation = 0.5\nk = " << kb << "\nc = " << cb << "\n"
+         << "[[bearings]]\nshaft = \"rotor\"\nstation = 0.25\nk = 0.0\nc = " << cd << "\n"
+         << "[[unbalances]]\nshaft = \"rotor\"\nstation = 0.25\nmass = 0.01\neccentricity = 0.01\nphase_deg = 30.0\n"
+         << "[drive]\ntype = \"prescribed-speed\"\nshaft = \"rotor\"\nstation = 0.0\nspeed = " << w << "\n"
+         << runTables(0.45, 1e-4, 1e-8);
+    const SceneModel scene(SceneDocument::parse(text.str(), "jeffcott.toml"));
+    const FlexibleShaft& shaft = scene.getShaft(0);
+    const int disk = 4;
+    ASSERT_NEAR(shaft.getStation(disk), 0.25, 1e-15);
+    // Steady state after the transient: it decays as exp(-zeta w_n t), zeta w_n = c_d/(2M)
+    // = 34 1/s, to below 4e-5 by t = 0.3 s; fitted over the last 0.15 s (>= 2.9 turns).
+    std::vector<double> phi, V, W;
+    RunSettings settings = scene.getRunSettings();
+    settings.showProgress = false;
+    std::ostringstream csv;
+    const RunResult result = runSimulation(scene.getSystem(), scene.getInitialState(), {}, settings, csv,
+                                           [&](const SimTK::State& s) {
+                                             if (s.getTime() < 0.3) return;
+                                             phi.push_back(shaft.getNodeDisplacement(s, disk, Rx));
+                                             V.push_back(shaft.getNodeDisplacement(s, disk, Uy));
+                                             W.push_back(shaft.getNodeDisplacement(s, disk, Uz));
+                                           });
+    ASSERT_TRUE(result.completed) << result.failure;
+    ASSERT_GT(phi.size(), 1000u);
+    const auto [aV, bV] = fitHarmonic(phi, V);
+    const auto [aW, bW] = fitHarmonic(phi, W);
+    const std::complex<double> i(0, 1);
+    const std::complex<double> k = 1.0 / (flexShaft + 1.0 / (2.0 * (kb + i * w * cb)));
+    const std::complex<double> X = me * w * w * std::exp(i * theta0) / (k - M * w * w + i * w * cd);
+    // V = Re(X e^{i phi}) = |X| cos(phi + arg X): a = |X| cos(arg X), b = -|X| sin(arg X);
+    // W = Im(X e^{i phi}): a = |X| sin(arg X), b = |X| cos(arg X).
+    const double ampV = std::hypot(aV, bV), ampW = std::hypot(aW, bW);
+    const double phaseV = std::atan2(-bV, aV), phaseW = std::atan2(aW, bW);
+    const double lagDeg = [&] {
+      double d = (phaseV - std::arg(X)) * 180 / kPi17;
+      while (d > 180) d -= 360;
+      while (d < -180) d += 360;
+      return d;
+    }();
+    std::cout << "  Jeffcott w = " << w << " rad/s (w_n = " << critical << "): |X| ref " << std::abs(X) << " m, V "
+              << ampV << " (" << (ampV / std::abs(X) - 1) * 100 << " %), W " << ampW << " (" << (ampW / std::abs(X) - 1) * 100
+              << " %); phase ref " << std::arg(X) * 180 / kPi17 << " deg, V " << phaseV * 180 / kPi17 << ", W "
+              << phaseW * 180 / kPi17 << " deg\n";
+    // Tolerances: 0.2 % and 0.2 deg, against a one-dof reference whose Rayleigh mass
+    // and neglected gyroscopic terms are good to about 1e-4 here, and the mesh's
+    // rotary inertia above (about 0.04 % / 0.07 % in amplitude).
+    EXPECT_NEAR(ampV / std::abs(X), 1, 2e-3);
+    EXPECT_NEAR(ampW / std::abs(X), 1, 2e-3);  // circular forward whirl
+    EXPECT_NEAR(lagDeg, 0, 0.2);
+    EXPECT_NEAR(std::remainder(phaseW - std::arg(X), 2 * kPi17) * 180 / kPi17, 0, 0.2);
+  }
+}
+
+TEST(SceneModel, GravitySagOfASimplySupportedShaftMatchesTheClosedForm) {
+  // A uniform steel shaft (L = 1 m, r = 20 mm, 40 Timoshenko elements, lateral
+  // coordinates, no spin) on two stiff bearings (k_b = 1e9 N/m) under [gravity]
+  // g = -9.81 m/s^2 along y, brought to rest by mass-proportional dampers at every
+  // node ([[bearings]] with k = 0, c = 2 sigma m_node: every mode decays at sigma,
+  // the first critically; no static force). Reference at mid-span:
+  //   delta = 5 w L^4/(384 E I) + w L^2/(8 kappa G A) + (w L/2)/k_b,  w = rho A g,
+  // bending, Timoshenko shear (0.28 % of it) and the bearings' own deflection.
+  // The model's gravity acts on lumped node masses (rigid half elements): for
+  // loads lumped at the nodes the mid-span deflection differs from the distributed
+  // load's by O(1/N^2), -0.05 % (all at nodes) to +0.025 % (end masses at their
+  // half-element's centre) at N = 40; the tolerance is the issue's 0.1 %.
+  const double L = 1, r = 0.02, kb = 1e9, g = 9.81;
+  const int N = 40;
+  const double A = kPi17 * r * r, I = kPi17 * std::pow(r, 4) / 4, w = kRho * A * g;
+  const double delta = 5 * w * std::pow(L, 4) / (384 * kE * I) + w * L * L / (8 * kKappa * kG * A) + w * L / 2 / kb;
+  const double omega1 = kPi17 * kPi17 * std::sqrt(kE * I / (kRho * A)) / (L * L);
+  const double sigma = omega1, mNode = kRho * A * L / N;
+  std::ostringstream text;
+  text.precision(17);
+  text << steelAndSection(r) << "[[shafts]]\nname = \"beam\"\nstations = [";
+  for (int n = 0; n <= N; ++n) text << (n ? ", " : "") << L * n / N;
+  text << "]\nmaterial = \"steel\"\nsection = \"round\"\ncoordinates = \"lateral\"\n";
+  for (const double x : {0.0, L}) text << "[[bearings]]\nshaft = \"beam\"\nstation = " << x << "\nk = " << kb << "\nc = 5000.0\n";
+  for (int n = 0; n <= N; ++n)
+    text << "[[bearings]]\nshaft = \"beam\"\nstation = " << L * n / N << "\nk = 0.0\nc = "
+         << 2 * sigma * mNode * (n == 0 || n == N ? 0.5 : 1) << "\n";
+  text << "[gravity]\ng = [0.0, " << -g << ", 0.0]\n" << runTables(30 / sigma, 1 / sigma, 1e-8);
+  const SceneModel scene(SceneDocument::parse(text.str(), "sag.toml"));
+  RunSettings settings = scene.getRunSettings();
+  settings.showProgress = false;
+  SimTK::State last;
+  std::ostringstream csv;
+  const RunResult result = runSimulation(scene.getSystem(), scene.getInitialState(), {}, settings, csv,
+                                         [&](const SimTK::State& s) { last = s; });
+  ASSERT_TRUE(result.completed) << result.failure;
+  const FlexibleShaft& shaft = scene.getShaft(0);
+  const double sag = -shaft.getNodeDisplacement(last, N / 2, Uy);
+  std::cout << "  gravity sag: " << sag << " m, reference " << delta << " m (" << (sag / delta - 1) * 100
+            << " %; Euler-Bernoulli alone " << (5 * w * std::pow(L, 4) / (384 * kE * I) + w * L / 2 / kb) << " m)\n";
+  EXPECT_NEAR(sag / delta, 1, 1e-3);
+  EXPECT_LT(std::abs(shaft.getNodeVelocity(last, N / 2, Uy)), 1e-6 * sigma * delta);  // at rest
+  EXPECT_NEAR(shaft.getNodeDisplacement(last, N / 2, Uz), 0, 1e-12);                    // in the plane of g
+}
+
+TEST(SceneModel, GravityIsRefusedForModalBodies) {
+  // A modal body's carriers are unit-mass stand-ins: Force::Gravity on them is not
+  // the body's weight, so the scene is refused, naming the key and the body.
+  SceneDocument doc = SceneDocument::load((kExamples / "paper_coupled_modal.toml").string());
+  const SceneDocument withGravity = SceneDocument::parse(doc.toToml() + "\n[gravity]\ng = [0.0, -9.81, 0.0]\n", "g.toml");
+  try {
+    SceneModel model(withGravity);
+    FAIL() << "accepted gravity on a modal scene";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.getKey(), "gravity.g") << e.what();
+    EXPECT_NE(std::string(e.what()).find("is modal"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unit-mass stand-ins"), std::string::npos) << e.what();
   }
 }

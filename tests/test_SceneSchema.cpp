@@ -93,6 +93,16 @@ toml::value baseFor(const TableSpec& spec, bool reference) {
                      (spec.path == "shafts[]" || spec.path == "mechanism.rod");
   if (spec.path == "mechanism.crank" && spec.selector.kind == Selector::Kind::KeyAbsent) return load("paper_uncoupled.toml");
   toml::value root = load(modal ? "paper_coupled_modal.toml" : "paper_coupled.toml");
+  // Tables that no example scene has (issue 17): one made of the required keys' examples.
+  if (spec.path == "unbalances[]" || spec.path == "gravity") {
+    toml::value table(toml::table{});
+    for (const KeySpec& k : spec.keys)
+      if (k.defaultValue == "required") table.as_table()[k.name] = parseValue(k.example);
+    if (spec.path == "gravity")
+      root.as_table()["gravity"] = table;
+    else
+      root.as_table()["unbalances"] = toml::value(toml::array{table});
+  }
   if (spec.path == "sections.NAME" && (spec.selector.value == "hollow-circle" || spec.selector.value == "rectangle")) {
     toml::value section(toml::table{});
     for (const KeySpec& k : spec.keys)
@@ -229,9 +239,19 @@ TEST(SceneSchema, EveryDocumentedKeyIsAcceptedByTheReferenceOrRefusedAsNotSuppor
       if (isSubTable(k.type)) continue;
       SCOPED_TRACE(label(spec, k.name));
       const Placed p = withKey(baseFor(spec, true), spec, k.name, k.example, "schema_key.toml");
+      // A table the reference refuses as a whole, by its top-level key.
+      const std::string top = spec.path.substr(0, spec.path.find_first_of(".["));
+      const bool wholeTable = !spec.path.empty() && referenceUnsupported().count("." + top);
       try {
         flexmech_reference::readReferenceScene(p.document);
+        EXPECT_FALSE(wholeTable) << "accepted a table the reference lists as unsupported";
       } catch (const SceneError& e) {
+        if (wholeTable) {
+          EXPECT_NE(std::string(e.what()).find("not supported by the reference formulation"), std::string::npos) << e.what();
+          EXPECT_EQ(e.getKey(), top) << e.what();
+          refused.insert("." + top);
+          continue;
+        }
         // Only as not supported, naming this very key.
         EXPECT_NE(std::string(e.what()).find("not supported by the reference formulation"), std::string::npos) << e.what();
         EXPECT_EQ(leaf(e.getKey()), k.name) << e.what();
@@ -246,7 +266,8 @@ TEST(SceneSchema, EveryDocumentedKeyIsAcceptedByTheReferenceOrRefusedAsNotSuppor
                          "shafts[].modes", "shafts[].cutoff_hz", "shafts[].basis_elements",
                          "shafts[].static_corrections", "shafts[].static_correction_hz", "mechanism.rod.modes",
                          "mechanism.rod.cutoff_hz", "mechanism.rod.basis_elements",
-                         "mechanism.rod.static_corrections", "mechanism.rod.static_correction_hz"}));
+                         "mechanism.rod.static_corrections", "mechanism.rod.static_correction_hz", ".unbalances",
+                         ".gravity"}));
 }
 
 TEST(SceneSchema, ReferenceExceptionsNameSchemaKeys) {

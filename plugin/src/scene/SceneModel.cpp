@@ -237,6 +237,8 @@ SceneModel::SceneModel(const SceneDocument& document, ScenePurpose purpose)
   buildDrive(root);
   checkLateralShaftsDoNotSpin(root);  // after the drive's own check of its node
   buildMechanism(root);
+  buildUnbalances(root);
+  buildGravity(root);
 
   const SceneTable integrator = root.getTable("integrator");
   integrator.requireOnly(keysOf("integrator"));
@@ -497,6 +499,9 @@ void SceneModel::markModalInterfaces(const SceneTable& root, std::vector<ShaftDe
     shaft->modalInterfaceNodes.push_back(node);
     if (drive->getString("type", "") == "prescribed-speed") shaft->modalSpinNode = node;
   }
+  // An unbalance is a force on its node: a static correction there.
+  for (const SceneTable& u : root.getTableArray("unbalances"))
+    if (locate(u, shaft, node)) shaft->modalInterfaceNodes.push_back(node);
   // A crank on a modal shaft has no body: the joint's pin moves with the station
   // (SlidingJoint.h), and the crank's inertia joins the shaft as a disk
   // (polar m l_c^2/3 about the axis; diametral m l_c^2/6, the mean of its 0 and
@@ -745,6 +750,52 @@ void SceneModel::buildMechanism(const SceneTable& root) {
       throw rod.makeError(modalKey(e), e.what());
     }
   }
+}
+
+// [[unbalances]] (issue 17): flexmech::Unbalance at a node that carries V, W and
+// the spin. Its force m e phi.^2 follows the node's own spin angle and rate, so it
+// holds at a steady speed (the phi.. term and the point mass's inertia are left
+// out, Unbalance.h).
+void SceneModel::buildUnbalances(const SceneTable& root) {
+  for (const SceneTable& t : root.getTableArray("unbalances")) {
+    t.requireOnly(keysOf("unbalances[]"));
+    const int shaft = findShaft(t, "shaft");
+    const int node = findNode(t, shaft, "station");
+    const double mass = t.getNonNegative("mass"), eccentricity = t.getNonNegative("eccentricity");
+    const double phase = t.getNumber("phase_deg", 0) * kDeg;
+    const FlexibleShaft& s = *shafts_[shaft].shaft;
+    for (const int dof : {Uy, Uz, Rx})
+      if (!s.carries(node, dof))
+        throw t.makeError("station", "node " + std::to_string(node) + " of shaft '" + shafts_[shaft].name +
+                                         "' does not carry " +
+                                         (dof == Uy ? "V (uy)" : dof == Uz ? "W (uz)" : "the spin (rx)") +
+                                         " (an unbalance needs V, W and the spin: coordinates 'paper5' or 'full6')");
+    unbalances_.push_back(withContext(t, "station", [&] { return Unbalance(forces_, s, node, mass, eccentricity, phase); }));
+  }
+}
+
+// [gravity] (issue 17): Simbody's Force::Gravity, which pulls on each body's own
+// mass at its mass centre. Node bodies carry the beam's lumped mass (NodeMass.h),
+// so a node shaft or rod takes the lumped gravity load; a modal body's carriers
+// are unit-mass stand-ins (ModalCarriers.h), on which Force::Gravity would put a
+// load that is not Phi^T M g: such scenes are refused.
+void SceneModel::buildGravity(const SceneTable& root) {
+  const auto t = root.findTable("gravity");
+  if (!t) return;
+  t->requireOnly(keysOf("gravity"));
+  const std::vector<double> g = t->getNumbers("g");
+  if (g.size() != 3) throw t->makeError("g", "must be [gx, gy, gz] in m/s^2 (got " + std::to_string(g.size()) + " numbers)");
+  for (const double x : g)
+    if (!std::isfinite(x)) throw t->makeError("g", "must be finite numbers");
+  auto refuseModal = [&](const std::string& body) {
+    throw t->makeError("g", body + " is modal: its carrier bodies are unit-mass stand-ins (ModalCarriers.h), so "
+                                   "Simbody's gravity would not load it by its mass distribution; gravity needs "
+                                   "representation = \"nodes\" on every shaft and the rod");
+  };
+  for (const ShaftEntry& e : shafts_)
+    if (e.shaft->isModal()) refuseModal("shaft '" + e.name + "'");
+  if (mechanism_ && mechanism_->getRod().isModal()) refuseModal("the mechanism's rod");
+  SimTK::Force::Gravity(forces_, matter_, SimTK::Vec3(g[0], g[1], g[2]));
 }
 
 std::vector<VtkSeriesWriter::Polyline> SceneModel::getPolylines() const {

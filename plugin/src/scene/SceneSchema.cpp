@@ -131,6 +131,8 @@ std::vector<TableSpec> makeTables() {
        sub("bearings", KeyType::TableArray, "none", "bearings at shaft nodes"),
        sub("gear_pairs", KeyType::TableArray, "none", "gear meshes between two shafts"),
        sub("drive", KeyType::Table, "none", "what turns the rotor"),
+       sub("unbalances", KeyType::TableArray, "none", "static unbalances (point masses off the axis) at shaft nodes"),
+       sub("gravity", KeyType::Table, "none (no gravity)", "uniform gravity on every body (node scenes only)"),
        sub("mechanism", KeyType::Table, "none", "the quick-return mechanism (QuickReturnMechanism.h)"),
        sub("integrator", KeyType::Table, "required", "the time integrator (IntegratorSettings.h)"),
        sub("run", KeyType::Table, "required", "duration and output of a run"),
@@ -220,6 +222,25 @@ std::vector<TableSpec> makeTables() {
                      number("station", "m", any(), "required unless free", "a node of the shaft (carrying the spin)", "0.0"),
                      number("speed", "rad/s", magnitude(1e6), "0", "the nominal speed (every type: the initial spin)", "100.0"),
                      number("torque", "N m", any(), "required for constant-torque", "the constant torque", "1.0")}));
+  // Issue 17: unbalance and gravity (SceneModel::buildUnbalances, buildGravity).
+  t.push_back(table(
+      "unbalances[]",
+      "A static unbalance at a shaft node (Unbalance.h): a point mass at an eccentricity from the axis, turning "
+      "with the node's spin; its force on the node is m e phi.^2 along the mass's direction (the phi.. term and the "
+      "mass's own inertia are left out: use it at a steady speed, with m small against the node's mass).",
+      {text("shaft", "required", "the shaft's name", "\"driven\""),
+       number("station", "m", any(), "required", "a node of the shaft that carries V, W and the spin (paper5 or full6)",
+              "0.127"),
+       number("mass", "kg", nonNegative(), "required", "the unbalance mass m", "0.001"),
+       number("eccentricity", "m", nonNegative(), "required", "its distance e from the axis (m e: the unbalance [kg m])",
+              "0.01"),
+       number("phase_deg", "deg", any(), "0",
+              "its angle from the node's y axis towards z at zero spin angle (V = e cos, W = e sin)", "0.0")}));
+  t.push_back(table(
+      "gravity", "Uniform gravity on the masses of every body (Simbody's Force::Gravity). Refused for scenes with a "
+                 "modal shaft or rod: their carrier bodies are unit-mass stand-ins, not the body's mass (ModalCarriers.h).",
+      {numbers("g", "m/s^2", any(), "required", "[gx, gy, gz] in Ground (the shafts' axis is Ground x)",
+               "[0.0, -9.81, 0.0]")}));
   t.push_back(table(
       "mechanism", "The quick-return mechanism (QuickReturnMechanism.h).",
       {number("pivot_distance", "m", length, "required", "l_g: the pivot A at l_g along +Z from the crank centre O", "0.59997"),

@@ -41,8 +41,11 @@ const std::vector<std::string>& choicesOf(const std::string& path, const std::st
 // the schema (getReferenceKeyExceptions).
 void checkKeys(const SceneTable& root, std::vector<std::string>& notes) {
   std::set<std::string> noted;
+  // Unknown keys first, in every table, so that a table the reference refuses as a
+  // whole (unbalances, gravity) does not hide an unknown key inside it.
+  flexmech::scene::forEachSceneTable(
+      root, [&](const SceneTable& t, const flexmech::scene::TableSpec& spec) { t.requireOnly(spec.getKeyNames()); });
   flexmech::scene::forEachSceneTable(root, [&](const SceneTable& t, const flexmech::scene::TableSpec& spec) {
-    t.requireOnly(spec.getKeyNames());
     for (const flexmech::scene::KeySpec& key : spec.keys) {
       if (!t.has(key.name)) continue;
       for (const ReferenceKeyException& e : getReferenceKeyExceptions()) {
@@ -386,6 +389,9 @@ const std::vector<ReferenceKeyException>& getReferenceKeyExceptions() {
     for (const char* body : {"shafts[]", "mechanism.rod"})
       for (const char* key : {"modes", "cutoff_hz", "basis_elements", "static_corrections", "static_correction_hz"})
         k.push_back({body, key, U::Unsupported, modal});
+    // Issue 17's loads are not in the paper's formulation.
+    k.push_back({"", "unbalances", U::Unsupported, "the paper's formulation has no unbalance"});
+    k.push_back({"", "gravity", U::Unsupported, "the paper's formulation has no gravity"});
     // Refused where it matters, at drive.type = "constant-torque" (the drive's model).
     k.push_back({"drive", "torque", U::Noted, "used by a constant-torque drive only, which the reference has not"});
     k.push_back({"shafts[]", "origin", U::Noted, "placement only"});

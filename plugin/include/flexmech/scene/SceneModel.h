@@ -15,6 +15,11 @@ Stations are given in metres and must be nodes of their shaft. Initial state:
 undeformed, every shaft spinning at its nominal speed, the rod on the rigid
 kinematics of its crank (the paper does not give one; NOTES.md "Gaps"). A scene
 with an uncoupled mechanism needs no shafts.
+
+Loads (issue 17): [[unbalances]] are flexmech::Unbalance forces at shaft nodes
+(m e phi.^2, steady speed assumed); [gravity] is Simbody's Force::Gravity on
+every body's mass, refused when a shaft or the rod is modal (unit-mass carrier
+bodies). A scene with gravity still starts undeformed: it sags from there.
 */
 #include <memory>
 #include <string>
@@ -119,6 +124,8 @@ class SceneModel {
   void buildDrive(const SceneTable& root);
   void checkLateralShaftsDoNotSpin(const SceneTable& root) const;
   void buildMechanism(const SceneTable& root);
+  void buildUnbalances(const SceneTable& root);
+  void buildGravity(const SceneTable& root);
   void buildProbes(const SceneTable& root);
   void makeInitialState();
   int findShaft(const SceneTable& table, const std::string& key) const;

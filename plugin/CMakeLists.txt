@@ -56,6 +56,7 @@ add_library(flexmech
   src/analyses/Campbell.cpp
   src/analyses/ConstrainedLinearization.cpp
   src/analyses/CoupledModes.cpp
+  src/analyses/UnbalanceResponse.cpp
   # machines: the paper's geared rotor and quick-return mechanism assembled from the parts
   src/machines/PaperGearedRotor.cpp
   src/machines/QuickReturnGeometry.cpp

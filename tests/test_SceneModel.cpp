@@ -460,3 +460,63 @@ TEST(SceneModel, GravityIsRefusedForModalBodies) {
     EXPECT_NE(std::string(e.what()).find("unit-mass stand-ins"), std::string::npos) << e.what();
   }
 }
+
+TEST(SceneModel, UnbalanceResponseFromTheLinearizedRotorMatchesTheJeffcottClosedForm) {
+  // The Jeffcott scene of UnbalancedJeffcottRotorMatchesTheDampedClosedForm, its
+  // steady-state response from the linearized rotor (UnbalanceResponse.h) over
+  // 60..400 rad/s against the same one-dof closed form, and the peak of |X| against
+  // the closed form's peak, w_n / sqrt(1 - 2 zeta^2) with w_n = sqrt(k/M) the
+  // critical speed (the unbalance response of a damped rotor peaks slightly above it).
+  const double L = 0.5, r = 0.01, mDisk = 20, kb = 1e8, cb = 800, cd = 1400, me = 1e-4, theta0 = 30 * kPi17 / 180;
+  const double A = kPi17 * r * r, I = kPi17 * std::pow(r, 4) / 4, M = mDisk + 17.0 / 35.0 * kRho * A * L;
+  const double flexShaft = L * L * L / (48 * kE * I) + L / (4 * kKappa * kG * A);
+  std::ostringstream text;
+  text.precision(17);
+  text << steelAndSection(r) << "[[shafts]]\nname = \"rotor\"\n"
+       << "stations = [0.0, 0.0625, 0.125, 0.1875, 0.25, 0.3125, 0.375, 0.4375, 0.5]\n"
+       << "material = \"steel\"\nsection = \"round\"\ncoordinates = \"paper5\"\n"
+       << "[[disks]]\nshaft = \"rotor\"\nstation = 0.25\nmass = " << mDisk << "\npolar_inertia = 0.1\ndiametral_inertia = 0.05\n"
+       << "[[bearings]]\nshaft = \"rotor\"\nstation = 0.0\nk = " << kb << "\nc = " << cb << "\n"
+       << "[[bearings]]\nshaft = \"rotor\"\nstation = 0.5\nk = " << kb << "\nc = " << cb << "\n"
+       << "[[bearings]]\nshaft = \"rotor\"\nstation = 0.25\nk = 0.0\nc = " << cd << "\n"
+       << "[[unbalances]]\nshaft = \"rotor\"\nstation = 0.25\nmass = 0.01\neccentricity = 0.01\nphase_deg = 30.0\n"
+       << "[drive]\ntype = \"prescribed-speed\"\nshaft = \"rotor\"\nstation = 0.0\nspeed = 100.0\n"
+       << runTables(0.1, 1e-3, 1e-6);
+  const SceneModel scene(SceneDocument::parse(text.str(), "jeffcott_response.toml"), ScenePurpose::Analysis);
+  ASSERT_EQ(scene.getUnbalanceLoads().size(), 1u);
+  std::vector<double> speeds;
+  for (double w = 60; w <= 400 + 1e-9; w += 0.5) speeds.push_back(w);
+  const auto response = calcUnbalanceResponse(scene.getRotor(), scene.getUnbalanceLoads(), speeds, 0, 4);
+  ASSERT_EQ(response.size(), speeds.size());
+  const std::complex<double> i(0, 1);
+  auto reference = [&](double w) {
+    const std::complex<double> k = 1.0 / (flexShaft + 1.0 / (2.0 * (kb + i * w * cb)));
+    return me * w * w * std::exp(i * theta0) / (k - M * w * w + i * w * cd);
+  };
+  double worstAmp = 0, worstPhaseDeg = 0;
+  size_t peak = 0;
+  for (size_t n = 0; n < response.size(); ++n) {
+    const auto& p = response[n];
+    const std::complex<double> X = reference(p.speed);
+    worstAmp = std::max(worstAmp, std::abs(std::abs(p.V) / std::abs(X) - 1));
+    worstPhaseDeg = std::max(worstPhaseDeg, std::abs(std::remainder(std::arg(p.V) - std::arg(X), 2 * kPi17)) * 180 / kPi17);
+    EXPECT_NEAR(std::abs(p.W) / std::abs(p.V), 1, 1e-6) << p.speed;  // circular forward whirl: W = -i V
+    if (std::abs(response[n].V) > std::abs(response[peak].V)) peak = n;
+  }
+  // The peak refined by a parabola through the three samples around it.
+  ASSERT_GT(peak, 0u);
+  ASSERT_LT(peak + 1, response.size());
+  const double y0 = std::abs(response[peak - 1].V), y1 = std::abs(response[peak].V), y2 = std::abs(response[peak + 1].V);
+  const double peakSpeed = speeds[peak] + 0.5 * 0.5 * (y0 - y2) / (y0 - 2 * y1 + y2);
+  const double kStatic = 1 / (flexShaft + 1 / (2 * kb));
+  const double wn = std::sqrt(kStatic / M), zeta = cd / (2 * std::sqrt(kStatic * M));
+  const double peakReference = wn / std::sqrt(1 - 2 * zeta * zeta);
+  std::cout << "  response: worst amplitude error " << worstAmp * 100 << " %, worst phase error " << worstPhaseDeg
+            << " deg over " << speeds.size() << " speeds; peak at " << peakSpeed << " rad/s, closed form "
+            << peakReference << " rad/s (critical w_n " << wn << ", zeta " << zeta << ")\n";
+  // Tolerances as in the time-run test (Rayleigh mass and the mesh's rotary inertia,
+  // at most about 0.1 % near the peak at this damping).
+  EXPECT_LT(worstAmp, 2e-3);
+  EXPECT_LT(worstPhaseDeg, 0.2);
+  EXPECT_NEAR(peakSpeed / peakReference, 1, 1e-3);
+}

@@ -771,6 +771,7 @@ void SceneModel::buildUnbalances(const SceneTable& root) {
                                          (dof == Uy ? "V (uy)" : dof == Uz ? "W (uz)" : "the spin (rx)") +
                                          " (an unbalance needs V, W and the spin: coordinates 'paper5' or 'full6')");
     unbalances_.push_back(withContext(t, "station", [&] { return Unbalance(forces_, s, node, mass, eccentricity, phase); }));
+    unbalanceLoads_.push_back({shaft, node, mass * eccentricity, phase});
   }
 }
 

@@ -35,6 +35,7 @@ bodies). A scene with gravity still starts undeformed: it sags from there.
 #include "flexmech/forces/GearMesh.h"
 #include "flexmech/analyses/RotorModel.h"
 #include "flexmech/forces/Unbalance.h"
+#include "flexmech/analyses/UnbalanceResponse.h"
 #include "flexmech/analyses/CoupledModes.h"
 #include "flexmech/machines/QuickReturnMechanism.h"
 
@@ -103,6 +104,9 @@ class SceneModel {
   bool hasMechanism() const { return mechanism_ != nullptr; }
   const QuickReturnMechanism& getMechanism() const { return *mechanism_; }
   double getNominalSpeed() const { return speed_; }
+  /// The [[unbalances]] as read (shaft indices as in getShaft), for
+  /// calcUnbalanceResponse (UnbalanceResponse.h).
+  const std::vector<UnbalanceLoad>& getUnbalanceLoads() const { return unbalanceLoads_; }
 
   int getNumShafts() const { return static_cast<int>(shafts_.size()); }
   /// One polyline per shaft through its node bodies, for VTK output.
@@ -140,6 +144,7 @@ class SceneModel {
   std::vector<Bearing> bearings_;
   std::vector<GearMesh> meshes_;
   std::vector<Unbalance> unbalances_;
+  std::vector<UnbalanceLoad> unbalanceLoads_;  ///< [[unbalances]] only (not a modal crank's)
   Drive drive_;
   int driveShaft_ = -1;
   double speed_ = 0;

@@ -90,4 +90,46 @@ with tempfile.TemporaryDirectory() as d:
     code, out = run("campbell", ROTOR, "-o", d, "--speeds", "200:0:3")
     check(code == 2 and "is not A:B:N" in out, "bad --speeds exits 2")
 
+# Issue 17: `flexmech response` against the damped Jeffcott rotor's closed form,
+# derived here (one dof: k the mid-span Timoshenko stiffness in series with the two
+# bearings k_b + i w c_b, M the disk plus 17/35 of the shaft, c the disk's damper;
+# the scene and its assumptions: tests/scenes/jeffcott_unbalance.toml and
+# test_SceneModel.cpp's Jeffcott tests).
+import cmath
+import math
+JEFFCOTT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenes", "jeffcott_unbalance.toml")
+with tempfile.TemporaryDirectory() as d:
+    code, out = run("response", JEFFCOTT, "--speeds", "60:400:681", "--shaft", "rotor", "--station", "0.25", "-o", d)
+    check(code == 0, f"response exits 0 ({out.strip()[-200:]})")
+    table = rows(os.path.join(d, "response.csv"))
+    check(table[0] == ["speed_rad_s", "frequency_rad_s", "v_amplitude_m", "v_phase_deg", "w_amplitude_m", "w_phase_deg"],
+          "response.csv header")
+    E, G, rho, kappa, r, L, kb, cb, cd, me, mdisk = 207e9, 79.5e9, 7800, 0.886, 0.01, 0.5, 1e8, 800, 1400, 1e-4, 20
+    A, I = math.pi * r * r, math.pi * r ** 4 / 4
+    M = mdisk + 17 / 35 * rho * A * L
+    flex = L ** 3 / (48 * E * I) + L / (4 * kappa * G * A)
+    worst_amp, worst_phase, peak = 0, 0, None
+    for row in table[1:]:
+        w, amp, phase = float(row[0]), float(row[2]), float(row[3])
+        X = me * w * w * cmath.exp(1j * math.radians(30)) / (1 / (flex + 1 / (2 * (kb + 1j * w * cb))) - M * w * w + 1j * w * cd)
+        worst_amp = max(worst_amp, abs(amp / abs(X) - 1))
+        worst_phase = max(worst_phase, abs((phase - math.degrees(cmath.phase(X)) + 180) % 360 - 180))
+        if peak is None or amp > peak[1]:
+            peak = (w, amp)
+    k = 1 / (flex + 1 / (2 * kb))
+    zeta = cd / (2 * math.sqrt(k * M))
+    peak_ref = math.sqrt(k / M) / math.sqrt(1 - 2 * zeta * zeta)
+    check(worst_amp < 2e-3 and worst_phase < 0.2,
+          f"response agrees with the Jeffcott closed form (worst {worst_amp * 100:.3f} %, {worst_phase:.3f} deg)")
+    check(abs(peak[0] - peak_ref) <= 0.5, f"response peaks at the closed form's {peak_ref:.2f} rad/s (got {peak[0]})")
+    record = json.load(open(os.path.join(d, "response_record.json")))
+    check(record["command"] == "response" and record["peak"]["speed_rad_s"] == peak[0], "response_record.json")
+    code, out = run("response", JEFFCOTT, "--speeds", "60:400:5", "--shaft", "rotor", "--station", "0.2", "-o",
+                    os.path.join(d, "x"))
+    check(code == 2 and "'--station'" in out and not os.path.exists(os.path.join(d, "x")),
+          "a station that is not a node exits 2, naming --station, and writes nothing")
+    code, out = run("response", ROTOR, "--speeds", "60:400:5", "--shaft", "driving", "--station", "0.127", "-o",
+                    os.path.join(d, "y"))
+    check(code == 2 and "no [[unbalances]]" in out, "a scene without unbalances exits 2")
+
 sys.exit(checks.finish())

@@ -605,4 +605,60 @@ int campbellCommand(const Common& c, const std::string& spec, int count, const s
 
 std::vector<double> parseCampbellSpeeds(const std::string& spec) { return parseSpeeds(spec); }
 
+// `flexmech response` (issue 17): the steady-state unbalance response of the
+// scene's [[unbalances]] over a speed range at one station, from the linearized
+// rotor (calcUnbalanceResponse, UnbalanceResponse.h).
+int responseCommand(const Common& c, const std::string& spec, const std::string& shaftName, double station) {
+  const std::vector<double> speeds = parseSpeeds(spec);
+  const SceneDocument doc = loadScene(c);
+  checkOutputDirectory(c.outDir);
+  const SceneModel model(doc, scene::ScenePurpose::Analysis);
+  if (model.getUnbalanceLoads().empty())
+    throw SceneError(doc.getFile(), 0, "unbalances", "the scene has no [[unbalances]]: nothing excites a response");
+  int shaft = -1;
+  std::string names;
+  for (int i = 0; i < model.getNumShafts(); ++i) {
+    if (model.getShaft(i).getName() == shaftName) shaft = i;
+    names += (names.empty() ? "'" : ", '") + model.getShaft(i).getName() + "'";
+  }
+  if (shaft < 0) throw SceneError("command line", 0, "--shaft", "no shaft named '" + shaftName + "' (shafts: " + names + ")");
+  const FlexibleShaft& s = model.getShaft(shaft);
+  int node = -1;
+  for (int n = 0; n < s.getNumNodes(); ++n)
+    if (std::abs(s.getStation(n) - station) <= 1e-9 * (1 + std::abs(station))) node = n;
+  if (node < 0)
+    throw SceneError("command line", 0, "--station",
+                     "station " + formatNumber(station) + " m is not a node of shaft '" + shaftName + "'");
+  std::vector<UnbalanceResponsePoint> r;
+  try {
+    r = calcUnbalanceResponse(model.getRotor(), model.getUnbalanceLoads(), speeds, shaft, node);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(doc.getFile(), 0, "unbalances", e.what());
+  }
+  makeOutputDirectory(c.outDir);
+  const fs::path csvPath = fs::path(c.outDir) / "response.csv";
+  std::ofstream csv(csvPath);
+  csv.precision(10);
+  // V(t) = amplitude cos(Omega_s t + phase): phase from the unbalance reference (the node's spin angle).
+  csv << "speed_rad_s,frequency_rad_s,v_amplitude_m,v_phase_deg,w_amplitude_m,w_phase_deg\n";
+  constexpr double kDegPerRad = 180 / 3.14159265358979323846;
+  size_t peak = 0;
+  for (size_t i = 0; i < r.size(); ++i) {
+    csv << r[i].speed << ',' << r[i].frequency << ',' << std::abs(r[i].V) << ',' << std::arg(r[i].V) * kDegPerRad << ','
+        << std::abs(r[i].W) << ',' << std::arg(r[i].W) * kDegPerRad << '\n';
+    if (std::abs(r[i].V) > std::abs(r[peak].V)) peak = i;
+  }
+  checkWritten(csv, csvPath);
+  nlohmann::json record = baseRecord("response", c, doc);
+  record["speeds"] = spec;
+  record["shaft"] = shaftName;
+  record["station_m"] = station;
+  record["linearization"] = "force-elements";
+  record["peak"] = {{"speed_rad_s", r[peak].speed}, {"v_amplitude_m", std::abs(r[peak].V)}};
+  writeJson(fs::path(c.outDir) / "response_record.json", record);
+  std::cout << "flexmech response: " << r.size() << " speeds -> " << csvPath.string() << "; largest |V| "
+            << std::abs(r[peak].V) << " m at " << r[peak].speed << " rad/s\n";
+  return 0;
+}
+
 }  // namespace flexmech::cli

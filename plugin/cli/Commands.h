@@ -74,4 +74,8 @@ int modesCommand(const Common& c, std::optional<double> speed, int count, std::o
 int campbellCommand(const Common& c, const std::string& speeds, int count, const std::string& orders,
                     double maxDampingRatio);
 
+/// `flexmech response`: steady-state unbalance response at (shaft, station) over
+/// speeds "A:B:N" (response.csv, response_record.json).
+int responseCommand(const Common& c, const std::string& speeds, const std::string& shaft, double station);
+
 }  // namespace flexmech::cli

@@ -3,6 +3,7 @@
 //   flexmech run SCENE [--set path=value]... [-o DIR] [--vtk] [--visualize [--magnify F]]
 //   flexmech modes SCENE [--speed RAD_S] [--crank-angle DEG] [--count N] [-o DIR]
 //   flexmech campbell SCENE --speeds A:B:N [--count N] [--orders 1,28] [-o DIR]
+//   flexmech response SCENE --speeds A:B:N --shaft NAME --station X [-o DIR]
 //   flexmech sweep SCENE --vary path=v1,v2,... [--vary ...] [--jobs N] [--resume] [-o DIR]
 //   mpirun -np 4 flexmech sweep ...      (the same sweep across MPI ranks)
 //   flexmech keys [--format md] [-o FILE]  (every scene key, from the scene schema)
@@ -70,6 +71,14 @@ int main(int argc, char** argv) {
                        "critical speeds only of modes damped at most this (above 0.5 a mode has no resonance peak)")
       ->capture_default_str();
 
+  CLI::App* response = app.add_subcommand("response", "steady-state unbalance response over speed (linearized)");
+  addCommon(response);
+  std::string responseSpeeds, responseShaft;
+  double responseStation = 0;
+  response->add_option("--speeds", responseSpeeds, "A:B:N speeds [rad/s]")->required();
+  response->add_option("--shaft", responseShaft, "the shaft of the station")->required();
+  response->add_option("--station", responseStation, "the station [m] (a node of the shaft)")->required();
+
   CLI::App* sweep = app.add_subcommand("sweep", "a grid of overrides run in parallel; one record per point");
   addCommon(sweep);
   SweepOptions sweepOptions;
@@ -101,6 +110,7 @@ int main(int argc, char** argv) {
                           count,
                           modes->get_option("--crank-angle")->count() ? std::optional<double>(crankAngle) : std::nullopt);
     if (*campbell) return campbellCommand(common, speeds, campbellCount, orders, maxDampingRatio);
+    if (*response) return responseCommand(common, responseSpeeds, responseShaft, responseStation);
     if (*sweep) {
 #ifdef FLEXMECH_WITH_MPI
       if (isLaunchedByMpi()) {

@@ -398,6 +398,15 @@ TEST(SceneModel, UnbalancedJeffcottRotorMatchesTheDampedClosedForm) {
     EXPECT_NEAR(ampW / std::abs(X), 1, 2e-3);  // circular forward whirl
     EXPECT_NEAR(lagDeg, 0, 0.2);
     EXPECT_NEAR(std::remainder(phaseW - std::arg(X), 2 * kPi17) * 180 / kPi17, 0, 0.2);
+    // The same model's frequency-domain response (UnbalanceResponse.h), an independent
+    // path through the linearized matrices: the time run's steady state to 1e-4
+    // (transient remnant 4e-5; the linearization drops only terms of second order).
+    const auto linear = calcUnbalanceResponse(scene.getRotor(), scene.getUnbalanceLoads(), {w}, 0, disk);
+    std::cout << "  linearized response: |V| " << std::abs(linear[0].V) << " m ("
+              << (ampV / std::abs(linear[0].V) - 1) * 100 << " % time run vs linear), phase "
+              << std::arg(linear[0].V) * 180 / kPi17 << " deg\n";
+    EXPECT_NEAR(ampV / std::abs(linear[0].V), 1, 1e-4);
+    EXPECT_NEAR(std::remainder(phaseV - std::arg(linear[0].V), 2 * kPi17) * 180 / kPi17, 0, 0.01);
   }
 }
 

@@ -59,6 +59,7 @@ add_library(flexmech
   src/analyses/Campbell.cpp
   src/analyses/ConstrainedLinearization.cpp
   src/analyses/CoupledModes.cpp
+  src/analyses/UnbalanceResponse.cpp
   # machines: the quick-return mechanism assembled from the parts (the paper's geared
   # rotor, paper data only, is validation/paper/, library flexmech_paper)
   src/machines/QuickReturnGeometry.cpp

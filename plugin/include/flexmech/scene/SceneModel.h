@@ -15,6 +15,11 @@ Stations are given in metres and must be nodes of their shaft. Initial state:
 undeformed, every shaft spinning at its nominal speed, the rod on the rigid
 kinematics of its crank (the paper does not give an initial state). A scene
 with an uncoupled mechanism needs no shafts.
+
+Loads (issue 17): [[unbalances]] are flexmech::Unbalance forces at shaft nodes
+(m e phi.^2, steady speed assumed); [gravity] is Simbody's Force::Gravity on
+every body's mass, refused when a shaft or the rod is modal (unit-mass carrier
+bodies). A scene with gravity still starts undeformed: it sags from there.
 */
 #include <memory>
 #include <string>
@@ -30,6 +35,7 @@ with an uncoupled mechanism needs no shafts.
 #include "flexmech/forces/GearMesh.h"
 #include "flexmech/analyses/RotorModel.h"
 #include "flexmech/forces/Unbalance.h"
+#include "flexmech/analyses/UnbalanceResponse.h"
 #include "flexmech/analyses/CoupledModes.h"
 #include "flexmech/machines/QuickReturnMechanism.h"
 
@@ -104,6 +110,9 @@ class SceneModel {
   bool hasMechanism() const { return mechanism_ != nullptr; }
   const QuickReturnMechanism& getMechanism() const { return *mechanism_; }
   double getNominalSpeed() const { return speed_; }
+  /// The [[unbalances]] as read (shaft indices as in getShaft), for
+  /// calcUnbalanceResponse (UnbalanceResponse.h).
+  const std::vector<UnbalanceLoad>& getUnbalanceLoads() const { return unbalanceLoads_; }
 
   int getNumShafts() const { return static_cast<int>(shafts_.size()); }
   /// One polyline per shaft through its node bodies, for VTK output.
@@ -125,6 +134,8 @@ class SceneModel {
   void buildDrive(const SceneTable& root);
   void checkLateralShaftsDoNotSpin(const SceneTable& root) const;
   void buildMechanism(const SceneTable& root);
+  void buildUnbalances(const SceneTable& root);
+  void buildGravity(const SceneTable& root);
   void buildProbes(const SceneTable& root);
   void makeInitialState();
   int findShaft(const SceneTable& table, const std::string& key) const;
@@ -139,6 +150,7 @@ class SceneModel {
   std::vector<Bearing> bearings_;
   std::vector<GearMesh> meshes_;
   std::vector<Unbalance> unbalances_;
+  std::vector<UnbalanceLoad> unbalanceLoads_;  ///< [[unbalances]] only (not a modal crank's)
   Drive drive_;
   int driveShaft_ = -1;
   double speed_ = 0;

@@ -36,9 +36,8 @@ namespace {
 // with the paper's bearing damping several rigid-shaft modes have zeta ~ 1 and
 // a damped frequency near zero, so ordering by omega_d would mislead).
 std::vector<flexmech::ComplexMode> firstModes(std::vector<flexmech::ComplexMode> all, int n) {
-  std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) {
-    return a.naturalFrequency < b.naturalFrequency;
-  });
+  std::stable_sort(all.begin(), all.end(),
+                   [](const auto& a, const auto& b) { return a.naturalFrequency < b.naturalFrequency; });
   std::vector<flexmech::ComplexMode> out;
   for (const auto& m : all)
     if (m.naturalFrequency > 1e-6 && static_cast<int>(out.size()) < n) out.push_back(m);
@@ -53,8 +52,7 @@ std::vector<flexmech::ComplexMode> oscillating(const std::vector<flexmech::Compl
   return out;
 }
 
-void writeModes(const std::string& path, const std::vector<flexmech::ComplexMode>& modes,
-                const char* title) {
+void writeModes(const std::string& path, const std::vector<flexmech::ComplexMode>& modes, const char* title) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write '" + path + "'");
   f.precision(10);
@@ -62,12 +60,11 @@ void writeModes(const std::string& path, const std::vector<flexmech::ComplexMode
   std::printf("%s\n  mode   omega_d [rad/s]   f_d [Hz]   omega_n [rad/s]   f_n [Hz]     zeta     whirl\n", title);
   for (size_t k = 0; k < modes.size(); ++k) {
     const auto& m = modes[k];
-    f << k + 1 << "," << m.dampedFrequency << "," << m.dampedFrequency / (2 * M_PI) << ","
-      << m.naturalFrequency << "," << m.naturalFrequency / (2 * M_PI) << "," << m.dampingRatio << ","
-      << toString(m.whirl) << "\n";
+    f << k + 1 << "," << m.dampedFrequency << "," << m.dampedFrequency / (2 * M_PI) << "," << m.naturalFrequency << ","
+      << m.naturalFrequency / (2 * M_PI) << "," << m.dampingRatio << "," << toString(m.whirl) << "\n";
     std::printf("  %4zu  %15.4f  %10.4f  %15.4f  %10.4f  %8.5f  %s%s\n", k + 1, m.dampedFrequency,
-                m.dampedFrequency / (2 * M_PI), m.naturalFrequency, m.naturalFrequency / (2 * M_PI),
-                m.dampingRatio, toString(m.whirl), m.dampingRatio > 0.99 ? " (overdamped)" : "");
+                m.dampedFrequency / (2 * M_PI), m.naturalFrequency, m.naturalFrequency / (2 * M_PI), m.dampingRatio,
+                toString(m.whirl), m.dampingRatio > 0.99 ? " (overdamped)" : "");
   }
 }
 
@@ -76,8 +73,10 @@ void writeModes(const std::string& path, const std::vector<flexmech::ComplexMode
 int main(int argc, char** argv) {
   try {
     if (argc < 2) {
-      std::fprintf(stderr, "usage: %s OUTPUT_DIR [--speed RAD_S] [--printed-modulus] "
-                           "[--campbell-max RAD_S] [--campbell-points N]\n", argv[0]);
+      std::fprintf(stderr,
+                   "usage: %s OUTPUT_DIR [--speed RAD_S] [--printed-modulus] "
+                   "[--campbell-max RAD_S] [--campbell-points N]\n",
+                   argv[0]);
       return 2;
     }
     const std::string dir = argv[1];
@@ -90,16 +89,22 @@ int main(int argc, char** argv) {
         if (i + 1 >= argc) throw std::invalid_argument("option " + a + " needs a value");
         return std::string(argv[++i]);
       };
-      if (a == "--speed") p.speed = std::stod(value());
-      else if (a == "--printed-modulus") p.youngsModulus = 20.7e9;
-      else if (a == "--campbell-max") campbellMax = std::stod(value());
-      else if (a == "--campbell-points") campbellPoints = std::stoi(value());
-      else throw std::invalid_argument("unknown option '" + a + "'");
+      if (a == "--speed")
+        p.speed = std::stod(value());
+      else if (a == "--printed-modulus")
+        p.youngsModulus = 20.7e9;
+      else if (a == "--campbell-max")
+        campbellMax = std::stod(value());
+      else if (a == "--campbell-points")
+        campbellPoints = std::stoi(value());
+      else
+        throw std::invalid_argument("unknown option '" + a + "'");
     }
-    std::printf("Paper's geared rotor: E = %.4g Pa, speed %.6g rad/s at station 1 (prescribed), "
-                "%d teeth each, k_h = %.3g N/m, bearings k = %.3g N/m, c = %.4g N s/m\n",
-                p.youngsModulus, p.speed, p.mesh.teeth1, p.mesh.meshStiffness, p.bearingStiffness(0, 0),
-                p.bearingDamping(0, 0));
+    std::printf(
+        "Paper's geared rotor: E = %.4g Pa, speed %.6g rad/s at station 1 (prescribed), "
+        "%d teeth each, k_h = %.3g N/m, bearings k = %.3g N/m, c = %.4g N s/m\n",
+        p.youngsModulus, p.speed, p.mesh.teeth1, p.mesh.meshStiffness, p.bearingStiffness(0, 0),
+        p.bearingDamping(0, 0));
 
     flexmech::PaperGearedRotor damped(p);
     writeModes(dir + "/modes_damped.csv", firstModes(damped.getRotorModel().calcModes(p.speed), 10),
@@ -116,9 +121,7 @@ int main(int argc, char** argv) {
     std::vector<double> speeds;
     for (int j = 0; j < campbellPoints; ++j) speeds.push_back(campbellMax * j / (campbellPoints - 1));
     const auto diagram = flexmech::calcCampbellDiagram(
-        [&](double w) {
-          return oscillating(model.calcModes(w, flexmech::LinearizationMethod::ForceElements), 10);
-        },
+        [&](double w) { return oscillating(model.calcModes(w, flexmech::LinearizationMethod::ForceElements), 10); },
         speeds, 10);
     flexmech::writeCampbellCsv(diagram, dir + "/campbell.csv");
     const double toothPassing = p.mesh.teeth1;
@@ -129,8 +132,8 @@ int main(int argc, char** argv) {
     std::printf("Critical speeds up to %.6g rad/s (orders 1 and %.0f):\n", campbellMax, toothPassing);
     for (const auto& c : critical) {
       f << c.order << "," << c.mode + 1 << "," << c.speed << "," << c.frequency << "," << toString(c.whirl) << "\n";
-      std::printf("  order %4.0f  mode %2d  speed %10.3f rad/s  frequency %11.3f rad/s  %s\n", c.order,
-                  c.mode + 1, c.speed, c.frequency, toString(c.whirl));
+      std::printf("  order %4.0f  mode %2d  speed %10.3f rad/s  frequency %11.3f rad/s  %s\n", c.order, c.mode + 1,
+                  c.speed, c.frequency, toString(c.whirl));
     }
     std::printf("CSV files written to %s\n", dir.c_str());
     return 0;

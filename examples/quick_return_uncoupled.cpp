@@ -53,8 +53,9 @@ Result runScene(const fm::QuickReturnOptions& o, double revolutions, const char*
     std::exit(1);
   }
   if (csv)
-    std::fprintf(csv, "t,crank_angle,u,v,w,beta,gamma,joint_station,residual,kinetic,elastic,drive_work,"
-                      "balance_error,joint_force_on_rod_y,joint_force_on_rod_z\n");
+    std::fprintf(csv,
+                 "t,crank_angle,u,v,w,beta,gamma,joint_station,residual,kinetic,elastic,drive_work,"
+                 "balance_error,joint_force_on_rod_y,joint_force_on_rod_z\n");
   const double T = revolutions * 2 * M_PI / o.crankSpeed, dt = 1e-4;
   const int n = static_cast<int>(std::lround(T / dt));
   Result r;
@@ -103,14 +104,22 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--elements") elements = std::atoi(next());
-    else if (a == "--crank-ratio") ratio = std::atof(next());
-    else if (a == "--revolutions") revolutions = std::atof(next());
-    else if (a == "--printed-eq28") o.formula = fm::RodAngleFormula::PrintedEq28;
-    else if (a == "--no-eq33") o.rotationalCondition = false;
-    else if (a == "--smoothing") o.smoothing = std::atof(next());
-    else if (a == "--convergence") convergence = true;
-    else if (a == "--out") out = next();
+    if (a == "--elements")
+      elements = std::atoi(next());
+    else if (a == "--crank-ratio")
+      ratio = std::atof(next());
+    else if (a == "--revolutions")
+      revolutions = std::atof(next());
+    else if (a == "--printed-eq28")
+      o.formula = fm::RodAngleFormula::PrintedEq28;
+    else if (a == "--no-eq33")
+      o.rotationalCondition = false;
+    else if (a == "--smoothing")
+      o.smoothing = std::atof(next());
+    else if (a == "--convergence")
+      convergence = true;
+    else if (a == "--out")
+      out = next();
     else {
       std::fprintf(stderr, "unknown option %s (see the header of quick_return_uncoupled.cpp)\n", a.c_str());
       return 2;
@@ -121,11 +130,12 @@ int main(int argc, char** argv) {
     if (!convergence) {
       o.rod = fm::RodDescription::paper(elements);
       const Result r = runScene(o, revolutions, out.c_str());
-      std::printf("uncoupled quick-return, %d elements, l_c = %.3g l_g, %.3g revolutions at %.0f rad/s (%s):\n"
-                  "  peak |tip v| = %.4e m, max residual %.2e, max |dE - W| %.2e J, %d steps, %d error-test "
-                  "failures, %.1f s\n  wrote %s\n",
-                  elements, ratio, revolutions, o.crankSpeed, fm::toString(o.formula), r.peakV, r.worstResidual,
-                  r.worstBalance, r.steps, r.failures, r.cpu, out.c_str());
+      std::printf(
+          "uncoupled quick-return, %d elements, l_c = %.3g l_g, %.3g revolutions at %.0f rad/s (%s):\n"
+          "  peak |tip v| = %.4e m, max residual %.2e, max |dE - W| %.2e J, %d steps, %d error-test "
+          "failures, %.1f s\n  wrote %s\n",
+          elements, ratio, revolutions, o.crankSpeed, fm::toString(o.formula), r.peakV, r.worstResidual, r.worstBalance,
+          r.steps, r.failures, r.cpu, out.c_str());
       return 0;
     }
     const int meshes[5] = {2, 4, 6, 8, 16};
@@ -134,7 +144,9 @@ int main(int argc, char** argv) {
       o.rod = fm::RodDescription::paper(m);
       results.push_back(runScene(o, revolutions, nullptr));
     }
-    std::printf("| elements | peak |tip v| [m] | max |v - v16| [m] | of peak16 | steps | cpu [s] |\n|---|---|---|---|---|---|\n");
+    std::printf(
+        "| elements | peak |tip v| [m] | max |v - v16| [m] | of peak16 | steps | cpu [s] "
+        "|\n|---|---|---|---|---|---|\n");
     for (size_t i = 0; i < results.size(); ++i) {
       double d = 0;
       for (size_t k = 0; k < results[i].v.size(); ++k) d = std::max(d, std::abs(results[i].v[k] - results.back().v[k]));

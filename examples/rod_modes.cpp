@@ -42,7 +42,7 @@ fm::BeamModel buildInPlaneModel(const Rod& rod, int elements) {
   const auto x = fm::BeamModel::calcMeshStations(rod.length, elements, {rod.pivotDistance});
   fm::BeamModel model(x, std::vector<fm::BeamProperties>(x.size() - 1, rod.properties));
   model.setCarriedDofs({fm::Uy, fm::Rz});
-  model.fix(0, fm::Uy);                                 // pin at A
+  model.fix(0, fm::Uy);                                  // pin at A
   model.fix(model.findNode(rod.pivotDistance), fm::Uy);  // joint held still
   return model;
 }
@@ -75,10 +75,12 @@ int main(int argc, char** argv) {
   const int count = 4;
 
   const fm::BeamProperties& p = rod.properties;
-  const std::vector<double> exact = flexmech::analytic::calcExactBendingFrequencies(
-      {{rod.length, p.EIz, p.kGAy, p.rhoA, p.rhoIz},
-       flexmech::analytic::EndCondition::Pinned, flexmech::analytic::EndCondition::Free, {rod.pivotDistance}},
-      count);
+  const std::vector<double> exact =
+      flexmech::analytic::calcExactBendingFrequencies({{rod.length, p.EIz, p.kGAy, p.rhoA, p.rhoIz},
+                                                       flexmech::analytic::EndCondition::Pinned,
+                                                       flexmech::analytic::EndCondition::Free,
+                                                       {rod.pivotDistance}},
+                                                      count);
 
   const fm::MassRepresentation reps[] = {fm::MassRepresentation::Consistent, fm::MassRepresentation::RowSum,
                                          fm::MassRepresentation::HRZ, fm::MassRepresentation::RigidHalfElements};
@@ -135,23 +137,22 @@ int main(int argc, char** argv) {
   for (size_t i = 0; i < xs.size(); ++i)
     shapes << xs[i] << ',' << vs[i][0] / peak[0] << ',' << vs[i][1] / peak[1] << ',' << vs[i][2] / peak[2] << '\n';
 
-  nlohmann::json record = {
-      {"program", "rod_modes"},
-      {"flexmech_version", FLEXMECH_VERSION_STRING},
-      {"parameters",
-       {{"length_m", rod.length},
-        {"pivot_distance_m", rod.pivotDistance},
-        {"E_Pa", 70e9},
-        {"G_Pa", 80e9},
-        {"shear_factor", 0.886},
-        {"I_m4", 0.5208e-6},
-        {"rhoA_kg_per_m", 7.15},
-        {"elements", elements},
-        {"stations_m", model.getStations()},
-        {"supports", "pinned at A (x=0), simple support at the joint (x=l_g), free at B"}}},
-      {"exact_hz", nlohmann::json::array()},
-      {"representations", results},
-      {"cpu_time_s", cpuSeconds() - cpu0}};
+  nlohmann::json record = {{"program", "rod_modes"},
+                           {"flexmech_version", FLEXMECH_VERSION_STRING},
+                           {"parameters",
+                            {{"length_m", rod.length},
+                             {"pivot_distance_m", rod.pivotDistance},
+                             {"E_Pa", 70e9},
+                             {"G_Pa", 80e9},
+                             {"shear_factor", 0.886},
+                             {"I_m4", 0.5208e-6},
+                             {"rhoA_kg_per_m", 7.15},
+                             {"elements", elements},
+                             {"stations_m", model.getStations()},
+                             {"supports", "pinned at A (x=0), simple support at the joint (x=l_g), free at B"}}},
+                           {"exact_hz", nlohmann::json::array()},
+                           {"representations", results},
+                           {"cpu_time_s", cpuSeconds() - cpu0}};
   for (double w : exact) record["exact_hz"].push_back(w / (2 * kPi));
   std::ofstream(out / "record.json") << record.dump(2) << '\n';
 
@@ -162,7 +163,9 @@ int main(int argc, char** argv) {
     for (const auto& md : modes) std::printf("  %10.3f", md.omega(k) / (2 * kPi));
     std::printf("\n");
   }
-  std::cout << "wrote " << out / "frequencies.csv" << ", " << out / "shapes.csv" << ", " << out / "record.json"
+  std::cout << "wrote " << out / "frequencies.csv"
+            << ", " << out / "shapes.csv"
+            << ", " << out / "record.json"
             << "\n";
   return 0;
 }

@@ -246,11 +246,10 @@ if(FLEXMECH_BUILD_EXAMPLES AND FLEXMECH_BUILD_VALIDATION)
                        LABELS "tutorial;python;cli;no-sanitize" TIMEOUT 300)
 endif()
 
-# Formatting (.clang-format at the top): every tracked .h/.cpp except those listed in
-# cmake/format_pending.txt (the tree before .clang-format; to be formatted in one go).
+# Formatting (.clang-format at the top): every tracked .h/.cpp under plugin/, tests/,
+# examples/ and validation/.
 find_program(FLEXMECH_CLANG_FORMAT NAMES clang-format-14 clang-format)
 add_test(NAME FormatCheck.TrackedSourcesAreFormatted
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${FLEXMECH_CLANG_FORMAT}
-                 -DPENDING=${PROJECT_SOURCE_DIR}/cmake/format_pending.txt
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
 set_tests_properties(FormatCheck.TrackedSourcesAreFormatted PROPERTIES LABELS "format;no-sanitize" TIMEOUT 300)

@@ -83,10 +83,11 @@ TEST(BeamModel, SixteenConsistentElementsWithinTargetInFourthOrderRegime) {
     for (int k = 0; k < 3; ++k) EXPECT_LT(std::abs(e[k]), 1e-3) << s.name << " Timoshenko L/r=100";
   }
   // The paper's rod (L = 1 m, 50 mm square, L/r_g = 69).
-  const BeamProperties rod = BeamProperties::from(
-      Material::fromModuli(70e9, 80e9, 2860), CrossSection::general(0.0025, 0.5208e-6, 0.5208e-6, 0.88e-6, 0.886));
-  const auto e = relativeErrors(feFrequencies(planarModel(1.0, rod, kSupports[3], 16), MassRepresentation::Consistent, 3),
-                                exactFrequencies(1.0, rod, kSupports[3], 3));
+  const BeamProperties rod = BeamProperties::from(Material::fromModuli(70e9, 80e9, 2860),
+                                                  CrossSection::general(0.0025, 0.5208e-6, 0.5208e-6, 0.88e-6, 0.886));
+  const auto e =
+      relativeErrors(feFrequencies(planarModel(1.0, rod, kSupports[3], 16), MassRepresentation::Consistent, 3),
+                     exactFrequencies(1.0, rod, kSupports[3], 3));
   for (int k = 0; k < 3; ++k) EXPECT_LT(std::abs(e[k]), 1e-3) << "paper rod mode " << k + 1;
 }
 
@@ -103,10 +104,11 @@ TEST(BeamModel, ObservedConvergenceOrders) {
   };
   const SupportCase& cf = kSupports[1];
   for (int k = 0; k < 3; ++k) {
-    EXPECT_NEAR(order(steel(BeamTheory::EulerBernoulli), 30 * kRadius, cf, MassRepresentation::Consistent, k), 4.0, 0.3);
+    EXPECT_NEAR(order(steel(BeamTheory::EulerBernoulli), 30 * kRadius, cf, MassRepresentation::Consistent, k), 4.0,
+                0.3);
     EXPECT_NEAR(order(steel(BeamTheory::Timoshenko), 10 * kRadius, cf, MassRepresentation::Consistent, k), 2.0, 0.3);
-    for (MassRepresentation rep : {MassRepresentation::RowSum, MassRepresentation::HRZ,
-                                   MassRepresentation::RigidHalfElements})
+    for (MassRepresentation rep :
+         {MassRepresentation::RowSum, MassRepresentation::HRZ, MassRepresentation::RigidHalfElements})
       EXPECT_NEAR(order(steel(BeamTheory::EulerBernoulli), 30 * kRadius, cf, rep, k), 2.0, 0.3) << toString(rep);
   }
 }
@@ -129,13 +131,13 @@ TEST(BeamModel, RayleighLimitIsShearRigid) {
   const double L = 10 * kRadius;
   BeamProperties stiffShear = steel(BeamTheory::Timoshenko);
   stiffShear.kGAy = stiffShear.kGAz = 1e12 * stiffShear.kGAy;
-  const auto ray = feFrequencies(planarModel(L, steel(BeamTheory::Rayleigh), kSupports[0], 8),
-                                 MassRepresentation::Consistent, 3);
+  const auto ray =
+      feFrequencies(planarModel(L, steel(BeamTheory::Rayleigh), kSupports[0], 8), MassRepresentation::Consistent, 3);
   const auto tim = feFrequencies(planarModel(L, stiffShear, kSupports[0], 8), MassRepresentation::Consistent, 3);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(ray[k] / tim[k], 1.0, 1e-9);
   const auto exactRay = exactFrequencies(L, steel(BeamTheory::Rayleigh), kSupports[0], 3);
-  const auto feRay = feFrequencies(planarModel(L, steel(BeamTheory::Rayleigh), kSupports[0], 32),
-                                   MassRepresentation::Consistent, 3);
+  const auto feRay =
+      feFrequencies(planarModel(L, steel(BeamTheory::Rayleigh), kSupports[0], 32), MassRepresentation::Consistent, 3);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(feRay[k] / exactRay[k], 1.0, 1e-4);
 }
 
@@ -170,8 +172,8 @@ TEST(BeamModel, SteppedCantileverIsStaticallyExact) {
   auto bendingPart = [&](double x0, double x1, double EI) {  // Int P (L-x)^2/EI dx
     return P * (std::pow(L - x0, 3) - std::pow(L - x1, 3)) / (3 * EI);
   };
-  const double exact = bendingPart(0, a, thick.EIz) + bendingPart(a, L, thin.EIz) + P * a / thick.kGAy +
-                       P * (L - a) / thin.kGAy;
+  const double exact =
+      bendingPart(0, a, thick.EIz) + bendingPart(a, L, thin.EIz) + P * a / thick.kGAy + P * (L - a) / thin.kGAy;
   EXPECT_NEAR(u(s.indexOf(4, Uy)), exact, 1e-10 * exact);
 }
 
@@ -190,8 +192,8 @@ TEST(BeamModel, AssemblyEliminatesAndAddsParts) {
   EXPECT_EQ(s.M.rows(), 5 * 5 - 1);
   EXPECT_EQ(s.indexOf(0, Uy), -1);
   EXPECT_EQ(s.indexOf(3, Ux), -1);
-  const SystemMatrices bare = BeamModel::uniform(0.254, 4, steel(BeamTheory::Timoshenko)).assembleFull(
-      MassRepresentation::RigidHalfElements);
+  const SystemMatrices bare =
+      BeamModel::uniform(0.254, 4, steel(BeamTheory::Timoshenko)).assembleFull(MassRepresentation::RigidHalfElements);
   EXPECT_NEAR(s.M(s.indexOf(2, Uy), s.indexOf(2, Uy)) - bare.M(2 * 6 + Uy, 2 * 6 + Uy), 1.84, 1e-12);
   EXPECT_NEAR(s.M(s.indexOf(2, Rx), s.indexOf(2, Rx)) - bare.M(2 * 6 + Rx, 2 * 6 + Rx), 0.0018, 1e-15);
   EXPECT_NEAR(s.G(s.indexOf(2, Ry), s.indexOf(2, Rz)) - bare.G(2 * 6 + Ry, 2 * 6 + Rz), 0.0018, 1e-15);

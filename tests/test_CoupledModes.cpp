@@ -52,8 +52,8 @@ struct Coupled {
   std::unique_ptr<fm::CoupledModalAnalysis> analysis;
   Coupled(const fm::GearedRotorParameters& p, const fm::QuickReturnOptions& o) : rotor(p) {
     const Station11 st = station11(rotor);
-    mech = std::make_unique<fm::QuickReturnMechanism>(rotor.updMatter(), rotor.updForces(), st.body, st.X_BC, o,
-                                                      st.X_GO);
+    mech =
+        std::make_unique<fm::QuickReturnMechanism>(rotor.updMatter(), rotor.updForces(), st.body, st.X_BC, o, st.X_GO);
     analysis = std::make_unique<fm::CoupledModalAnalysis>(rotor.getRotorModel(), *mech);
   }
 };
@@ -173,10 +173,11 @@ TEST(CoupledModes, LightSoftRodGivesTheRotorAloneModes) {
     EXPECT_GE(c.size(), 8u);
     double worst = 0;
     for (size_t k = 0; k < 8 && k < c.size(); ++k) {
-      std::printf("rod scaled %.0e, rotor mode %zu: alone %9.3f Hz zeta %.4f %-8s | coupled %9.3f Hz zeta %.4f %-8s "
-                  "(rod share %.2e)\n",
-                  s, k + 1, hz(alone[k]->dampedFrequency), alone[k]->dampingRatio, fm::toString(alone[k]->whirl),
-                  hz(c[k]->dampedFrequency), c[k]->dampingRatio, fm::toString(c[k]->whirl), c[k]->rodEnergyShare);
+      std::printf(
+          "rod scaled %.0e, rotor mode %zu: alone %9.3f Hz zeta %.4f %-8s | coupled %9.3f Hz zeta %.4f %-8s "
+          "(rod share %.2e)\n",
+          s, k + 1, hz(alone[k]->dampedFrequency), alone[k]->dampingRatio, fm::toString(alone[k]->whirl),
+          hz(c[k]->dampedFrequency), c[k]->dampingRatio, fm::toString(c[k]->whirl), c[k]->rodEnergyShare);
       worst = std::max(worst, std::abs(c[k]->dampedFrequency / alone[k]->dampedFrequency - 1));
       if (checkDampingAndWhirl) {
         EXPECT_NEAR(c[k]->dampingRatio, alone[k]->dampingRatio, 1e-4 * alone[k]->dampingRatio) << "mode " << k + 1;
@@ -261,11 +262,10 @@ TEST(CoupledModes, ConservativeSystemAtRestHasImaginaryEigenvalues) {
 TEST(CoupledModes, SceneFileGivesTheSameModesAsTheAssembledModel) {
   // examples/scenes/paper_coupled.toml (SceneModel) against the same system assembled
   // here from PaperGearedRotor and QuickReturnMechanism: equal data, equal modes.
-  const fm::scene::SceneModel scene(
-      fm::scene::SceneDocument::load(FLEXMECH_EXAMPLE_SCENES_DIR "/paper_coupled.toml"));
+  const fm::scene::SceneModel scene(fm::scene::SceneDocument::load(FLEXMECH_EXAMPLE_SCENES_DIR "/paper_coupled.toml"));
   const std::vector<fm::CoupledMode> a = scene.getMechanismModes().calcModes(0.3, kSpeed);
-  const std::vector<fm::CoupledMode> b = Coupled(fm::GearedRotorParameters(), fm::QuickReturnOptions())
-                                             .analysis->calcModes(0.3, kSpeed);
+  const std::vector<fm::CoupledMode> b =
+      Coupled(fm::GearedRotorParameters(), fm::QuickReturnOptions()).analysis->calcModes(0.3, kSpeed);
   ASSERT_EQ(a.size(), b.size());
   for (size_t k = 0; k < 20; ++k) {
     EXPECT_NEAR(a[k].dampedFrequency / b[k].dampedFrequency, 1.0, 1e-8) << "mode " << k + 1;
@@ -303,7 +303,8 @@ TEST(CoupledModes, ModalRodMatchesTheFullModelAtSeveralPinPositions) {
       std::vector<double> stations = rod.getNodeStations();
       if (std::abs(s - *std::lower_bound(stations.begin(), stations.end(), s)) > 1e-9)
         stations.insert(std::upper_bound(stations.begin(), stations.end(), s), s);
-      const fm::BeamModel model(stations, std::vector<fm::BeamProperties>(stations.size() - 1, rod.getNodeElements().front()));
+      const fm::BeamModel model(stations,
+                                std::vector<fm::BeamProperties>(stations.size() - 1, rod.getNodeElements().front()));
       const int at = model.findNode(s, 1e-8);
       ASSERT_GE(at, 0);
       // The modal model's modes split by plane: a mode is out of plane when the

@@ -62,7 +62,10 @@ Eigen::MatrixXd reorder(const flexmech::SystemMatrices& s, const Eigen::MatrixXd
 // Each node kind places its body exactly at R_GB = R_GS Rz(Gamma) Ry(B) Rx(phi),
 // p = X_GS (x + u, V, W), with a large spin on the last axis.
 TEST(FlexibleShaft, NodeKinematicsFollowThePapersRotationSequence) {
-  struct Case { NodeCoordinates c; flexmech::Paper5Mobilizer m; };
+  struct Case {
+    NodeCoordinates c;
+    flexmech::Paper5Mobilizer m;
+  };
   const Case cases[] = {{NodeCoordinates::Full6, flexmech::Paper5Mobilizer::FunctionBased},
                         {NodeCoordinates::Paper5, flexmech::Paper5Mobilizer::FunctionBased},
                         {NodeCoordinates::Paper5, flexmech::Paper5Mobilizer::BushingWithLockedAxial},
@@ -252,8 +255,7 @@ TEST(FlexibleShaft, LinearizationReducesUnknownConstraintsAndRejectsForeignCoord
     EXPECT_EQ(lin.basis.cols(), n - 1);
     const int held = lin.indexOfMobility(node.getMobilizedBodyIndex(), 2);
     ASSERT_GE(held, 0);
-    for (const flexmech::ComplexMode& m : flexmech::calcRotorModes(lin))
-      EXPECT_LT(std::abs(m.shape(held)), 1e-9);
+    for (const flexmech::ComplexMode& m : flexmech::calcRotorModes(lin)) EXPECT_LT(std::abs(m.shape(held)), 1e-9);
   }
   {
     Rig rig;
@@ -406,7 +408,8 @@ TEST(FlexibleShaft, ModalEigenvaluesMatchFullModelAtSeveralSpeeds) {
       if (std::abs(reducedModes[j].dampedFrequency - exactModes[i].dampedFrequency) <
           std::abs(reducedModes[nearest].dampedFrequency - exactModes[i].dampedFrequency))
         nearest = j;
-    EXPECT_EQ(reducedModes[nearest].whirl, exactModes[i].whirl) << "mode at " << exactModes[i].dampedFrequency << " rad/s";
+    EXPECT_EQ(reducedModes[nearest].whirl, exactModes[i].whirl)
+        << "mode at " << exactModes[i].dampedFrequency << " rad/s";
     ++labelled;
   }
   EXPECT_GE(labelled, 4);
@@ -419,7 +422,8 @@ TEST(FlexibleShaft, ModalFriswellExample591FromItsOwnMesh) {
   const double D = 0.05, L = 1.5, rho = 7810;
   const flexmech::Material m = flexmech::Material::fromModuli(211e9, 81.2e9, rho);
   ShaftDescription d = ShaftDescription::uniform(
-      L, 6, BeamProperties::from(m, flexmech::CrossSection::solidCircle(D / 2, m.calcPoissonRatio())), "Friswell 5.9.1");
+      L, 6, BeamProperties::from(m, flexmech::CrossSection::solidCircle(D / 2, m.calcPoissonRatio())),
+      "Friswell 5.9.1");
   for (auto [node, diameter] : {std::pair{2, 0.28}, {4, 0.35}}) {
     flexmech::RigidDisk disk;
     disk.mass = rho * M_PI / 4 * (diameter * diameter - D * D) * 0.07;
@@ -444,9 +448,9 @@ TEST(FlexibleShaft, ModalFriswellExample591FromItsOwnMesh) {
   // modes are the torsion block's own frequencies, left out of the comparison.
   const Eigen::VectorXd torsion = shaft.getModalBlocks().at(1).calcCarrierFrequencies();
   auto lateralOnly = [&](std::vector<double> f) {
-    f.erase(std::remove_if(f.begin(), f.end(), [&](double x) {
-              return ((torsion.array() - x).abs() < 1e-6 * x).any();
-            }), f.end());
+    f.erase(
+        std::remove_if(f.begin(), f.end(), [&](double x) { return ((torsion.array() - x).abs() < 1e-6 * x).any(); }),
+        f.end());
     return f;
   };
   const std::vector<double> still = lateralOnly(lateralFrequencies(model.calcModes(0.0), 1000));

@@ -76,7 +76,7 @@ TEST(GearMesh, ForceMatchesEquation10WithTransmissionError) {
   EXPECT_NEAR(mesh.calcDeflection(s), hq + e, 1e-15);
   EXPECT_NEAR(mesh.calcMeshForce(s), f, 1e-9 * std::abs(f));
   SimTK::Vector_<SimTK::SpatialVec> bodyForces(rotor.getSystem().getMatterSubsystem().getNumBodies(),
-                                              SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+                                               SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
   SimTK::Vector_<SimTK::Vec3> particleForces;
   SimTK::Vector mobilityForces(s.getNU(), 0.0);
   mesh.calcForceContribution(s, bodyForces, particleForces, mobilityForces);
@@ -172,8 +172,8 @@ TEST(GearMesh, EnergyIsConservedOverHundredRevolutions) {
     const SimTK::State& st = integ.getState();
     worst = std::max(worst, std::abs(rotor.calcTotalEnergy(st) - E0));
   }
-  std::printf("energy drift over 100 revolutions: %.3e J (vibration energy %.3e J, total %.3e J), %d steps\n",
-              worst, vibration, E0, integ.getNumStepsTaken());
+  std::printf("energy drift over 100 revolutions: %.3e J (vibration energy %.3e J, total %.3e J), %d steps\n", worst,
+              vibration, E0, integ.getNumStepsTaken());
   // Measured: 3.7e-8 J against 1.7e-2 J of vibration energy (2.2e5 J in all).
   EXPECT_LT(worst, 1e-4 * vibration);
 }
@@ -188,9 +188,8 @@ TEST(GearMesh, EnergyLostEqualsIntegratedDissipatedPower) {
   PaperGearedRotor rotor(p);
   const flexmech::Drive drive = rotor.getDrive();
   const flexmech::GearMesh mesh = rotor.getGearMesh();
-  flexmech::PowerMeter dissipated(rotor.updForces(), [&rotor](const SimTK::State& st) {
-    return rotor.calcDissipatedPower(st);
-  });
+  flexmech::PowerMeter dissipated(rotor.updForces(),
+                                  [&rotor](const SimTK::State& st) { return rotor.calcDissipatedPower(st); });
   flexmech::PowerMeter supplied(rotor.updForces(), [drive, mesh](const SimTK::State& st) {
     return drive.calcPower(st) + mesh.calcExcitationPower(st);
   });
@@ -208,8 +207,8 @@ TEST(GearMesh, EnergyLostEqualsIntegratedDissipatedPower) {
   const SimTK::State& st = integ.getState();
   const double lost = E0 - rotor.calcTotalEnergy(st);
   const double balance = dissipated.getEnergy(st) - supplied.getEnergy(st);
-  std::printf("energy lost %.6e J, dissipated %.6e J, supplied %.6e J, %d steps\n", lost,
-              dissipated.getEnergy(st), supplied.getEnergy(st), integ.getNumStepsTaken());
+  std::printf("energy lost %.6e J, dissipated %.6e J, supplied %.6e J, %d steps\n", lost, dissipated.getEnergy(st),
+              supplied.getEnergy(st), integ.getNumStepsTaken());
   EXPECT_GT(dissipated.getEnergy(st), 0);
   EXPECT_NEAR(lost, balance, 1e-5 * dissipated.getEnergy(st));
 }

@@ -56,7 +56,8 @@ struct Oscillator {
   // One slider per (mass, stiffness, damping); x(0) = x0, v(0) = v0.
   Oscillator(const std::vector<std::array<double, 3>>& mkc, double x0, double v0, double k3 = 0, double after = 0) {
     for (const auto& [m, k, c] : mkc) {
-      SimTK::MobilizedBody::Slider b(matter.Ground(), SimTK::Body::Rigid(SimTK::MassProperties(m, SimTK::Vec3(0), SimTK::Inertia(1))));
+      SimTK::MobilizedBody::Slider b(matter.Ground(),
+                                     SimTK::Body::Rigid(SimTK::MassProperties(m, SimTK::Vec3(0), SimTK::Inertia(1))));
       SimTK::Force::MobilityLinearSpring(forces, b, 0, k, 0);
       if (c > 0) SimTK::Force::MobilityLinearDamper(forces, b, 0, c);
       bodies.push_back(b);
@@ -168,8 +169,10 @@ TEST(GeneralizedAlphaStepper, DampedOscillatorConvergesAtSecondOrder) {
     }
     for (int i = 0; i < 3; ++i) {
       const double order = std::log2(errors[i] / errors[i + 1]);
-      EXPECT_GE(order, 1.8) << "rho_inf " << rho << " h " << 0.01 / (1 << i) << ": " << errors[i] << " -> " << errors[i + 1];
-      EXPECT_LE(order, 2.2) << "rho_inf " << rho << " h " << 0.01 / (1 << i) << ": " << errors[i] << " -> " << errors[i + 1];
+      EXPECT_GE(order, 1.8) << "rho_inf " << rho << " h " << 0.01 / (1 << i) << ": " << errors[i] << " -> "
+                            << errors[i + 1];
+      EXPECT_LE(order, 2.2) << "rho_inf " << rho << " h " << 0.01 / (1 << i) << ": " << errors[i] << " -> "
+                            << errors[i + 1];
     }
     if (rho == 1.0) {
       // The trapezoidal rule's phase error, (h omega)^2 / 12 per radian, on the
@@ -198,7 +201,8 @@ TEST(GeneralizedAlphaStepper, UndampedEnergyIsKeptAtRhoOneAndHighModesDampedBelo
   {
     Oscillator o({{1, kLow, 0}, {1, kHigh, 0}}, x0, 0);
     std::ostringstream csv;
-    const RunResult r = runSimulation(o.system, o.state, o.probes(), alphaSettings(20 * M_PI, 0.2 * M_PI, 0.01, 1.0, 1e-12), csv);
+    const RunResult r =
+        runSimulation(o.system, o.state, o.probes(), alphaSettings(20 * M_PI, 0.2 * M_PI, 0.01, 1.0, 1e-12), csv);
     ASSERT_TRUE(r.completed) << r.failure;
     const auto rows = parseCsv(csv.str());
     const auto e0 = energies(rows.front());
@@ -229,8 +233,8 @@ TEST(GeneralizedAlphaStepper, UndampedEnergyIsKeptAtRhoOneAndHighModesDampedBelo
       const C tr = m00 + m11, det = m00 * m11 - m01 * m10, root = std::sqrt(tr * tr - 4.0 * det);
       return std::max(std::abs((tr + root) / 2.0), std::abs((tr - root) / 2.0));
     };
-    EXPECT_NEAR(spectralRadius(1e9), rho, 1e-3);       // the definition of rho_inf
-    EXPECT_GT(spectralRadius(0.1), 1 - 1e-5);          // h omega = 0.1: kept
+    EXPECT_NEAR(spectralRadius(1e9), rho, 1e-3);  // the definition of rho_inf
+    EXPECT_GT(spectralRadius(0.1), 1 - 1e-5);     // h omega = 0.1: kept
     const int steps = 40;
     Oscillator o({{1, kLow, 0}, {1, kHigh, 0}}, x0, 0);
     std::ostringstream csv;
@@ -310,8 +314,7 @@ struct SceneRun {
   RunResult result;
   std::vector<double> t, v, residual;
 };
-SceneRun runUncoupled(const IntegratorSettings& integrator, double duration, int elements = 6,
-                      double interval = 1e-4) {
+SceneRun runUncoupled(const IntegratorSettings& integrator, double duration, int elements = 6, double interval = 1e-4) {
   scene::SceneDocument doc = scene::SceneDocument::load((kExamples / "paper_uncoupled.toml").string());
   doc.applyOverride("mechanism.rod.elements=" + std::to_string(elements));
   const scene::SceneModel scene(doc);

@@ -81,8 +81,7 @@ TEST(CrossSection, RejectsNonPhysicalValues) {
   expectInvalid([] { CrossSection::solidCircle(-0.01, 0.3, "shaft"); }, "section 'shaft': radius");
   expectInvalid([] { CrossSection::hollowCircle(0.01, 0.02, 0.3, "tube"); }, "inner radius");
   expectInvalid([] { CrossSection::rectangle(0.05, 0, 0.3, "bar"); }, "height");
-  expectInvalid([] { CrossSection::general(0.0025, 0.5208e-6, 0.5208e-6, 1e-6, 0, "rod"); },
-                "shear factor");
+  expectInvalid([] { CrossSection::general(0.0025, 0.5208e-6, 0.5208e-6, 1e-6, 0, "rod"); }, "shear factor");
 }
 
 TEST(BeamProperties, TheoryLimits) {

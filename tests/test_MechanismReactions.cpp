@@ -22,9 +22,9 @@ namespace fm = flexmech;
 namespace {
 
 struct Balance {
-  double worstError = 0;  ///< max |m a_G - F_A - F_J| over the samples [N]
-  double peakForce = 0;   ///< max |F_A| + |F_J| [N]
-  double peakInertia = 0; ///< max |sum m a_G| [N]
+  double worstError = 0;   ///< max |m a_G - F_A - F_J| over the samples [N]
+  double peakForce = 0;    ///< max |F_A| + |F_J| [N]
+  double peakInertia = 0;  ///< max |sum m a_G| [N]
 };
 
 SimTK::Vec3 rodMomentumRate(const fm::FlexibleRod& rod, const SimTK::State& s) {
@@ -54,8 +54,8 @@ Balance checkBalance(const SimTK::MultibodySystem& system, const SimTK::State& i
 
 // The balance holds to rounding, with forces and inertia loads that are not small.
 void expectBalance(const char* name, const Balance& b, double minForce) {
-  std::printf("%s: max |m a_G - F_A - F_J| %.3e N, max |F_A| + |F_J| %.3e N, max |m a_G| %.3e N\n", name,
-              b.worstError, b.peakForce, b.peakInertia);
+  std::printf("%s: max |m a_G - F_A - F_J| %.3e N, max |F_A| + |F_J| %.3e N, max |m a_G| %.3e N\n", name, b.worstError,
+              b.peakForce, b.peakInertia);
   EXPECT_GT(b.peakForce, minForce);
   EXPECT_GT(b.peakInertia, 0.1 * minForce);
   EXPECT_LT(b.worstError, 1e-8 * b.peakForce);
@@ -117,9 +117,10 @@ TEST(MechanismReactions, PinForceMatchesRigidRodDynamics) {
   });
   for (int c = 0; c < 2; ++c) {
     const double gain = dot[c] / predicted2[c], rms = std::sqrt(residual2[c] / predicted2[c]);
-    std::printf("pin force %s the rod: peak predicted %.3e N, least-squares gain measured/predicted %.5f, "
-                "rms(measured - predicted) / rms(predicted) %.4f\n",
-                c == 0 ? "along" : "across", peak[c], gain, rms);
+    std::printf(
+        "pin force %s the rod: peak predicted %.3e N, least-squares gain measured/predicted %.5f, "
+        "rms(measured - predicted) / rms(predicted) %.4f\n",
+        c == 0 ? "along" : "across", peak[c], gain, rms);
     EXPECT_GT(peak[c], 10.0);
     EXPECT_NEAR(gain, 1.0, 0.02);
     // Along the rod the stiff rod's vibration hardly shows (measured: 0.7 % rms);

@@ -167,11 +167,11 @@ TEST(ModalBasis, GyroscopicRotorEigenvaluesBelowCutoff) {
   for (int node : {0, 40}) shaft.addBearing(node, Eigen::Matrix2d::Identity() * 1e6, Eigen::Matrix2d::Identity() * 30);
   const SystemMatrices s = shaft.assemble(MassRepresentation::Consistent);
   for (auto [cutoff, spin] : {std::pair{1.5e4, 0.0}, {1.5e4, 500.0}, {1.5e4, 2000.0}, {6e4, 5000.0}}) {
-  ModalBasisOptions o;
-  o.cutoff = cutoff;
-  const ModalBasis basis(s, o);
-  const Eigen::Index n = basis.getNumCoordinates();
-  const MatrixXd I = MatrixXd::Identity(n, n);
+    ModalBasisOptions o;
+    o.cutoff = cutoff;
+    const ModalBasis basis(s, o);
+    const Eigen::Index n = basis.getNumCoordinates();
+    const MatrixXd I = MatrixXd::Identity(n, n);
     const auto full = calcSpinningModes(s, spin);
     const auto reduced = calcStateSpaceModes(I, basis.getReducedDamping() + spin * basis.getReducedGyroscopic(),
                                              basis.calcReducedStiffness());
@@ -201,7 +201,8 @@ TEST(ModalBasis, PublishedBenchmarkFriswellExample591FromItsOwnMesh) {
     EXPECT_NEAR(still[2 * k].dampedFrequency / B::at0rpm[k], 1.0, 1e-3) << "0 rpm mode " << k + 1;
     EXPECT_NEAR(still[2 * k + 1].dampedFrequency / B::at0rpm[k], 1.0, 1e-3) << "0 rpm mode " << k + 1;
   }
-  const auto spinning = calcStateSpaceModes(I, B::speed4000rpm * basis.getReducedGyroscopic(), basis.calcReducedStiffness());
+  const auto spinning =
+      calcStateSpaceModes(I, B::speed4000rpm * basis.getReducedGyroscopic(), basis.calcReducedStiffness());
   for (int k = 0; k < 6; ++k) {
     EXPECT_NEAR(spinning[k].dampedFrequency / B::at4000rpm[k], 1.0, 1e-3) << "4000 rpm mode " << k + 1;
     std::printf("Friswell 5.9.1 reduced to %d coordinates, 4000 rpm mode %d: %.4f rad/s (published %.4f, %+.4f %%)\n",

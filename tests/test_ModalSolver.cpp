@@ -15,7 +15,9 @@ using namespace flexmech;
 TEST(ModalSolver, DampedOscillator) {
   const double m = 2.0, k = 800.0, c = 8.0;
   MatrixXd M(1, 1), K(1, 1), C(1, 1);
-  M << m; K << k; C << c;
+  M << m;
+  K << k;
+  C << c;
   const auto modes = calcStateSpaceModes(M, C, K);
   ASSERT_EQ(modes.size(), 1u);
   const double wn = std::sqrt(k / m), zeta = c / (2 * std::sqrt(k * m));
@@ -26,7 +28,9 @@ TEST(ModalSolver, DampedOscillator) {
 
 TEST(ModalSolver, OverdampedRootsAreReal) {
   MatrixXd M(1, 1), K(1, 1), C(1, 1);
-  M << 1; K << 1; C << 4;  // zeta = 2: roots -2 +- sqrt(3)
+  M << 1;
+  K << 1;
+  C << 4;  // zeta = 2: roots -2 +- sqrt(3)
   const auto modes = calcStateSpaceModes(M, C, K);
   ASSERT_EQ(modes.size(), 2u);
   EXPECT_EQ(modes[0].dampedFrequency, 0.0);
@@ -121,7 +125,8 @@ TEST(ModalSolver, SpinningSimplySupportedShaftWhirl) {
       if (mode.whirl == Whirl::Backward) backward.push_back(mode.dampedFrequency);
     }
     for (int mode = 1; mode <= 2; ++mode) {
-      const analytic::WhirlPair exact = analytic::calcRayleighShaftWhirl(L, p.EIz, p.rhoA, p.rhoIz, p.rhoIp, spin, mode);
+      const analytic::WhirlPair exact =
+          analytic::calcRayleighShaftWhirl(L, p.EIz, p.rhoA, p.rhoIz, p.rhoIp, spin, mode);
       if (spin == 0.0) {
         // No spin: each frequency is double and no whirl sense is defined; compare the pairs.
         EXPECT_NEAR(modes[2 * mode - 2].dampedFrequency / exact.forward, 1.0, 1e-5);

@@ -36,8 +36,8 @@ V12 rigidRotationAboutZAtNode1(double l) {
 TEST(NodeMass, EveryRepresentationKeepsTheMass) {
   const TimoshenkoElement e(0.15, rodProperties());
   const double m = e.getProperties().rhoA * e.getLength();
-  for (MassRepresentation r : {MassRepresentation::Consistent, MassRepresentation::RowSum,
-                               MassRepresentation::HRZ, MassRepresentation::RigidHalfElements}) {
+  for (MassRepresentation r : {MassRepresentation::Consistent, MassRepresentation::RowSum, MassRepresentation::HRZ,
+                               MassRepresentation::RigidHalfElements}) {
     const Matrix12 M = calcElementMass(e, r);
     for (int d : {Ux, Uy, Uz}) {
       V12 t = V12::Zero();
@@ -76,8 +76,7 @@ TEST(NodeMass, RigidHalfElementInertiaAboutTheNode) {
   // Parallel-axis check: inertia about the node = about the centroid + m d^2, with the
   // slender-bar centroidal value m (l/2)^2 / 12 plus the sections' rotary inertia.
   const double m = n1.mass, half = l / 2;
-  EXPECT_NEAR(n1.inertiaAboutNode(2, 2), m * half * half / 12 + m * (l / 4) * (l / 4) + p.rhoIz * half,
-              1e-14);
+  EXPECT_NEAR(n1.inertiaAboutNode(2, 2), m * half * half / 12 + m * (l / 4) * (l / 4) + p.rhoIz * half, 1e-14);
   EXPECT_NEAR(n1.inertiaAboutNode(0, 0), p.torsionalInertia * half, 1e-18);
 }
 
@@ -109,7 +108,7 @@ TEST(NodeMass, HrzIsTheScaledConsistentDiagonal) {
   const Matrix12 Mc = e.calcConsistentMass(), Mh = calcElementMass(e, MassRepresentation::HRZ);
   EXPECT_TRUE(Mh.isDiagonal());
   const double f = Mh(Uy, Uy) / Mc(Uy, Uy);
-  EXPECT_NEAR(Mh(Rz, Rz) / Mc(Rz, Rz), f, 1e-14);       // same factor in the x-y plane
+  EXPECT_NEAR(Mh(Rz, Rz) / Mc(Rz, Rz), f, 1e-14);  // same factor in the x-y plane
   EXPECT_NEAR(Mh(6 + Rz, 6 + Rz) / Mc(6 + Rz, 6 + Rz), f, 1e-14);
   EXPECT_NEAR(Mh(Ux, Ux), e.getProperties().rhoA * 0.1 / 2, 1e-15);
 }
@@ -152,7 +151,11 @@ TEST(NodeMass, ReproducesTheMeasuredStartingPoint) {
   const std::vector<double> exact = validation::calcExactPlanarFrequencies(1.0, p, rodCase, 3);
   const double exactHz[] = {136.098, 414.871, 1142.828};
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(exact[k] / (2 * 3.14159265358979323846), exactHz[k], 1e-3);
-  struct Row { int n; MassRepresentation rep; double e1, e2, e3, highestKHz, step; };
+  struct Row {
+    int n;
+    MassRepresentation rep;
+    double e1, e2, e3, highestKHz, step;
+  };
   const Row rows[] = {
       {6, MassRepresentation::Consistent, +0.02, +0.08, +0.73, 21.4, 0.01},
       {6, MassRepresentation::RowSum, -6.42, -2.31, -17.3, 17.1, 0.1},
@@ -172,7 +175,8 @@ TEST(NodeMass, ReproducesTheMeasuredStartingPoint) {
     EXPECT_NEAR(100 * e[0], r.e1, 0.005 + 1e-9) << r.n << " " << toString(r.rep);
     EXPECT_NEAR(100 * e[1], r.e2, 0.005 + 1e-9) << r.n << " " << toString(r.rep);
     EXPECT_NEAR(100 * e[2], r.e3, r.step / 2 + 1e-9) << r.n << " " << toString(r.rep);
-    EXPECT_NEAR(highest / (2 * 3.14159265358979323846) / 1000, r.highestKHz, 0.05 + 1e-9) << r.n << " " << toString(r.rep);
+    EXPECT_NEAR(highest / (2 * 3.14159265358979323846) / 1000, r.highestKHz, 0.05 + 1e-9)
+        << r.n << " " << toString(r.rep);
   }
 }
 
@@ -212,5 +216,6 @@ TEST(NodeMass, NonRigidInertiaIsFoundBeforeSimbodySeesIt) {
   NodeInertia offCentre = thinDisk;  // fine about the node, but not about its centroid
   offCentre.inertiaAboutNode.diagonal() << 1e-3, 1e-3, 1e-3;
   offCentre.centroid = Eigen::Vector3d(0.1, 0, 0);
-  EXPECT_NE(describeNonRigidInertia(offCentre).find("centroid"), std::string::npos) << describeNonRigidInertia(offCentre);
+  EXPECT_NE(describeNonRigidInertia(offCentre).find("centroid"), std::string::npos)
+      << describeNonRigidInertia(offCentre);
 }

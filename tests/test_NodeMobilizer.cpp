@@ -19,8 +19,8 @@ struct Chain {
   std::vector<SimTK::MobilizedBody> bodies;
   Chain(const std::array<bool, 6>& carried, bool custom) {
     SimTK::Force::Gravity(forces, matter, SimTK::Vec3(0.3, -9.81, 1.1));
-    const SimTK::Body::Rigid body(SimTK::MassProperties(
-        1.7, SimTK::Vec3(0.02, -0.01, 0.03), SimTK::Inertia(0.011, 0.013, 0.017, 0.001, -0.002, 0.0015)));
+    const SimTK::Body::Rigid body(SimTK::MassProperties(1.7, SimTK::Vec3(0.02, -0.01, 0.03),
+                                                        SimTK::Inertia(0.011, 0.013, 0.017, 0.001, -0.002, 0.0015)));
     const SimTK::Transform X_PF(SimTK::Rotation(0.3, SimTK::ZAxis) * SimTK::Rotation(-0.2, SimTK::XAxis),
                                 SimTK::Vec3(0.1, 0.02, -0.03));
     const SimTK::Transform X_BM(SimTK::Rotation(0.1, SimTK::YAxis), SimTK::Vec3(-0.01, 0.02, 0.005));

@@ -56,8 +56,9 @@ TEST(QuickReturnMechanism, RigidLimitFollowsExactKinematicsAndTimeRatio) {
     // Its moment about A drives the (nearly rigid) rod: I_A thetaddot, I_A = rhoA L^3/3 + rhoI L.
     const SimTK::MobilizedBody& root = sc.mech->getRod().getRootBody();
     const SimTK::Vec3 z = root.getBodyRotation(s).z();
-    const SimTK::Vec3 r = sc.mech->getCrank().getBody().findStationLocationInGround(s, sc.mech->getCrank().getPinStation()) -
-                          root.getBodyOriginLocation(s);
+    const SimTK::Vec3 r =
+        sc.mech->getCrank().getBody().findStationLocationInGround(s, sc.mech->getCrank().getPinStation()) -
+        root.getBodyOriginLocation(s);
     // (rigid angular acceleration from the kinematics; the root's own acceleration
     // carries the stiff rod's fast elastic oscillation, which averages out below).
     const double torque = ~(r % f) * z, thetaDDot = k.ddAngle * omega * omega;
@@ -95,9 +96,10 @@ TEST(QuickReturnMechanism, RigidLimitFollowsExactKinematicsAndTimeRatio) {
                                      std::max(extremeTime(true), extremeTime(false))};
   const double stroke = extremes[1] - extremes[0];
   const double ratio = std::max(stroke, T - stroke) / std::min(stroke, T - stroke);
-  std::printf("rigid limit: max |theta - phi| %.2e rad, max |s - x_r1| %.2e m, time ratio %.6f (exact %.6f), "
-              "axial share of the joint force %.1e\n",
-              worstAngle, worstStation, ratio, sc.mech->getGeometry().calcTimeRatio(), worstAxialForce);
+  std::printf(
+      "rigid limit: max |theta - phi| %.2e rad, max |s - x_r1| %.2e m, time ratio %.6f (exact %.6f), "
+      "axial share of the joint force %.1e\n",
+      worstAngle, worstStation, ratio, sc.mech->getGeometry().calcTimeRatio(), worstAxialForce);
   EXPECT_LT(worstAxialForce, 1e-3);
   const double gain = torqueDotRigid / rigidSquared;
   std::printf("joint moment about A: peak %.3e N m, least-squares ratio to I_A thetaddot %.4f\n", peakTorque, gain);
@@ -172,7 +174,8 @@ TEST(QuickReturnMechanism, RodModesWithCrankHeldStillMatchExactBeam) {
       left.length = s;
       right.length = 1.0 - s;
       outOfPlane = an::calcExactBendingFrequencies({left, an::EndCondition::Clamped, an::EndCondition::Clamped, {}}, 2);
-      for (double w : an::calcExactBendingFrequencies({right, an::EndCondition::Clamped, an::EndCondition::Free, {}}, 2))
+      for (double w :
+           an::calcExactBendingFrequencies({right, an::EndCondition::Clamped, an::EndCondition::Free, {}}, 2))
         outOfPlane.push_back(w);
       std::sort(outOfPlane.begin(), outOfPlane.end());
       outOfPlane.resize(2);
@@ -182,9 +185,10 @@ TEST(QuickReturnMechanism, RodModesWithCrankHeldStillMatchExactBeam) {
     ASSERT_GE(m.inPlane.size(), 2u);
     ASSERT_GE(m.outOfPlane.size(), 2u);
     for (int k = 0; k < 2; ++k) {
-      std::printf("Eq. (33) %s, joint at %.5f m: in-plane mode %d %.3f Hz (exact %.3f), out-of-plane %.3f Hz (exact %.3f)\n",
-                  rotational ? "on " : "off", s, k + 1, m.inPlane[k] / (2 * M_PI), inPlane[k] / (2 * M_PI),
-                  m.outOfPlane[k] / (2 * M_PI), outOfPlane[k] / (2 * M_PI));
+      std::printf(
+          "Eq. (33) %s, joint at %.5f m: in-plane mode %d %.3f Hz (exact %.3f), out-of-plane %.3f Hz (exact %.3f)\n",
+          rotational ? "on " : "off", s, k + 1, m.inPlane[k] / (2 * M_PI), inPlane[k] / (2 * M_PI),
+          m.outOfPlane[k] / (2 * M_PI), outOfPlane[k] / (2 * M_PI));
       EXPECT_NEAR(m.inPlane[k] / inPlane[k], 1.0, 0.01) << "in-plane mode " << k + 1;
       EXPECT_NEAR(m.outOfPlane[k] / outOfPlane[k], 1.0, 0.01) << "out-of-plane mode " << k + 1;
     }
@@ -255,8 +259,7 @@ TEST(QuickReturnMechanism, QuasiStaticLimitMatchesStaticInertiaLoading) {
     // Static solution of the element layer: rod in the rigid frame through A and J,
     // v = 0 at A and at the joint, loaded by f = -M_consistent a_rigid with
     // a(Uy) = x alpha, a(Rz) = alpha.
-    fm::BeamModel beam(fm::BeamModel::calcMeshStations(1.0, 40, {k.station}),
-                       std::vector<fm::BeamProperties>(40, p));
+    fm::BeamModel beam(fm::BeamModel::calcMeshStations(1.0, 40, {k.station}), std::vector<fm::BeamProperties>(40, p));
     beam.setCarriedDofs({fm::Uy, fm::Rz});
     beam.fix(0, fm::Uy);
     beam.fix(beam.findNode(k.station), fm::Uy);
@@ -293,9 +296,9 @@ TEST(QuickReturnMechanism, WeldedCrankOnDrivenBodyReproducesUncoupledScene) {
   SimTK::SimbodyMatterSubsystem matter(system);
   SimTK::GeneralForceSubsystem forces(system);
   // Shaft end: z along the paper's X, x along Y at angle 0 (the crank frame C).
-  SimTK::MobilizedBody::Pin shaft(matter.Ground(), SimTK::Transform(SimTK::Rotation(SimTK::Mat33(0, 0, 1, 1, 0, 0, 0, 1, 0), true)),
-                                  SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1e-3))),
-                                  SimTK::Transform());
+  SimTK::MobilizedBody::Pin shaft(
+      matter.Ground(), SimTK::Transform(SimTK::Rotation(SimTK::Mat33(0, 0, 1, 1, 0, 0, 0, 1, 0), true)),
+      SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1e-3))), SimTK::Transform());
   SimTK::Constraint::ConstantSpeed(shaft, o.crankSpeed);
   fm::QuickReturnMechanism mech(matter, forces, shaft, SimTK::Transform(), o);
   SimTK::State s = system.realizeTopology();

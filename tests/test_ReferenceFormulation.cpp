@@ -85,8 +85,8 @@ TEST(ReferenceFormulation, ShapeFunctionsMatchElementLayer) {
 // The reference's rod element matrices (from its Lagrangian) against the element layer's
 // at the current element length, both regions, three crank angles; `mass` gives the
 // element layer's mass matrix of the representation under test.
-static void expectRodElementMatricesMatch(const ReferenceParameters& p,
-                                          const std::function<flexmech::Matrix12(const flexmech::TimoshenkoElement&)>& mass) {
+static void expectRodElementMatricesMatch(
+    const ReferenceParameters& p, const std::function<flexmech::Matrix12(const flexmech::TimoshenkoElement&)>& mass) {
   const RodGeometry geo = rodGeometry(p);
   const auto props = rodProperties(p);
   for (double phi0 : {0.0, 1.1, 4.0})
@@ -133,8 +133,8 @@ TEST(ReferenceFormulation, ShaftGyroscopicTermsMatchElementLayer) {
   const ReferenceModel model(p);
   auto section = flexmech::CrossSection::solidCircle(p.shaftRadius, 0.3);
   section.setShearFactor(p.shaftShearFactor);
-  const auto props = flexmech::BeamProperties::from(
-      flexmech::Material::fromModuli(p.shaftE, p.shaftG, p.shaftDensity), section);
+  const auto props =
+      flexmech::BeamProperties::from(flexmech::Material::fromModuli(p.shaftE, p.shaftG, p.shaftDensity), section);
   Matrix G = Matrix::Zero(25, 25);
   for (int e = 0; e < 4; ++e) {
     const flexmech::TimoshenkoElement el(p.drivingStations[e + 1] - p.drivingStations[e], props);
@@ -320,8 +320,8 @@ TEST(ReferenceFormulation, PartitioningMatchesAugmentedDae) {
   model.calcRigidKinematics(phi0, xr1, phi);
   const int o = model.shaftIndex(10, 0);
   EXPECT_NEAR(Q[model.rodIndex(model.jointNode(), 1)], Q[o] * std::cos(phi) + Q[o + 1] * std::sin(phi), 1e-18);
-  EXPECT_NEAR(Q[model.rodIndex(model.jointNode(), 2)],
-              p.lc * (Q[o + 2] * std::sin(phi0) - Q[o + 3] * std::cos(phi0)), 1e-18);
+  EXPECT_NEAR(Q[model.rodIndex(model.jointNode(), 2)], p.lc * (Q[o + 2] * std::sin(phi0) - Q[o + 3] * std::cos(phi0)),
+              1e-18);
   EXPECT_NEAR(Q[model.rodIndex(model.jointNode(), 3)], Q[o + 2] * std::cos(phi) + Q[o + 3] * std::sin(phi), 1e-18);
 }
 
@@ -359,22 +359,38 @@ TEST(ReferenceFormulation, MassAndNonlinearVectorFollowFromTheLagrangian) {
       return (T(q, a) - T(q, b)) / 2.0;
     };
     Vector sdir = Qdot;  // x-direction of the motion: xdot = s
-    for (int k = 0; k < 11; ++k) sdir[model.shaftIndex(k, 4)] += coupled ? (k < 5 ? p.speed : model.getDrivenSpeed()) : (k < 5 ? p.speed : model.getCrankSpeed());
+    for (int k = 0; k < 11; ++k)
+      sdir[model.shaftIndex(k, 4)] +=
+          coupled ? (k < 5 ? p.speed : model.getDrivenSpeed()) : (k < 5 ? p.speed : model.getCrankSpeed());
     const double eps = 1e-6;
     double maxErrM = 0, maxM = 0, maxErrN = 0, maxN = 0, maxInertial = 0;
     for (int i = 0; i < nQ; ++i) {
       if (!coupled && i < 55 && i != model.shaftIndex(10, 4)) continue;  // rotor inactive
       // M columns by exact second differences in s (a selection of columns: the crank
       // angle, the crank node, gear and shaft nodes, the rod's joint and tip nodes)
-      const std::vector<int> columns{model.shaftIndex(10, 4), model.shaftIndex(10, 0), model.shaftIndex(10, 3),
-                                     model.shaftIndex(2, 2), model.shaftIndex(7, 4), model.shaftIndex(0, 4),
-                                     model.rodIndex(model.jointNode(), 1), model.rodIndex(model.jointNode(), 0),
-                                     model.rodIndex(model.tipNode(), 1), model.rodIndex(model.tipNode(), 4),
-                                     model.rodIndex(1, 2), model.rodIndex(0, 4)};
+      const std::vector<int> columns{model.shaftIndex(10, 4),
+                                     model.shaftIndex(10, 0),
+                                     model.shaftIndex(10, 3),
+                                     model.shaftIndex(2, 2),
+                                     model.shaftIndex(7, 4),
+                                     model.shaftIndex(0, 4),
+                                     model.rodIndex(model.jointNode(), 1),
+                                     model.rodIndex(model.jointNode(), 0),
+                                     model.rodIndex(model.tipNode(), 1),
+                                     model.rodIndex(model.tipNode(), 4),
+                                     model.rodIndex(1, 2),
+                                     model.rodIndex(0, 4)};
       for (int j : columns) {
         if (!coupled && j < 55 && j != model.shaftIndex(10, 4)) continue;
         Vector a = Qdot, b = Qdot, c = Qdot, d = Qdot;
-        a[i] += 1; a[j] += 1; b[i] += 1; b[j] -= 1; c[i] -= 1; c[j] += 1; d[i] -= 1; d[j] -= 1;
+        a[i] += 1;
+        a[j] += 1;
+        b[i] += 1;
+        b[j] -= 1;
+        c[i] -= 1;
+        c[j] += 1;
+        d[i] -= 1;
+        d[j] -= 1;
         const double Mij = (T(Q, a) - T(Q, b) - T(Q, c) + T(Q, d)) / 4.0;
         maxErrM = std::max(maxErrM, std::abs(Mij - M(i, j)));
         maxM = std::max(maxM, std::abs(M(i, j)));

@@ -93,9 +93,9 @@ TEST(ReferenceScene, PaperScenesMapOntoThePaperData) {
 
   // Overrides reach the reference: mesh, split by length, geometry, step of rk4-fixed.
   const ReferenceScene o = readReferenceScene(
-      scene("paper_uncoupled.toml", {"mechanism.rod.elements=16", "mechanism.geometry=\"printed-eq28\"",
-                                     "mechanism.crank.speed=50.0", "integrator.type=\"rk4-fixed\"",
-                                     "integrator.fixed_step=2e-6"}));
+      scene("paper_uncoupled.toml",
+            {"mechanism.rod.elements=16", "mechanism.geometry=\"printed-eq28\"", "mechanism.crank.speed=50.0",
+             "integrator.type=\"rk4-fixed\"", "integrator.fixed_step=2e-6"}));
   EXPECT_EQ(o.parameters.regionA, 10);  // round(16 x 0.59397) = 10
   EXPECT_EQ(o.parameters.regionB, 6);
   EXPECT_EQ(o.parameters.angleLaw, RodAngleLaw::PrintedEq28);
@@ -144,8 +144,8 @@ TEST(ReferenceScene, RigidLimitKinematicsIdenticalToSimbodyModel) {
     p.lc = 0.1 * p.lg;  // large crank: the two laws differ by 10 %
     p.angleLaw = exact ? RodAngleLaw::ExactLawOfSines : RodAngleLaw::PrintedEq28;
     const ReferenceModel ref(p);
-    const flexmech::QuickReturnGeometry geo(p.lg, p.lc, exact ? flexmech::RodAngleFormula::LawOfSines
-                                                              : flexmech::RodAngleFormula::PrintedEq28);
+    const flexmech::QuickReturnGeometry geo(
+        p.lg, p.lc, exact ? flexmech::RodAngleFormula::LawOfSines : flexmech::RodAngleFormula::PrintedEq28);
     for (int k = 0; k < 64; ++k) {
       const double phi0 = 2 * M_PI * k / 64;
       double xr1, phi, dxr1, dphi;
@@ -180,12 +180,12 @@ TEST(ReferenceScene, RigidLimitKinematicsIdenticalToSimbodyModel) {
     std::ostringstream csv;
     const std::vector<flexmech::Probe> probes{
         {"tip_v_m", [&mech](const SimTK::State& s) { return mech.calcTipDeflection(s).v; }}};
-    const flexmech::RunResult r = flexmech::runSimulation(
-        model.getSystem(), model.getInitialState(), probes, settings, csv, [&](const SimTK::State& s) {
-          out.v.push_back(mech.calcTipDeflection(s).v);
-          out.station.push_back(mech.calcJointState(s).station);
-          out.crank.push_back(mech.calcCrankAngle(s));
-        });
+    const flexmech::RunResult r = flexmech::runSimulation(model.getSystem(), model.getInitialState(), probes, settings,
+                                                          csv, [&](const SimTK::State& s) {
+                                                            out.v.push_back(mech.calcTipDeflection(s).v);
+                                                            out.station.push_back(mech.calcJointState(s).station);
+                                                            out.crank.push_back(mech.calcCrankAngle(s));
+                                                          });
     EXPECT_TRUE(r.completed) << r.failure;
     return out;
   };
@@ -203,7 +203,8 @@ TEST(ReferenceScene, RigidLimitKinematicsIdenticalToSimbodyModel) {
   const ReferenceScene rs = readReferenceScene(doc, options);
   const ReferenceModel ref(rs.parameters);
   std::vector<double> vR;
-  simulate(ref, rs.duration, rs.step, rs.outputEvery, [&](const Sample& s) { vR.push_back(calcTipColumns(ref, s)[1]); });
+  simulate(ref, rs.duration, rs.step, rs.outputEvery,
+           [&](const Sample& s) { vR.push_back(calcTipColumns(ref, s)[1]); });
   ASSERT_EQ(sim.v.size(), vR.size());
   double diff = 0, station = 0;
   for (size_t i = 0; i < vR.size(); ++i) {

@@ -21,8 +21,9 @@ struct Rod {
 };
 Rod paperRod(int n) {
   const double A = 0.0025, I = 0.5208e-6;
-  const BeamProperties p = BeamProperties::from(Material::fromModuli(70e9, 80e9, 7.15 / A),
-                                                CrossSection::general(A, I, I, 0.1406 * 0.05 * 0.05 * 0.05 * 0.05, 0.886));
+  const BeamProperties p =
+      BeamProperties::from(Material::fromModuli(70e9, 80e9, 7.15 / A),
+                           CrossSection::general(A, I, I, 0.1406 * 0.05 * 0.05 * 0.05 * 0.05, 0.886));
   Rod r;
   for (int i = 0; i <= n; ++i) r.stations.push_back(double(i) / n);
   r.elements.assign(n, p);
@@ -67,9 +68,11 @@ TEST(RodCenterline, DerivativeCoefficientsMatchFiniteDifferences) {
         const double d1 = RodCenterline::value(c.sample(s).terms[f], q, 1);
         const double d2 = RodCenterline::value(c.sample(s).terms[f], q, 2);
         const double fd1 = (RodCenterline::value(c.sample(s + h).terms[f], q, 0) -
-                            RodCenterline::value(c.sample(s - h).terms[f], q, 0)) / (2 * h);
+                            RodCenterline::value(c.sample(s - h).terms[f], q, 0)) /
+                           (2 * h);
         const double fd2 = (RodCenterline::value(c.sample(s + h).terms[f], q, 1) -
-                            RodCenterline::value(c.sample(s - h).terms[f], q, 1)) / (2 * h);
+                            RodCenterline::value(c.sample(s - h).terms[f], q, 1)) /
+                           (2 * h);
         EXPECT_NEAR(d1, fd1, 1e-8) << "smoothing " << smoothing << " s " << s << " field " << f;
         EXPECT_NEAR(d2, fd2, 1e-5 * (1 + std::abs(d2))) << "smoothing " << smoothing << " s " << s << " field " << f;
       }

@@ -48,7 +48,9 @@ std::vector<ComplexMode> oscillating(const std::vector<ComplexMode>& all, double
 // Spinning simply supported Rayleigh shaft, mode n (k = n pi / L):
 //   (rhoA + rhoId k^2) w^2 -/+ rhoIp Omega k^2 w - EI k^4 = 0,
 // forward (+) and backward (-) whirl roots.
-struct RayleighWhirl { double forward, backward; };
+struct RayleighWhirl {
+  double forward, backward;
+};
 RayleighWhirl rayleighWhirl(const BeamProperties& p, double L, int n, double spin) {
   const double k = n * M_PI / L;
   const double a = p.rhoA + p.rhoIy * k * k, b = p.rhoIp * spin * k * k, c = p.EIy * k * k * k * k;
@@ -75,8 +77,7 @@ struct SimplySupported {
 
 BeamProperties rayleighSteel(double radius) {
   return BeamProperties::from(flexmech::Material::fromModuli(207e9, 79.5e9, 7800),
-                              flexmech::CrossSection::solidCircle(radius, 0.3),
-                              flexmech::BeamTheory::Rayleigh);
+                              flexmech::CrossSection::solidCircle(radius, 0.3), flexmech::BeamTheory::Rayleigh);
 }
 
 }  // namespace
@@ -102,8 +103,8 @@ TEST(RotorModal, SpinningSimplySupportedShaftMatchesAnalyticWhirl) {
     EXPECT_NEAR(backward[n - 1] / exact.backward, 1.0, n == 1 ? 5e-4 : 2e-3) << "mode " << n;
     const double split = forward[n - 1] - backward[n - 1], exactSplit = exact.forward - exact.backward;
     EXPECT_NEAR(split / exactSplit, 1.0, 0.02) << "gyroscopic split, mode " << n;
-    std::printf("Rayleigh shaft mode %d: forward %.3f (exact %.3f), backward %.3f (exact %.3f) rad/s\n",
-                n, forward[n - 1], exact.forward, backward[n - 1], exact.backward);
+    std::printf("Rayleigh shaft mode %d: forward %.3f (exact %.3f), backward %.3f (exact %.3f) rad/s\n", n,
+                forward[n - 1], exact.forward, backward[n - 1], exact.backward);
   }
 }
 
@@ -116,8 +117,7 @@ TEST(RotorModal, CampbellDiagramFindsTheForwardCriticalSpeed) {
   std::vector<double> speeds;
   for (int j = 0; j <= 40; ++j) speeds.push_back(50.0 * j);
   const auto diagram = flexmech::calcCampbellDiagram(
-      [&](double w) { return oscillating(s.model.calcModes(w, LinearizationMethod::ForceElements)); },
-      speeds, 4);
+      [&](double w) { return oscillating(s.model.calcModes(w, LinearizationMethod::ForceElements)); }, speeds, 4);
   const double k = M_PI / L;
   const double exact = std::sqrt(p.EIy * std::pow(k, 4) / (p.rhoA + (p.rhoIy - p.rhoIp) * k * k));
   const auto critical = flexmech::findCriticalSpeeds(diagram, {1.0});
@@ -213,10 +213,10 @@ EigenGearedRotor eigenGearedRotor(const flexmech::GearedRotorParameters& p) {
   const double th = p.mesh.centreLineAngle, pa = p.mesh.pressureAngle;
   const Eigen::Vector2d dir(std::cos(th), std::sin(th)), t(-std::sin(th), std::cos(th));
   const Eigen::Vector2d lineOfAction = std::sin(pa) * dir + std::cos(pa) * t;
-  const int idx[6] = {s1.indexOf(2, flexmech::Uy), s1.indexOf(2, flexmech::Uz), s1.indexOf(2, flexmech::Rx),
-                      n1 + s2.indexOf(2, flexmech::Uy), n1 + s2.indexOf(2, flexmech::Uz),
-                      n1 + s2.indexOf(2, flexmech::Rx)};
-  const double h[6] = {lineOfAction(0), lineOfAction(1), p.mesh.baseRadius1,
+  const int idx[6] = {s1.indexOf(2, flexmech::Uy),      s1.indexOf(2, flexmech::Uz),
+                      s1.indexOf(2, flexmech::Rx),      n1 + s2.indexOf(2, flexmech::Uy),
+                      n1 + s2.indexOf(2, flexmech::Uz), n1 + s2.indexOf(2, flexmech::Rx)};
+  const double h[6] = {lineOfAction(0),  lineOfAction(1),  p.mesh.baseRadius1,
                        -lineOfAction(0), -lineOfAction(1), p.mesh.baseRadius2};
   for (int a = 0; a < 6; ++a)
     for (int b = 0; b < 6; ++b) {
@@ -275,8 +275,8 @@ TEST(RotorModal, PapersGearedRotorFirstTenFrequencies) {
   for (const auto& m : simbody) {
     if (!(m.dampedFrequency > 1e-3)) continue;
     EXPECT_NEAR(fs[k] / fr[k], 1.0, 1e-8) << "mode " << k + 1;
-    std::printf("paper geared rotor mode %2d: %12.4f rad/s = %10.4f Hz, zeta = %.5f, %s\n", k + 1,
-                m.dampedFrequency, m.dampedFrequency / (2 * M_PI), m.dampingRatio, toString(m.whirl));
+    std::printf("paper geared rotor mode %2d: %12.4f rad/s = %10.4f Hz, zeta = %.5f, %s\n", k + 1, m.dampedFrequency,
+                m.dampedFrequency / (2 * M_PI), m.dampingRatio, toString(m.whirl));
     if (++k == 10) break;
   }
 }

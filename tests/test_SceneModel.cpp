@@ -51,8 +51,8 @@ TEST(SceneModel, MalformedCorpusIsRejectedWithTheExpectedMessage) {
       ADD_FAILURE() << f.filename() << " was accepted; expected: " << expected;
     } catch (const SceneError& e) {
       const std::string what = e.what();
-      EXPECT_NE(what.find(expected), std::string::npos) << f.filename() << "\n  got:      " << what
-                                                        << "\n  expected: " << expected;
+      EXPECT_NE(what.find(expected), std::string::npos)
+          << f.filename() << "\n  got:      " << what << "\n  expected: " << expected;
       EXPECT_EQ(what.rfind(f.string() + ":", 0), 0u) << "message does not start with the file: " << what;
       EXPECT_GT(e.getLine(), 0) << f.filename() << ": no line in " << what;
     }
@@ -119,7 +119,8 @@ TEST(SceneModel, UncoupledMechanismSceneMatchesTheCppBuild) {
     return std::vector<Probe>{{"v", [m](const SimTK::State& s) { return m->calcTipDeflection(s).v; }}};
   };
   std::ostringstream a, b;
-  ASSERT_TRUE(runSimulation(scene.getSystem(), scene.getInitialState(), tipV(&scene.getMechanism()), settings, a).completed);
+  ASSERT_TRUE(
+      runSimulation(scene.getSystem(), scene.getInitialState(), tipV(&scene.getMechanism()), settings, a).completed);
   ASSERT_TRUE(runSimulation(system, state, tipV(&mech), settings, b).completed);
   std::istringstream ra(a.str()), rb(b.str());
   std::string la, lb;
@@ -184,9 +185,9 @@ TEST(SceneModel, RigidShaftSceneReproducesTheUncoupledMechanism) {
     settings.showProgress = false;
     const QuickReturnMechanism* m = &scene.getMechanism();
     std::ostringstream csv;
-    const RunResult r = runSimulation(
-        scene.getSystem(), scene.getInitialState(),
-        {{"v", [m](const SimTK::State& s) { return m->calcTipDeflection(s).v; }}}, settings, csv);
+    const RunResult r =
+        runSimulation(scene.getSystem(), scene.getInitialState(),
+                      {{"v", [m](const SimTK::State& s) { return m->calcTipDeflection(s).v; }}}, settings, csv);
     EXPECT_TRUE(r.completed) << r.failure;
     std::vector<double> v;
     std::istringstream rows(csv.str());
@@ -215,11 +216,12 @@ TEST(SceneModel, RigidShaftSceneReproducesTheUncoupledMechanism) {
 TEST(SceneModel, SceneExtendedWithUserBodyAndForceRunsWithTheRunner) {
   SceneModel scene(SceneDocument::load((kExamples / "paper_geared_rotor.toml").string()));
   const double mass = 2.0, k = 2e4, x0 = 1e-3;  // omega = 100 rad/s
-  SimTK::MobilizedBody::Slider slider(scene.updMatterSubsystem().Ground(), SimTK::Transform(SimTK::Vec3(0, 1, 0)),
-                                      SimTK::Body::Rigid(SimTK::MassProperties(mass, SimTK::Vec3(0), SimTK::Inertia(1))),
-                                      SimTK::Transform());
+  SimTK::MobilizedBody::Slider slider(
+      scene.updMatterSubsystem().Ground(), SimTK::Transform(SimTK::Vec3(0, 1, 0)),
+      SimTK::Body::Rigid(SimTK::MassProperties(mass, SimTK::Vec3(0), SimTK::Inertia(1))), SimTK::Transform());
   SimTK::Force::MobilityLinearSpring spring(scene.updForceSubsystem(), slider, SimTK::MobilizerQIndex(0), k, 0);
-  scene.addProbe({"slider_x_m", [slider](const SimTK::State& s) { return slider.getOneQ(s, SimTK::MobilizerQIndex(0)); }});
+  scene.addProbe(
+      {"slider_x_m", [slider](const SimTK::State& s) { return slider.getOneQ(s, SimTK::MobilizerQIndex(0)); }});
   const int sceneProbes = static_cast<int>(scene.getProbes().size()) - 1;
   scene.rebuildInitialState();
   slider.setOneQ(scene.updInitialState(), SimTK::MobilizerQIndex(0), x0);
@@ -344,9 +346,11 @@ TEST(SceneModel, UnbalancedJeffcottRotorMatchesTheDampedClosedForm) {
     SCOPED_TRACE("speed " + std::to_string(w) + " rad/s (critical " + std::to_string(critical) + ")");
     std::ostringstream text;
     text.precision(17);
-    text << steelAndSection(r) << "[[shafts]]\nname = \"rotor\"\nstations = [0.0, 0.0625, 0.125, 0.1875, 0.25, 0.3125, 0.375, 0.4375, 0.5]\n"
+    text << steelAndSection(r)
+         << "[[shafts]]\nname = \"rotor\"\nstations = [0.0, 0.0625, 0.125, 0.1875, 0.25, 0.3125, 0.375, 0.4375, 0.5]\n"
          << "material = \"steel\"\nsection = \"round\"\ncoordinates = \"paper5\"\n"
-         << "[[disks]]\nshaft = \"rotor\"\nstation = 0.25\nmass = " << mDisk << "\npolar_inertia = 0.1\ndiametral_inertia = 0.05\n"
+         << "[[disks]]\nshaft = \"rotor\"\nstation = 0.25\nmass = " << mDisk
+         << "\npolar_inertia = 0.1\ndiametral_inertia = 0.05\n"
          << "[[bearings]]\nshaft = \"rotor\"\nstation = 0.0\nk = " << kb << "\nc = " << cb << "\n"
          << "[[bearings]]\nshaft = \"rotor\"\nstation = 0.5\nk = " << kb << "\nc = " << cb << "\n"
          << "[[bearings]]\nshaft = \"rotor\"\nstation = 0.25\nk = 0.0\nc = " << cd << "\n"
@@ -363,13 +367,13 @@ TEST(SceneModel, UnbalancedJeffcottRotorMatchesTheDampedClosedForm) {
     RunSettings settings = scene.getRunSettings();
     settings.showProgress = false;
     std::ostringstream csv;
-    const RunResult result = runSimulation(scene.getSystem(), scene.getInitialState(), {}, settings, csv,
-                                           [&](const SimTK::State& s) {
-                                             if (s.getTime() < 0.3) return;
-                                             phi.push_back(shaft.getNodeDisplacement(s, disk, Rx));
-                                             V.push_back(shaft.getNodeDisplacement(s, disk, Uy));
-                                             W.push_back(shaft.getNodeDisplacement(s, disk, Uz));
-                                           });
+    const RunResult result =
+        runSimulation(scene.getSystem(), scene.getInitialState(), {}, settings, csv, [&](const SimTK::State& s) {
+          if (s.getTime() < 0.3) return;
+          phi.push_back(shaft.getNodeDisplacement(s, disk, Rx));
+          V.push_back(shaft.getNodeDisplacement(s, disk, Uy));
+          W.push_back(shaft.getNodeDisplacement(s, disk, Uz));
+        });
     ASSERT_TRUE(result.completed) << result.failure;
     ASSERT_GT(phi.size(), 1000u);
     const auto [aV, bV] = fitHarmonic(phi, V);
@@ -388,9 +392,9 @@ TEST(SceneModel, UnbalancedJeffcottRotorMatchesTheDampedClosedForm) {
       return d;
     }();
     std::cout << "  Jeffcott w = " << w << " rad/s (w_n = " << critical << "): |X| ref " << std::abs(X) << " m, V "
-              << ampV << " (" << (ampV / std::abs(X) - 1) * 100 << " %), W " << ampW << " (" << (ampW / std::abs(X) - 1) * 100
-              << " %); phase ref " << std::arg(X) * 180 / kPi17 << " deg, V " << phaseV * 180 / kPi17 << ", W "
-              << phaseW * 180 / kPi17 << " deg\n";
+              << ampV << " (" << (ampV / std::abs(X) - 1) * 100 << " %), W " << ampW << " ("
+              << (ampW / std::abs(X) - 1) * 100 << " %); phase ref " << std::arg(X) * 180 / kPi17 << " deg, V "
+              << phaseV * 180 / kPi17 << ", W " << phaseW * 180 / kPi17 << " deg\n";
     // Tolerances: 0.2 % and 0.2 deg, against a one-dof reference whose Rayleigh mass
     // and neglected gyroscopic terms are good to about 1e-4 here, and the mesh's
     // rotary inertia above (about 0.04 % / 0.07 % in amplitude).
@@ -433,10 +437,11 @@ TEST(SceneModel, GravitySagOfASimplySupportedShaftMatchesTheClosedForm) {
   text << steelAndSection(r) << "[[shafts]]\nname = \"beam\"\nstations = [";
   for (int n = 0; n <= N; ++n) text << (n ? ", " : "") << L * n / N;
   text << "]\nmaterial = \"steel\"\nsection = \"round\"\ncoordinates = \"lateral\"\n";
-  for (const double x : {0.0, L}) text << "[[bearings]]\nshaft = \"beam\"\nstation = " << x << "\nk = " << kb << "\nc = 5000.0\n";
+  for (const double x : {0.0, L})
+    text << "[[bearings]]\nshaft = \"beam\"\nstation = " << x << "\nk = " << kb << "\nc = 5000.0\n";
   for (int n = 0; n <= N; ++n)
-    text << "[[bearings]]\nshaft = \"beam\"\nstation = " << L * n / N << "\nk = 0.0\nc = "
-         << 2 * sigma * mNode * (n == 0 || n == N ? 0.5 : 1) << "\n";
+    text << "[[bearings]]\nshaft = \"beam\"\nstation = " << L * n / N
+         << "\nk = 0.0\nc = " << 2 * sigma * mNode * (n == 0 || n == N ? 0.5 : 1) << "\n";
   text << "[gravity]\ng = [0.0, " << -g << ", 0.0]\n" << runTables(30 / sigma, 1 / sigma, 1e-8);
   const SceneModel scene(SceneDocument::parse(text.str(), "sag.toml"));
   RunSettings settings = scene.getRunSettings();
@@ -452,14 +457,15 @@ TEST(SceneModel, GravitySagOfASimplySupportedShaftMatchesTheClosedForm) {
             << " %; Euler-Bernoulli alone " << (5 * w * std::pow(L, 4) / (384 * kE * I) + w * L / 2 / kb) << " m)\n";
   EXPECT_NEAR(sag / delta, 1, 1e-3);
   EXPECT_LT(std::abs(shaft.getNodeVelocity(last, N / 2, Uy)), 1e-6 * sigma * delta);  // at rest
-  EXPECT_NEAR(shaft.getNodeDisplacement(last, N / 2, Uz), 0, 1e-12);                    // in the plane of g
+  EXPECT_NEAR(shaft.getNodeDisplacement(last, N / 2, Uz), 0, 1e-12);                  // in the plane of g
 }
 
 TEST(SceneModel, GravityIsRefusedForModalBodies) {
   // A modal body's carriers are unit-mass stand-ins: Force::Gravity on them is not
   // the body's weight, so the scene is refused, naming the key and the body.
   SceneDocument doc = SceneDocument::load((kExamples / "paper_coupled_modal.toml").string());
-  const SceneDocument withGravity = SceneDocument::parse(doc.toToml() + "\n[gravity]\ng = [0.0, -9.81, 0.0]\n", "g.toml");
+  const SceneDocument withGravity =
+      SceneDocument::parse(doc.toToml() + "\n[gravity]\ng = [0.0, -9.81, 0.0]\n", "g.toml");
   try {
     SceneModel model(withGravity);
     FAIL() << "accepted gravity on a modal scene";
@@ -484,7 +490,8 @@ TEST(SceneModel, UnbalanceResponseFromTheLinearizedRotorMatchesTheJeffcottClosed
   text << steelAndSection(r) << "[[shafts]]\nname = \"rotor\"\n"
        << "stations = [0.0, 0.0625, 0.125, 0.1875, 0.25, 0.3125, 0.375, 0.4375, 0.5]\n"
        << "material = \"steel\"\nsection = \"round\"\ncoordinates = \"paper5\"\n"
-       << "[[disks]]\nshaft = \"rotor\"\nstation = 0.25\nmass = " << mDisk << "\npolar_inertia = 0.1\ndiametral_inertia = 0.05\n"
+       << "[[disks]]\nshaft = \"rotor\"\nstation = 0.25\nmass = " << mDisk
+       << "\npolar_inertia = 0.1\ndiametral_inertia = 0.05\n"
        << "[[bearings]]\nshaft = \"rotor\"\nstation = 0.0\nk = " << kb << "\nc = " << cb << "\n"
        << "[[bearings]]\nshaft = \"rotor\"\nstation = 0.5\nk = " << kb << "\nc = " << cb << "\n"
        << "[[bearings]]\nshaft = \"rotor\"\nstation = 0.25\nk = 0.0\nc = " << cd << "\n"
@@ -508,14 +515,16 @@ TEST(SceneModel, UnbalanceResponseFromTheLinearizedRotorMatchesTheJeffcottClosed
     const auto& p = response[n];
     const std::complex<double> X = reference(p.speed);
     worstAmp = std::max(worstAmp, std::abs(std::abs(p.V) / std::abs(X) - 1));
-    worstPhaseDeg = std::max(worstPhaseDeg, std::abs(std::remainder(std::arg(p.V) - std::arg(X), 2 * kPi17)) * 180 / kPi17);
+    worstPhaseDeg =
+        std::max(worstPhaseDeg, std::abs(std::remainder(std::arg(p.V) - std::arg(X), 2 * kPi17)) * 180 / kPi17);
     EXPECT_NEAR(std::abs(p.W) / std::abs(p.V), 1, 1e-6) << p.speed;  // circular forward whirl: W = -i V
     if (std::abs(response[n].V) > std::abs(response[peak].V)) peak = n;
   }
   // The peak refined by a parabola through the three samples around it.
   ASSERT_GT(peak, 0u);
   ASSERT_LT(peak + 1, response.size());
-  const double y0 = std::abs(response[peak - 1].V), y1 = std::abs(response[peak].V), y2 = std::abs(response[peak + 1].V);
+  const double y0 = std::abs(response[peak - 1].V), y1 = std::abs(response[peak].V),
+               y2 = std::abs(response[peak + 1].V);
   const double peakSpeed = speeds[peak] + 0.5 * 0.5 * (y0 - y2) / (y0 - 2 * y1 + y2);
   const double kStatic = 1 / (flexShaft + 1 / (2 * kb));
   const double wn = std::sqrt(kStatic / M), zeta = cd / (2 * std::sqrt(kStatic * M));

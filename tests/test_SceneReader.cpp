@@ -62,8 +62,11 @@ TEST(SceneReader, MessagesNameFileLineAndKey) {
                    "missing in table 'bearing'");
   expectSceneError([&] { root.getTable("bearing").requireOnly({"k"}); }, 4, "bearing.c",
                    "unknown key (allowed here: 'k')");
-  expectSceneError([&] { shafts[0].getChoice("name", {"left", "right"}); }, 7, "shafts[0].name",
-                   "'driving' is not allowed (allowed: 'left', 'right')");
+  expectSceneError(
+      [&] {
+        shafts[0].getChoice("name", {"left", "right"});
+      },
+      7, "shafts[0].name", "'driving' is not allowed (allowed: 'left', 'right')");
   try {
     shafts[1].getInteger("elements", 1);
   } catch (const SceneError& e) {
@@ -134,8 +137,11 @@ TEST(SceneReader, RefusesNestingThatWouldCrashTheParser) {
   for (int i = 0; i < 100; ++i) dotted += ".a";
   expectSceneError([&] { SceneDocument::parse(dotted + " = 1\n", "deep.toml"); }, 1, "", "dotted keys nest deeper");
   // Brackets inside strings and comments are not nesting.
-  EXPECT_NO_THROW(SceneDocument::parse("s = \"" + std::string(100, '[') + "\" # " + std::string(100, '{') + "\n"
-                                       "t = '''\n" + std::string(100, '[') + "'''\n", "strings.toml"));
+  EXPECT_NO_THROW(SceneDocument::parse("s = \"" + std::string(100, '[') + "\" # " + std::string(100, '{') +
+                                           "\n"
+                                           "t = '''\n" +
+                                           std::string(100, '[') + "'''\n",
+                                       "strings.toml"));
   std::string wide = "w = [";
   for (int i = 0; i < 10001; ++i) wide += "1,";
   expectSceneError([&] { SceneDocument::parse(wide + "1]\n", "wide.toml"); }, 1, "", "more than 10000 entries");
@@ -144,8 +150,10 @@ TEST(SceneReader, RefusesNestingThatWouldCrashTheParser) {
 TEST(SceneReader, RefusesNumbersTheParserWouldClamp) {
   expectSceneError([&] { SceneDocument::parse("[a]\nn = 99999999999999999999\n", "n.toml"); }, 2, "a.n",
                    "out of range (allowed: |n| < 2^63");
-  expectSceneError([&] { SceneDocument::parse("[a]\nx = -1e400\n", "x.toml"); }, 2, "a.x", "out of the range of a double");
-  expectSceneError([&] { SceneDocument::parse("[a]\nx = 1e-400\n", "x.toml"); }, 2, "a.x", "out of the range of a double");
+  expectSceneError([&] { SceneDocument::parse("[a]\nx = -1e400\n", "x.toml"); }, 2, "a.x",
+                   "out of the range of a double");
+  expectSceneError([&] { SceneDocument::parse("[a]\nx = 1e-400\n", "x.toml"); }, 2, "a.x",
+                   "out of the range of a double");
   expectSceneError([&] { SceneDocument::parse("x = [1.0, nan]\n", "x.toml"); }, 1, "x[1]", "must be a finite number");
   const SceneDocument ok = SceneDocument::parse("x = 1.7976931348623157e308\ny = 0.0\nz = 1_000\n", "ok.toml");
   EXPECT_EQ(ok.getRoot().getNumber("z"), 1000);

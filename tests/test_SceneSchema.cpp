@@ -91,7 +91,8 @@ std::vector<toml::value*> tablesOf(toml::value& root, const TableSpec& spec) {
 toml::value baseFor(const TableSpec& spec, bool reference) {
   const bool modal = !reference && spec.selector.kind == Selector::Kind::Always &&
                      (spec.path == "shafts[]" || spec.path == "mechanism.rod");
-  if (spec.path == "mechanism.crank" && spec.selector.kind == Selector::Kind::KeyAbsent) return load("paper_uncoupled.toml");
+  if (spec.path == "mechanism.crank" && spec.selector.kind == Selector::Kind::KeyAbsent)
+    return load("paper_uncoupled.toml");
   toml::value root = load(modal ? "paper_coupled_modal.toml" : "paper_coupled.toml");
   // Tables that no example scene has (issue 17): one made of the required keys' examples.
   if (spec.path == "unbalances[]" || spec.path == "gravity") {
@@ -121,7 +122,7 @@ SceneDocument documentOf(const toml::value& root, const std::string& name) {
 // Keys that exclude or need others: inserting one takes its partner out.
 void makeRoomFor(toml::value& table, const std::string& key) {
   static const std::vector<std::pair<std::string, std::string>> exclusive{
-      {"G", "nu"}, {"nu", "G"}, {"sections", "section"}, {"section", "sections"}, {"modes", "cutoff_hz"},
+      {"G", "nu"},           {"nu", "G"}, {"sections", "section"}, {"section", "sections"}, {"modes", "cutoff_hz"},
       {"cutoff_hz", "modes"}};
   for (const auto& [inserted, removed] : exclusive)
     if (key == inserted) table.as_table().erase(removed);
@@ -136,7 +137,8 @@ struct Placed {
 Placed withKey(toml::value root, const TableSpec& spec, const std::string& key, const std::string& value,
                const std::string& name) {
   const auto tables = tablesOf(root, spec);
-  if (tables.empty()) throw std::logic_error("no table '" + spec.path + "' " + spec.selector.describe() + " in the base");
+  if (tables.empty())
+    throw std::logic_error("no table '" + spec.path + "' " + spec.selector.describe() + " in the base");
   toml::value& t = *tables.front();
   if (!t.as_table().count(key)) {
     makeRoomFor(t, key);
@@ -188,14 +190,17 @@ TEST(SceneSchema, EveryTableHasKeysWithMeaningsAndValidExamples) {
       }
       if (k.type == KeyType::Choice) {
         ASSERT_TRUE(v.is_string()) << label(t, k.name);
-        EXPECT_NE(std::find(k.choices.begin(), k.choices.end(), v.as_string().str), k.choices.end()) << label(t, k.name);
+        EXPECT_NE(std::find(k.choices.begin(), k.choices.end(), v.as_string().str), k.choices.end())
+            << label(t, k.name);
       }
     }
     // A sub-table key names a table the schema defines.
     for (const KeySpec& k : t.keys) {
       if (!isSubTable(k.type)) continue;
       const std::string child = (t.path.empty() ? "" : t.path + ".") + k.name +
-                                (k.type == KeyType::TableArray ? "[]" : k.type == KeyType::NamedTables ? ".NAME" : "");
+                                (k.type == KeyType::TableArray    ? "[]"
+                                 : k.type == KeyType::NamedTables ? ".NAME"
+                                                                  : "");
       EXPECT_FALSE(getSceneSchema().getVariants(child).empty()) << "no table " << child;
       seen.insert(child);
     }
@@ -247,13 +252,15 @@ TEST(SceneSchema, EveryDocumentedKeyIsAcceptedByTheReferenceOrRefusedAsNotSuppor
         EXPECT_FALSE(wholeTable) << "accepted a table the reference lists as unsupported";
       } catch (const SceneError& e) {
         if (wholeTable) {
-          EXPECT_NE(std::string(e.what()).find("not supported by the reference formulation"), std::string::npos) << e.what();
+          EXPECT_NE(std::string(e.what()).find("not supported by the reference formulation"), std::string::npos)
+              << e.what();
           EXPECT_EQ(e.getKey(), top) << e.what();
           refused.insert("." + top);
           continue;
         }
         // Only as not supported, naming this very key.
-        EXPECT_NE(std::string(e.what()).find("not supported by the reference formulation"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("not supported by the reference formulation"), std::string::npos)
+            << e.what();
         EXPECT_EQ(leaf(e.getKey()), k.name) << e.what();
         EXPECT_GT(e.getLine(), 0) << e.what();
         refused.insert(spec.path + "." + k.name);
@@ -262,12 +269,11 @@ TEST(SceneSchema, EveryDocumentedKeyIsAcceptedByTheReferenceOrRefusedAsNotSuppor
   }
   // Exactly the keys the reference documents as unsupported (ReferenceScene.h).
   EXPECT_EQ(refused, referenceUnsupported());
-  EXPECT_EQ(refused, (std::set<std::string>{
-                         "shafts[].modes", "shafts[].cutoff_hz", "shafts[].basis_elements",
-                         "shafts[].static_corrections", "shafts[].static_correction_hz", "mechanism.rod.modes",
-                         "mechanism.rod.cutoff_hz", "mechanism.rod.basis_elements",
-                         "mechanism.rod.static_corrections", "mechanism.rod.static_correction_hz", ".unbalances",
-                         ".gravity"}));
+  EXPECT_EQ(refused, (std::set<std::string>{"shafts[].modes", "shafts[].cutoff_hz", "shafts[].basis_elements",
+                                            "shafts[].static_corrections", "shafts[].static_correction_hz",
+                                            "mechanism.rod.modes", "mechanism.rod.cutoff_hz",
+                                            "mechanism.rod.basis_elements", "mechanism.rod.static_corrections",
+                                            "mechanism.rod.static_correction_hz", ".unbalances", ".gravity"}));
 }
 
 TEST(SceneSchema, ReferenceExceptionsNameSchemaKeys) {
@@ -337,10 +343,11 @@ TEST(SceneSchema, UnknownKeyInEveryTableIsRefusedByTheReference) {
 TEST(SceneSchema, UnknownKeyInAnUnusedSectionIsRefused) {
   // No body reads this section, so only the schema's walk over every table sees it.
   SceneDocument doc = SceneDocument::load(kExamples + "/paper_coupled.toml");
-  const std::string text = doc.toToml() + "\n[sections.spare]\nshape = \"solid-circle\"\nradius = 0.01\nradius_mm = 10\n";
+  const std::string text =
+      doc.toToml() + "\n[sections.spare]\nshape = \"solid-circle\"\nradius = 0.01\nradius_mm = 10\n";
   const SceneDocument spare = SceneDocument::parse(text, "spare.toml");
   for (const auto& read : std::vector<std::function<void()>>{[&] { SceneModel model(spare); },
-                                                              [&] { flexmech_reference::readReferenceScene(spare); }}) {
+                                                             [&] { flexmech_reference::readReferenceScene(spare); }}) {
     try {
       read();
       ADD_FAILURE() << "accepted";
@@ -443,9 +450,9 @@ TEST(SceneSchema, EveryChoiceIsTheReadersOwn) {
   // The reference reads these itself; a probe's kind and a section's shape select
   // the table's keys, so both readers refuse a bad one.
   const std::vector<std::pair<std::string, std::string>> read{
-      {"shafts[]", "coordinates"}, {"shafts[]", "theory"}, {"shafts[]", "representation"},
-      {"mechanism.rod", "representation"}, {"drive", "type"}, {"mechanism", "geometry"},
-      {"sections.NAME", "shape"}, {"probes[]", "kind"}};
+      {"shafts[]", "coordinates"},         {"shafts[]", "theory"}, {"shafts[]", "representation"},
+      {"mechanism.rod", "representation"}, {"drive", "type"},      {"mechanism", "geometry"},
+      {"sections.NAME", "shape"},          {"probes[]", "kind"}};
   for (const auto& [path, key] : read) {
     const TableSpec& spec = *getSceneSchema().getVariants(path).front();
     expectBadChoiceRefused(spec, *spec.findKey(key), true,

@@ -17,11 +17,16 @@ TEST(ShapeFunctions, NodalValuesAreUnitDisplacements) {
     const BendingShape s0 = calcBendingShape(0, kLength, phi);
     const BendingShape s1 = calcBendingShape(1, kLength, phi);
     // v: dof order (v1, gamma1, v2, gamma2); gamma likewise.
-    EXPECT_NEAR(s0.Nv[0], 1, 1e-15); EXPECT_NEAR(s0.Nv[1], 0, 1e-15);
-    EXPECT_NEAR(s0.Nv[2], 0, 1e-15); EXPECT_NEAR(s0.Nv[3], 0, 1e-15);
-    EXPECT_NEAR(s1.Nv[2], 1, 1e-15); EXPECT_NEAR(s1.Nv[0], 0, 1e-15);
-    EXPECT_NEAR(s0.NG[1], 1, 1e-15); EXPECT_NEAR(s0.NG[0], 0, 1e-15);
-    EXPECT_NEAR(s1.NG[3], 1, 1e-15); EXPECT_NEAR(s1.NG[2], 0, 1e-15);
+    EXPECT_NEAR(s0.Nv[0], 1, 1e-15);
+    EXPECT_NEAR(s0.Nv[1], 0, 1e-15);
+    EXPECT_NEAR(s0.Nv[2], 0, 1e-15);
+    EXPECT_NEAR(s0.Nv[3], 0, 1e-15);
+    EXPECT_NEAR(s1.Nv[2], 1, 1e-15);
+    EXPECT_NEAR(s1.Nv[0], 0, 1e-15);
+    EXPECT_NEAR(s0.NG[1], 1, 1e-15);
+    EXPECT_NEAR(s0.NG[0], 0, 1e-15);
+    EXPECT_NEAR(s1.NG[3], 1, 1e-15);
+    EXPECT_NEAR(s1.NG[2], 0, 1e-15);
     EXPECT_NEAR(s1.NG[1], 0, 1e-15);
   }
 }

@@ -41,9 +41,10 @@ struct Pendulum {
   explicit Pendulum(double failAfter = 1e300) {
     SimTK::Force::Gravity(forces, matter, -SimTK::YAxis, 9.81);
     if (failAfter < 1e300) SimTK::Force::Custom(forces, new FailingForce(failAfter));
-    body = SimTK::MobilizedBody::Pin(matter.Ground(), SimTK::Transform(),
-                                     SimTK::Body::Rigid(SimTK::MassProperties(1.0, SimTK::Vec3(0), SimTK::Inertia(1e-3))),
-                                     SimTK::Transform(SimTK::Vec3(0, 1, 0)));
+    body =
+        SimTK::MobilizedBody::Pin(matter.Ground(), SimTK::Transform(),
+                                  SimTK::Body::Rigid(SimTK::MassProperties(1.0, SimTK::Vec3(0), SimTK::Inertia(1e-3))),
+                                  SimTK::Transform(SimTK::Vec3(0, 1, 0)));
     state = system.realizeTopology();
     body.setOneQ(state, 0, 0.5);
   }

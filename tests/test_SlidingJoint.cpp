@@ -115,7 +115,8 @@ TEST(SlidingJoint, ErrorsAreExactTimeDerivativesAcrossNodes) {
   for (double smoothing : {0.25, 0.0}) {
     Scene sc(longCrank(4, smoothing));
     const double nodeX = sc.mech->getOptions().pivotDistance;
-    const DerivativeCheck c = checkDerivatives(sc.system, sc.matter, *sc.mech, sc.state, 3, smoothing == 0 ? nodeX : -1);
+    const DerivativeCheck c =
+        checkDerivatives(sc.system, sc.matter, *sc.mech, sc.state, 3, smoothing == 0 ? nodeX : -1);
     std::printf("smoothing %.2f: %d samples, station %.4f..%.4f, worst rel. error of pverr %.2e, paerr %.2e, G %.1e\n",
                 smoothing, c.tested, c.sMin, c.sMax, c.worstV, c.worstA, c.worstG);
     EXPECT_LT(c.sMin, nodeX);
@@ -155,9 +156,11 @@ TEST(SlidingJoint, ErrorsAreExactWithThePinOnAModalShaftStation) {
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter(system);
   SimTK::GeneralForceSubsystem forces(system);
-  fm::ShaftDescription d = fm::ShaftDescription::uniform(
-      0.3, 6, fm::BeamProperties::from(fm::Material::fromModuli(207e9, 79.5e9, 7800), fm::CrossSection::solidCircle(0.0185, 0.3)),
-      "shaft");
+  fm::ShaftDescription d =
+      fm::ShaftDescription::uniform(0.3, 6,
+                                    fm::BeamProperties::from(fm::Material::fromModuli(207e9, 79.5e9, 7800),
+                                                             fm::CrossSection::solidCircle(0.0185, 0.3)),
+                                    "shaft");
   d.representation = fm::BeamRepresentation::Modal;
   d.modal.cutoff = 2 * M_PI * 3000;
   d.modalInterfaceNodes = {0, 5, 6};
@@ -264,12 +267,14 @@ RunResult run(int elements, double smoothing, double revolutions, double tol, do
   r.steps = integ.getNumStepsTaken();
   r.failures = integ.getNumErrorTestFailures();
   r.projections = integ.getNumProjections();
-  std::printf("l_c = %.2f l_g, %d elements, smoothing %.2f, %.0f rev: max residual %.2e (tol %.0e), %d node crossings, max station "
-              "step %.2e m (sdot bound %.2e), steps %d, error-test failures %d (%.2f per sample near the node, %.2f "
-              "away), projections %d\n",
-              crankRatio, elements, smoothing, revolutions, r.worstResidual, tol, r.crossings, r.worstJump, r.rateMax * r.dt,
-              r.steps, r.failures, double(r.failuresNear) / std::max(1, r.samplesNear),
-              double(r.failures - r.failuresNear) / std::max(1, r.samples - r.samplesNear), r.projections);
+  std::printf(
+      "l_c = %.2f l_g, %d elements, smoothing %.2f, %.0f rev: max residual %.2e (tol %.0e), %d node crossings, max "
+      "station "
+      "step %.2e m (sdot bound %.2e), steps %d, error-test failures %d (%.2f per sample near the node, %.2f "
+      "away), projections %d\n",
+      crankRatio, elements, smoothing, revolutions, r.worstResidual, tol, r.crossings, r.worstJump, r.rateMax * r.dt,
+      r.steps, r.failures, double(r.failuresNear) / std::max(1, r.samplesNear),
+      double(r.failures - r.failuresNear) / std::max(1, r.samples - r.samplesNear), r.projections);
   return r;
 }
 }  // namespace
@@ -324,6 +329,7 @@ TEST(SlidingJoint, StationSolveThatDoesNotConvergeIsAnError) {
   }
   // The same state with finite displacements realizes (the check is not the error).
   SimTK::State good = sc.state;
-  for (int n = 1; n < sc.mech->getRod().getNumNodes(); ++n) sc.mech->getRod().setNodeDisplacement(good, n, fm::Ux, 1e-5);
+  for (int n = 1; n < sc.mech->getRod().getNumNodes(); ++n)
+    sc.mech->getRod().setNodeDisplacement(good, n, fm::Ux, 1e-5);
   EXPECT_NO_THROW(sc.system.realize(good, SimTK::Stage::Acceleration));
 }

@@ -18,8 +18,8 @@ namespace {
 
 // A stocky steel shaft element (phi ~ 0.5) and the paper's rod.
 BeamProperties shaftProperties(BeamTheory theory = BeamTheory::Timoshenko) {
-  return BeamProperties::from(Material::fromModuli(207e9, 79.5e9, 7800),
-                              CrossSection::solidCircle(0.0185, 0.3), theory);
+  return BeamProperties::from(Material::fromModuli(207e9, 79.5e9, 7800), CrossSection::solidCircle(0.0185, 0.3),
+                              theory);
 }
 
 Eigen::Matrix4d planarBlock(const Matrix12& A, int disp, int rot) {
@@ -34,14 +34,12 @@ Eigen::Matrix4d planarBlock(const Matrix12& A, int disp, int rot) {
 // stiffness in the x-y plane with shear parameter phi, dofs (v1, gamma1, v2, gamma2).
 Eigen::Matrix4d przemienieckiStiffness(double EI, double l, double phi) {
   Eigen::Matrix4d K;
-  K << 12, 6 * l, -12, 6 * l, 6 * l, (4 + phi) * l * l, -6 * l, (2 - phi) * l * l, -12, -6 * l, 12,
-      -6 * l, 6 * l, (2 - phi) * l * l, -6 * l, (4 + phi) * l * l;
+  K << 12, 6 * l, -12, 6 * l, 6 * l, (4 + phi) * l * l, -6 * l, (2 - phi) * l * l, -12, -6 * l, 12, -6 * l, 6 * l,
+      (2 - phi) * l * l, -6 * l, (4 + phi) * l * l;
   return EI / ((1 + phi) * l * l * l) * K;
 }
 
-double relativeError(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {
-  return (A - B).norm() / B.norm();
-}
+double relativeError(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) { return (A - B).norm() / B.norm(); }
 
 }  // namespace
 
@@ -70,18 +68,17 @@ TEST(TimoshenkoElement, EulerBernoulliAndRayleighConsistentMass) {
   const double l = 0.25;
   const BeamProperties eb = shaftProperties(BeamTheory::EulerBernoulli);
   Eigen::Matrix4d Mt;  // classic cubic-Hermite translational mass, rhoA l / 420
-  Mt << 156, 22 * l, 54, -13 * l, 22 * l, 4 * l * l, 13 * l, -3 * l * l, 54, 13 * l, 156, -22 * l,
-      -13 * l, -3 * l * l, -22 * l, 4 * l * l;
+  Mt << 156, 22 * l, 54, -13 * l, 22 * l, 4 * l * l, 13 * l, -3 * l * l, 54, 13 * l, 156, -22 * l, -13 * l, -3 * l * l,
+      -22 * l, 4 * l * l;
   Mt *= eb.rhoA * l / 420;
   EXPECT_LT(relativeError(planarBlock(TimoshenkoElement(l, eb).calcConsistentMass(), Uy, Rz), Mt), 1e-13);
 
   const BeamProperties ray = shaftProperties(BeamTheory::Rayleigh);
   Eigen::Matrix4d Mr;  // rotary inertia, rhoI / (30 l)
-  Mr << 36, 3 * l, -36, 3 * l, 3 * l, 4 * l * l, -3 * l, -l * l, -36, -3 * l, 36, -3 * l, 3 * l,
-      -l * l, -3 * l, 4 * l * l;
+  Mr << 36, 3 * l, -36, 3 * l, 3 * l, 4 * l * l, -3 * l, -l * l, -36, -3 * l, 36, -3 * l, 3 * l, -l * l, -3 * l,
+      4 * l * l;
   Mr *= ray.rhoIz / (30 * l);
-  EXPECT_LT(relativeError(planarBlock(TimoshenkoElement(l, ray).calcConsistentMass(), Uy, Rz), Mt + Mr),
-            1e-13);
+  EXPECT_LT(relativeError(planarBlock(TimoshenkoElement(l, ray).calcConsistentMass(), Uy, Rz), Mt + Mr), 1e-13);
   // Gyroscopic (Nelson & McVaugh 1976): G(beta-block, gamma-block) = rhoIp D Int N_G^T N_G,
   // D = diag(-1, 1, -1, 1), and Int N_G^T N_G ds = Mr / rhoI.
   const Matrix12 G = TimoshenkoElement(l, ray).calcGyroscopic();
@@ -180,8 +177,10 @@ TEST(TimoshenkoElement, RigidBodyNullSpaceAndKineticEnergy) {
   std::vector<V12> rigid(6, V12::Zero());
   for (int d = 0; d < 3; ++d) rigid[d](d) = rigid[d](6 + d) = 1;
   rigid[3](Rx) = rigid[3](6 + Rx) = 1;
-  rigid[4](Ry) = rigid[4](6 + Ry) = 1; rigid[4](6 + Uz) = -l;
-  rigid[5](Rz) = rigid[5](6 + Rz) = 1; rigid[5](6 + Uy) = l;
+  rigid[4](Ry) = rigid[4](6 + Ry) = 1;
+  rigid[4](6 + Uz) = -l;
+  rigid[5](Rz) = rigid[5](6 + Rz) = 1;
+  rigid[5](6 + Uy) = l;
   for (const V12& r : rigid) EXPECT_LT((K * r).norm(), 1e-9 * K.norm());
   // Kinetic energies of rigid motions are exact: mass, and inertia about node 1.
   const double m = p.rhoA * l;
@@ -198,9 +197,9 @@ TEST(TimoshenkoElement, PaperDofOrders) {
   const Matrix12 K = e.calcStiffness();
   const MatrixXd Ks = selectElementDofs(K, kPaperShaftOrder);  // [V W B Gamma alpha] x 2
   ASSERT_EQ(Ks.rows(), 10);
-  EXPECT_EQ(Ks(0, 5), K(Uy, 6 + Uy));  // V_i with V_{i+1}
-  EXPECT_EQ(Ks(3, 0), K(Rz, Uy));      // Gamma_i with V_i
-  EXPECT_EQ(Ks(4, 9), K(Rx, 6 + Rx));  // alpha_i with alpha_{i+1}
+  EXPECT_EQ(Ks(0, 5), K(Uy, 6 + Uy));                        // V_i with V_{i+1}
+  EXPECT_EQ(Ks(3, 0), K(Rz, Uy));                            // Gamma_i with V_i
+  EXPECT_EQ(Ks(4, 9), K(Rx, 6 + Rx));                        // alpha_i with alpha_{i+1}
   const MatrixXd Kr = selectElementDofs(K, kPaperRodOrder);  // [u v w beta gamma] x 2
   EXPECT_EQ(Kr(0, 5), K(Ux, 6 + Ux));
   EXPECT_EQ(Kr(3, 2), K(Ry, Uz));

@@ -80,14 +80,15 @@ int main(int argc, char** argv) {
         "coupled mode is `rod` when the rod holds more than half its kinetic energy. `no loads`: the coupled "
         "frequency with the operating point's accelerations and joint forces left out of K. Frequencies in Hz, "
         "damping ratios in brackets.\n\n";
-  nlohmann::json record = {{"program", "validation/coupled_modes.cpp"},
-                           {"speed_rad_s", speed},
-                           {"crank_angles_deg", anglesDeg},
-                           {"count", count},
-                           {"linearization", {{"q_step", coupled->getMechanismModes().getLinearizationOptions().qStep},
-                                              {"relative_u_step",
-                                               coupled->getMechanismModes().getLinearizationOptions().relativeUStep}}},
-                           {"rotor_alone_hz", nlohmann::json::array()}};
+  nlohmann::json record = {
+      {"program", "validation/coupled_modes.cpp"},
+      {"speed_rad_s", speed},
+      {"crank_angles_deg", anglesDeg},
+      {"count", count},
+      {"linearization",
+       {{"q_step", coupled->getMechanismModes().getLinearizationOptions().qStep},
+        {"relative_u_step", coupled->getMechanismModes().getLinearizationOptions().relativeUStep}}},
+      {"rotor_alone_hz", nlohmann::json::array()}};
   for (const fm::ComplexMode& m : rotorAlone) {
     record["rotor_alone_hz"].push_back(m.dampedFrequency / (2 * M_PI));
     csv << "rotor-alone,," << &m - &rotorAlone[0] + 1 << ",rotor," << m.dampedFrequency / (2 * M_PI) << ','
@@ -123,7 +124,8 @@ int main(int argc, char** argv) {
          << std::setprecision(3) << m.rodEnergyShare << " | " << std::setprecision(2) << fu << " |\n"
          << std::defaultfloat;
     }
-    md << std::setprecision(6) << "\nRod alone, crank held still at " << deg << " deg: " << listModes(rodAlone, count / 2)
+    md << std::setprecision(6) << "\nRod alone, crank held still at " << deg
+       << " deg: " << listModes(rodAlone, count / 2)
        << ".\n\nLargest relative effect of the operating loads on the frequencies above: " << std::setprecision(2)
        << loadEffect << std::defaultfloat << ".\n\n";
   }

@@ -83,8 +83,8 @@ int main(int argc, char** argv) {
   for (const Beam& b : beams) {
     for (const auto& c : cases) {
       const std::vector<double> exact = fm::validation::calcExactPlanarFrequencies(b.length, b.props, c, 3);
-      md << "## " << b.name << ", " << c.name << "\n\nexact: " << std::setprecision(7) << exact[0] << ", "
-         << exact[1] << ", " << exact[2] << " rad/s\n\n| mass | ";
+      md << "## " << b.name << ", " << c.name << "\n\nexact: " << std::setprecision(7) << exact[0] << ", " << exact[1]
+         << ", " << exact[2] << " rad/s\n\n| mass | ";
       for (int n : counts) md << n << " el | ";
       md << "order 16->32 | elements for 0.1 % |\n|---|";
       for (size_t i = 0; i <= counts.size() + 1; ++i) md << "---|";
@@ -92,13 +92,13 @@ int main(int argc, char** argv) {
       for (auto rep : reps) {
         std::vector<std::vector<double>> err;
         for (int n : counts) {
-          const std::vector<double> fe = fm::validation::calcElasticFrequencies(
-              fm::validation::makePlanarModel(b.length, b.props, c, n), rep, 3);
+          const std::vector<double> fe =
+              fm::validation::calcElasticFrequencies(fm::validation::makePlanarModel(b.length, b.props, c, n), rep, 3);
           std::vector<double> e(3, NAN);
           for (size_t k = 0; k < 3 && k < fe.size(); ++k) {
             e[k] = (fe[k] - exact[k]) / exact[k];
-            csv << '"' << b.name << "\"," << c.name << ',' << fm::toString(rep) << ',' << n << ',' << k + 1
-                << ',' << exact[k] << ',' << fe[k] << ',' << e[k] << '\n';
+            csv << '"' << b.name << "\"," << c.name << ',' << fm::toString(rep) << ',' << n << ',' << k + 1 << ','
+                << exact[k] << ',' << fe[k] << ',' << e[k] << '\n';
           }
           err.push_back(e);
         }
@@ -115,6 +115,5 @@ int main(int argc, char** argv) {
       md << "\n";
     }
   }
-  std::cout << "wrote " << (outDir / "frequency_errors.csv") << " and " << (outDir / "element_convergence.md")
-            << "\n";
+  std::cout << "wrote " << (outDir / "frequency_errors.csv") << " and " << (outDir / "element_convergence.md") << "\n";
 }

@@ -35,9 +35,9 @@ struct Study {
 };
 
 const fm::BeamProperties& rodProperties() {
-  static const fm::BeamProperties p = fm::BeamProperties::from(
-      fm::Material::fromModuli(70e9, 80e9, 7.15 / 0.0025),
-      fm::CrossSection::general(0.0025, 0.5208e-6, 0.5208e-6, 0.88e-6, 0.886));
+  static const fm::BeamProperties p =
+      fm::BeamProperties::from(fm::Material::fromModuli(70e9, 80e9, 7.15 / 0.0025),
+                               fm::CrossSection::general(0.0025, 0.5208e-6, 0.5208e-6, 0.88e-6, 0.886));
   return p;
 }
 const fm::BeamProperties& shaftProperties() {
@@ -97,24 +97,34 @@ int main(int argc, char** argv) {
     const fm::BeamProperties& p = rodProperties();
     const an::UniformBeam span{kPivot, p.EIy, p.kGAz, p.rhoA, p.rhoIy};
     const an::UniformBeam overhang{kRodLength - kPivot, p.EIy, p.kGAz, p.rhoA, p.rhoIy};
-    std::vector<double> exact = an::calcExactBendingFrequencies(
-        {span, an::EndCondition::Clamped, an::EndCondition::Clamped, {}}, 3);
-    for (double w : an::calcExactBendingFrequencies({overhang, an::EndCondition::Clamped, an::EndCondition::Free, {}}, 3))
+    std::vector<double> exact =
+        an::calcExactBendingFrequencies({span, an::EndCondition::Clamped, an::EndCondition::Clamped, {}}, 3);
+    for (double w :
+         an::calcExactBendingFrequencies({overhang, an::EndCondition::Clamped, an::EndCondition::Free, {}}, 3))
       exact.push_back(w);
     std::sort(exact.begin(), exact.end());
     exact.resize(3);
-    studies.push_back({"rod out-of-plane (clamped A and joint, free B)", exact,
-                       "exact Timoshenko: clamped-clamped span and clamped-free overhang", rodOutOfPlane, {6, 8, 16}});
+    studies.push_back({"rod out-of-plane (clamped A and joint, free B)",
+                       exact,
+                       "exact Timoshenko: clamped-clamped span and clamped-free overhang",
+                       rodOutOfPlane,
+                       {6, 8, 16}});
   }
   {
     auto build = [](int n) { return drivingShaft(n, {fm::Uy, fm::Rz}); };
-    studies.push_back({"driving shaft lateral (bearings 1e6 N/m, gear at station 3)", converged(build, 3),
-                       "consistent mass, 512 elements", build, {4, 8, 16}});
+    studies.push_back({"driving shaft lateral (bearings 1e6 N/m, gear at station 3)",
+                       converged(build, 3),
+                       "consistent mass, 512 elements",
+                       build,
+                       {4, 8, 16}});
   }
   {
     auto build = [](int n) { return drivingShaft(n, {fm::Rx}); };
-    studies.push_back({"driving shaft torsion, free-free, gear at station 3", converged(build, 3),
-                       "consistent mass, 512 elements", build, {4, 8, 16}});
+    studies.push_back({"driving shaft torsion, free-free, gear at station 3",
+                       converged(build, 3),
+                       "consistent mass, 512 elements",
+                       build,
+                       {4, 8, 16}});
   }
   {
     const fm::BeamProperties& p = shaftProperties();
@@ -150,8 +160,8 @@ int main(int argc, char** argv) {
         for (size_t k = 0; k < err.size(); ++k) {
           md << ' ' << 100 * err[k] << (k + 1 < err.size() ? "," : ";");
           csv << '"' << s.name << "\"," << fm::toString(rep) << ',' << n << ',' << k + 1 << ','
-              << s.reference[k] / (2 * kPi) << ',' << fe[k] / (2 * kPi) << ',' << err[k] << ','
-              << highest / (2 * kPi) << '\n';
+              << s.reference[k] / (2 * kPi) << ',' << fe[k] / (2 * kPi) << ',' << err[k] << ',' << highest / (2 * kPi)
+              << '\n';
         }
         md << std::noshowpos << std::setprecision(1) << ' ' << highest / (2 * kPi) / 1000 << " kHz |";
       }
@@ -159,5 +169,6 @@ int main(int argc, char** argv) {
     }
     md << "\n";
   }
-  std::cout << "wrote " << out / "mass_representation.md" << "\n";
+  std::cout << "wrote " << out / "mass_representation.md"
+            << "\n";
 }

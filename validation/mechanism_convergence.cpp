@@ -39,18 +39,19 @@ int main(int argc, char** argv) {
   const std::vector<std::string> cases{"uncoupled", "coupled"};
   fs::create_directories(out);
 
-  nlohmann::json record = {{"program", "validation/mechanism_convergence.cpp"},
-                           {"command", std::string(argv[0]) + " " + argv[1] + " " + argv[2] +
-                                           (argc > 3 ? std::string(" ") + argv[3] : "")},
-                           {"revolutions", revolutions},
-                           {"crank_speed_rad_s", crankSpeed},
-                           {"duration_s", duration},
-                           {"output_interval_s", outputInterval},
-                           {"elements", meshes},
-                           {"runs", nlohmann::json::array()}};
+  nlohmann::json record = {
+      {"program", "validation/mechanism_convergence.cpp"},
+      {"command", std::string(argv[0]) + " " + argv[1] + " " + argv[2] + (argc > 3 ? std::string(" ") + argv[3] : "")},
+      {"revolutions", revolutions},
+      {"crank_speed_rad_s", crankSpeed},
+      {"duration_s", duration},
+      {"output_interval_s", outputInterval},
+      {"elements", meshes},
+      {"runs", nlohmann::json::array()}};
   std::ofstream csv(out / "convergence.csv");
   csv << std::setprecision(8);
-  csv << "case,elements,peak_abs_v_m,peak_minus_peak16_m,peak_abs_v_pin_m,max_abs_diff_vs_16_m,diff_percent_of_peak16,cpu_s,steps_taken,"
+  csv << "case,elements,peak_abs_v_m,peak_minus_peak16_m,peak_abs_v_pin_m,max_abs_diff_vs_16_m,diff_percent_of_peak16,"
+         "cpu_s,steps_taken,"
          "error_test_failures\n";
   std::vector<std::vector<fv::TipHistory>> runs(cases.size());
   for (size_t c = 0; c < cases.size(); ++c) {
@@ -98,13 +99,12 @@ int main(int argc, char** argv) {
       for (double x : h.vPin) peakPin = std::max(peakPin, std::abs(x));
       const double diff = fv::calcMaxDifference(h, ref);
       csv << cases[c] << ',' << h.elements << ',' << h.calcPeak() << ',' << h.calcPeak() - ref.calcPeak() << ','
-          << peakPin << ',' << diff << ','
-          << 100 * diff / ref.calcPeak() << ',' << h.cpuSeconds << ',' << h.statistics.stepsTaken << ','
-          << h.statistics.errorTestFailures << '\n';
+          << peakPin << ',' << diff << ',' << 100 * diff / ref.calcPeak() << ',' << h.cpuSeconds << ','
+          << h.statistics.stepsTaken << ',' << h.statistics.errorTestFailures << '\n';
       md << "| " << h.elements << " | " << std::setprecision(5) << h.calcPeak() << " | " << std::setprecision(3)
-         << h.calcPeak() - ref.calcPeak() << " | " << std::setprecision(5) << peakPin << " | "
-         << std::setprecision(3) << diff << " | " << std::setprecision(3) << 100 * diff / ref.calcPeak() << " | "
-         << std::setprecision(3) << h.cpuSeconds << " | " << h.statistics.stepsTaken << " |\n";
+         << h.calcPeak() - ref.calcPeak() << " | " << std::setprecision(5) << peakPin << " | " << std::setprecision(3)
+         << diff << " | " << std::setprecision(3) << 100 * diff / ref.calcPeak() << " | " << std::setprecision(3)
+         << h.cpuSeconds << " | " << h.statistics.stepsTaken << " |\n";
     }
     md << "\n";
   }
@@ -112,13 +112,15 @@ int main(int argc, char** argv) {
         "phase as well as amplitude: the uncoupled rod has no damping, so its free vibration, started by the "
         "undeformed initial state, keeps its amplitude and each mesh's small frequency error accumulates as a "
         "phase drift over the revolutions (the reduced CI tests over 1/8 revolution, "
-        "QuickReturnMechanism.TipDeflectionConvergesWithElements and its coupled twin, see little of it). In the coupled "
+        "QuickReturnMechanism.TipDeflectionConvergesWithElements and its coupled twin, see little of it). In the "
+        "coupled "
         "scene the bearings' and mesh's damping remove the start-up vibration and the difference shrinks "
         "steadily with the mesh.\n\n";
   md << "Files: `convergence.csv` (these tables), `tip_v_histories.csv` (every fifth sample of every run), "
         "`record.json` (parameters, integrator statistics and CPU time of every run), `tip_v.png` "
         "(`/usr/bin/python3 examples/flexmech_plot.py timeseries validation/reports/mechanism_convergence/tip_v.png "
-        "validation/reports/mechanism_convergence/tip_v_histories.csv --y v_uncoupled_2_m --y v_uncoupled_16_m --y v_coupled_2_m --y v_coupled_16_m`).\n";
+        "validation/reports/mechanism_convergence/tip_v_histories.csv --y v_uncoupled_2_m --y v_uncoupled_16_m --y "
+        "v_coupled_2_m --y v_coupled_16_m`).\n";
 
   std::ofstream hist(out / "tip_v_histories.csv");
   hist << std::setprecision(9) << "time_s";

@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   gear.mass = 1.84;
   gear.polarInertia = 0.0018;
   gear.diametralInertia = 0.0009;
-  model.addDisk(4, gear);                                    // at the free end
+  model.addDisk(4, gear);  // at the free end
   const fm::SystemMatrices system = model.assemble(fm::MassRepresentation::Consistent);
   // [/tutorial:model]
 
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   for (int i = 0; i <= 30; ++i) {
     const double spin = 100.0 * i;  // [rad/s]
     const std::vector<fm::ComplexMode> modes = fm::calcSpinningModes(system, spin);
-    for (int k = 0; k < 4; ++k)     // the two lowest whirl pairs: disk translation and tilt
+    for (int k = 0; k < 4; ++k)  // the two lowest whirl pairs: disk translation and tilt
       csv << spin << ',' << k + 1 << ',' << modes[k].dampedFrequency << ',' << fm::toString(modes[k].whirl) << '\n';
   }
   // [/tutorial:campbell]

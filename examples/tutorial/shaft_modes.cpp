@@ -92,8 +92,8 @@ int main(int argc, char** argv) {
       for (int n = 1; n <= std::min(modes, available); ++n) {
         csv << L << ',' << elements << ',' << n << ',' << eulerBernoulli(eb, L, n) / (2 * kPi) << ','
             << timoshenko(rayleigh, L, n) / (2 * kPi) << ',' << timoshenko(timo, L, n) / (2 * kPi) << ','
-            << e.omega(n - 1) / (2 * kPi) << ',' << r.omega(n - 1) / (2 * kPi) << ','
-            << t.omega(n - 1) / (2 * kPi) << '\n';
+            << e.omega(n - 1) / (2 * kPi) << ',' << r.omega(n - 1) / (2 * kPi) << ',' << t.omega(n - 1) / (2 * kPi)
+            << '\n';
       }
     }
     std::printf("L = %.3f m (L/D = %.1f), 16 elements, frequencies in Hz\n", L, L / 0.037);

@@ -73,10 +73,10 @@ int main(int argc, char** argv) {
       const fm::QuickReturnKinematics rigid = mechanism.getGeometry().calc(phi0);
       const fm::SlidingJointState joint = mechanism.calcJointState(state);
       const fm::TipDeflection tip = mechanism.calcTipDeflection(state);
-      csv << state.getTime() << ',' << phi0 << ',' << rigid.station << ',' << rigid.angle << ','
-          << joint.station << ',' << joint.stationRate << ',' << joint.errors[0] << ',' << joint.errors[1] << ','
-          << joint.errors[2] << ',' << maxAbs(state.getQErr()) << ',' << maxAbs(state.getUErr()) << ','
-          << maxAbs(state.getUDotErr()) << ',' << tip.v << ',' << tip.gamma << '\n';
+      csv << state.getTime() << ',' << phi0 << ',' << rigid.station << ',' << rigid.angle << ',' << joint.station << ','
+          << joint.stationRate << ',' << joint.errors[0] << ',' << joint.errors[1] << ',' << joint.errors[2] << ','
+          << maxAbs(state.getQErr()) << ',' << maxAbs(state.getUErr()) << ',' << maxAbs(state.getUDotErr()) << ','
+          << tip.v << ',' << tip.gamma << '\n';
     }
     // [/tutorial:step]
     std::printf("%d rows to %s; %d steps, %d projections, %d error-test failures\n", rows + 1,

@@ -116,7 +116,6 @@ void makeOutputDirectory(const std::string& outDir) {
   if (ec) throw OutputError("cannot make the output directory '" + outDir + "': " + ec.message());
 }
 
-
 // A scene file, or the resolved scene inside an earlier run's record.json.
 SceneDocument loadScene(const Common& c) {
   SceneDocument doc = [&] {
@@ -228,8 +227,9 @@ nlohmann::json runRecord(const Common& c, const SceneDocument& doc, const SceneM
     // rk4-fixed and generalized-alpha split each interval into equal steps (SimulationRunner); Simbody's
     // integrators step by fixed_step and shorten the one that meets an output time.
     const double interval = model.getRunSettings().outputInterval;
-    const double used = integ.isSteppedByRunner() ? interval / std::max(1.0, std::ceil(interval / integ.fixedStep - 1e-9))
-                                                : std::min(integ.fixedStep, interval);
+    const double used = integ.isSteppedByRunner()
+                            ? interval / std::max(1.0, std::ceil(interval / integ.fixedStep - 1e-9))
+                            : std::min(integ.fixedStep, interval);
     record["integrator"]["fixed_step_used_s"] = used;
     if (integ.fixedStep > interval)
       std::cerr << "flexmech run: note: integrator.fixed_step " << integ.fixedStep << " s exceeds run.output_interval "
@@ -257,9 +257,8 @@ RunResult runScene(const Common& c, const SceneDocument& doc, const std::string&
 RunResult runSceneToStream(const Common& c, const SceneDocument& doc, std::ostream& csv, const RunHooks& hooks,
                            nlohmann::json& record) {
   const SceneModel model(doc);
-  const RunResult r =
-      runSimulation(model.getSystem(), model.getInitialState(), model.getProbes(), hookedSettings(model, hooks), csv,
-                    hooks.observer);
+  const RunResult r = runSimulation(model.getSystem(), model.getInitialState(), model.getProbes(),
+                                    hookedSettings(model, hooks), csv, hooks.observer);
   record = runRecord(c, doc, model, r, "");
   return r;
 }
@@ -321,9 +320,9 @@ RunResult runScene(const Common& c, const SceneDocument& doc, const std::string&
 // The options of modes and campbell: finite and within the scene format's limits.
 void checkSpeedOption(const std::string& option, double w) {
   if (!std::isfinite(w) || std::abs(w) > scene::kMaxSpeed)
-    throw SceneError("command line", 0, option, "must be a finite speed within +-" +
-                                                   formatNumber(scene::kMaxSpeed) + " rad/s (got " +
-                                                   formatNumber(w) + ")");
+    throw SceneError(
+        "command line", 0, option,
+        "must be a finite speed within +-" + formatNumber(scene::kMaxSpeed) + " rad/s (got " + formatNumber(w) + ")");
 }
 
 namespace {
@@ -353,10 +352,11 @@ void checkShaftsCanSpin(const SceneModel& model, double omega, const std::string
   for (int i = 0; i < model.getNumShafts(); ++i)
     if (model.getShaft(i).getDescription().coordinates == NodeCoordinates::LateralOnly &&
         model.getRotor().getSpeedRatio(i) != 0)
-      throw SceneError("command line", 0, option, "shaft '" + model.getShaft(i).getName() +
-                                                      "' has coordinates 'lateral' (no spin): its modes at " +
-                                                      formatNumber(omega) + " rad/s would lack the gyroscopic "
-                                                      "terms; use 'paper5' or 'full6', or speed 0");
+      throw SceneError("command line", 0, option,
+                       "shaft '" + model.getShaft(i).getName() +
+                           "' has coordinates 'lateral' (no spin): its modes at " + formatNumber(omega) +
+                           " rad/s would lack the gyroscopic "
+                           "terms; use 'paper5' or 'full6', or speed 0");
 }
 
 void checkModesOptions(std::optional<double> speed, std::optional<double> crankAngleDeg) {
@@ -410,9 +410,10 @@ void writeModes(const Common& c, const SceneDocument& doc, const SceneModel& mod
       << (mechanism ? ",location,rod_energy_share" : ",type") << "\n";
   if (print) {
     if (mechanism)
-      std::printf("modes at %.6g rad/s, crank angle %.6g deg\n  #   frequency [Hz]   damping ratio   whirl     "
-                  "location  rod energy\n",
-                  r.speed, r.crankAngleDeg);
+      std::printf(
+          "modes at %.6g rad/s, crank angle %.6g deg\n  #   frequency [Hz]   damping ratio   whirl     "
+          "location  rod energy\n",
+          r.speed, r.crankAngleDeg);
     else
       std::printf("modes at %.6g rad/s\n  #   frequency [Hz]   damping ratio   whirl     type\n", r.speed);
   }
@@ -421,13 +422,17 @@ void writeModes(const Common& c, const SceneDocument& doc, const SceneModel& mod
     const char* whirl = r.whirl[k].c_str();
     csv << k + 1 << ',' << m.dampedFrequency << ',' << m.dampedFrequency / (2 * M_PI) << ',' << m.dampingRatio << ','
         << whirl;
-    if (mechanism) csv << ',' << toString(m.location) << ',' << m.rodEnergyShare;
-    else csv << ',' << r.types[k];
+    if (mechanism)
+      csv << ',' << toString(m.location) << ',' << m.rodEnergyShare;
+    else
+      csv << ',' << r.types[k];
     csv << '\n';
     if (!print) continue;
     std::printf("%3d %16.4f %15.5f   %-9s", k + 1, m.dampedFrequency / (2 * M_PI), m.dampingRatio, whirl);
-    if (mechanism) std::printf(" %-8s  %10.4f", toString(m.location), m.rodEnergyShare);
-    else std::printf(" %s", r.types[k].c_str());
+    if (mechanism)
+      std::printf(" %-8s  %10.4f", toString(m.location), m.rodEnergyShare);
+    else
+      std::printf(" %s", r.types[k].c_str());
     std::printf("\n");
   }
   checkWritten(csv, csvPath);
@@ -439,8 +444,9 @@ void writeModes(const Common& c, const SceneDocument& doc, const SceneModel& mod
     record["linearization"] = {{"q_step", o.qStep},
                                {"relative_u_step", o.relativeUStep},
                                {"operating_loads", o.operatingLoads},
-                               {"assumptions", "undeformed configuration at the crank angle with nominal spin; "
-                                               "time-varying geometry frozen (CoupledModes.h)"}};
+                               {"assumptions",
+                                "undeformed configuration at the crank angle with nominal spin; "
+                                "time-varying geometry frozen (CoupledModes.h)"}};
   }
   writeJson(fs::path(c.outDir) / "modes_record.json", record);
 }
@@ -468,8 +474,9 @@ std::vector<double> parseSpeeds(const std::string& spec) {
     throw SceneError("command line", 0, "--speeds",
                      "'" + spec + "' is not A:B:N with A < B and N >= 2 speeds (e.g. 0:2000:41)");
   if (n > kMaxCampbellSpeeds)
-    throw SceneError("command line", 0, "--speeds", "'" + spec + "': at most " + std::to_string(kMaxCampbellSpeeds) +
-                                                        " speeds (got " + std::to_string(n) + ")");
+    throw SceneError(
+        "command line", 0, "--speeds",
+        "'" + spec + "': at most " + std::to_string(kMaxCampbellSpeeds) + " speeds (got " + std::to_string(n) + ")");
   checkSpeedOption("--speeds", a);
   checkSpeedOption("--speeds", b);
   std::vector<double> speeds;
@@ -484,9 +491,9 @@ std::vector<double> parseOrders(const std::string& spec) {
   for (std::string item; std::getline(in, item, ',');) {
     const double order = parseOptionNumber("--orders", item);
     if (!(order > 0) || order > scene::kMaxHarmonicOrder)
-      throw SceneError("command line", 0, "--orders", "each order must be positive and at most " +
-                                                          formatNumber(scene::kMaxHarmonicOrder) + " (got '" +
-                                                          item + "')");
+      throw SceneError("command line", 0, "--orders",
+                       "each order must be positive and at most " + formatNumber(scene::kMaxHarmonicOrder) + " (got '" +
+                           item + "')");
     orders.push_back(order);
   }
   if (orders.empty() || spec.back() == ',')
@@ -510,20 +517,23 @@ SceneCampbell calcSceneCampbell(const SceneModel& model, const std::vector<doubl
     throw SceneError("command line", 0, "--max-damping-ratio",
                      "must lie in [0, 1] (got " + formatNumber(maxDampingRatio) + ")");
   if (speeds.size() < 2 || static_cast<long>(speeds.size()) > kMaxCampbellSpeeds)
-    throw SceneError("command line", 0, "--speeds", "between 2 and " + std::to_string(kMaxCampbellSpeeds) +
-                                                        " speeds (got " + std::to_string(speeds.size()) + ")");
+    throw SceneError(
+        "command line", 0, "--speeds",
+        "between 2 and " + std::to_string(kMaxCampbellSpeeds) + " speeds (got " + std::to_string(speeds.size()) + ")");
   for (size_t i = 0; i < speeds.size(); ++i) {
     checkSpeedOption("--speeds", speeds[i]);
     if (i > 0 && !(speeds[i] > speeds[i - 1]))
-      throw SceneError("command line", 0, "--speeds", "speeds must increase (" + formatNumber(speeds[i - 1]) +
-                                                          " then " + formatNumber(speeds[i]) + ")");
+      throw SceneError(
+          "command line", 0, "--speeds",
+          "speeds must increase (" + formatNumber(speeds[i - 1]) + " then " + formatNumber(speeds[i]) + ")");
   }
   for (const double order : orders)
     if (!(order > 0) || order > scene::kMaxHarmonicOrder)
-      throw SceneError("command line", 0, "--orders", "each order must be positive and at most " +
-                                                          formatNumber(scene::kMaxHarmonicOrder) + " (got " +
-                                                          formatNumber(order) + ")");
-  if (count < 1) throw SceneError("command line", 0, "--count", "must be at least 1 (got " + std::to_string(count) + ")");
+      throw SceneError("command line", 0, "--orders",
+                       "each order must be positive and at most " + formatNumber(scene::kMaxHarmonicOrder) + " (got " +
+                           formatNumber(order) + ")");
+  if (count < 1)
+    throw SceneError("command line", 0, "--count", "must be at least 1 (got " + std::to_string(count) + ")");
   checkShaftsCanSpin(model, std::max(std::abs(speeds.front()), std::abs(speeds.back())), "--speeds");
   SceneCampbell out;
   out.orders = orders;
@@ -624,7 +634,8 @@ int responseCommand(const Common& c, const std::string& spec, const std::string&
     if (model.getShaft(i).getName() == shaftName) shaft = i;
     names += (names.empty() ? "'" : ", '") + model.getShaft(i).getName() + "'";
   }
-  if (shaft < 0) throw SceneError("command line", 0, "--shaft", "no shaft named '" + shaftName + "' (shafts: " + names + ")");
+  if (shaft < 0)
+    throw SceneError("command line", 0, "--shaft", "no shaft named '" + shaftName + "' (shafts: " + names + ")");
   const FlexibleShaft& s = model.getShaft(shaft);
   int node = -1;
   for (int n = 0; n < s.getNumNodes(); ++n)

@@ -20,7 +20,7 @@ struct Common {
   std::string scene;
   std::vector<std::string> overrides;
   std::string outDir = "results";
-  bool vtk = false;  ///< run: also write OUTDIR/vtk/frame_*.vtp and frame.pvd
+  bool vtk = false;          ///< run: also write OUTDIR/vtk/frame_*.vtp and frame.pvd
   bool visualize = false;    ///< run: show the model in Simbody's visualizer (needs a display)
   double magnification = 1;  ///< run --visualize: factor on the FE bodies' deflections
 };

@@ -40,7 +40,8 @@ std::vector<Axis> parseAxes(const std::vector<std::string>& vary) {
     Axis a{v.substr(0, eq), {}};
     for (const Axis& other : axes)  // the later one would silently win in every point
       if (other.path == a.path)
-        throw SceneError("command line", 0, "--vary", "'" + a.path + "' is varied twice; give its values in one --vary");
+        throw SceneError("command line", 0, "--vary",
+                         "'" + a.path + "' is varied twice; give its values in one --vary");
     std::istringstream in(v.substr(eq + 1));
     for (std::string item; std::getline(in, item, ',');) {
       if (item.find_first_not_of(" \t") == std::string::npos)
@@ -91,8 +92,9 @@ void checkAxisValues(const SceneDocument& base, const Axis& axis) {
     if (old) {
       const toml::value* now = d.findValue(axis.path);
       if (now && std::string(kindOf(*now)) != kindOf(*old))
-        throw SceneError("command line", 0, "--vary", "'" + assignment + "': the scene's value there is " + kindOf(*old) +
-                                                          ", this is " + kindOf(*now) + "; nothing run");
+        throw SceneError("command line", 0, "--vary",
+                         "'" + assignment + "': the scene's value there is " + kindOf(*old) + ", this is " +
+                             kindOf(*now) + "; nothing run");
       continue;
     }
     try {  // a new key: is it one its table allows?
@@ -232,8 +234,8 @@ int sweepCommand(const Common& c, const SweepOptions& options, WorkQueue& queue)
         }
       }
       std::lock_guard<std::mutex> lock(printing);
-      std::cerr << "sweep: point " << i + 1 << "/" << points.size() << " (rank " << queue.getRank() << ") "
-                << status << "\n";
+      std::cerr << "sweep: point " << i + 1 << "/" << points.size() << " (rank " << queue.getRank() << ") " << status
+                << "\n";
     }
   };
   const int threads = queue.getNumRanks() > 1 ? 1 : std::max(1, options.jobs);

@@ -67,8 +67,9 @@ int main(int argc, char** argv) {
   campbell->add_option("--count", campbellCount, "number of modes")->check(CLI::Range(1, 1000));
   campbell->add_option("--orders", orders, "excitation orders for critical speeds, e.g. 1,28");
   double maxDampingRatio = 0.5;
-  campbell->add_option("--max-damping-ratio", maxDampingRatio,
-                       "critical speeds only of modes damped at most this (above 0.5 a mode has no resonance peak)")
+  campbell
+      ->add_option("--max-damping-ratio", maxDampingRatio,
+                   "critical speeds only of modes damped at most this (above 0.5 a mode has no resonance peak)")
       ->capture_default_str();
 
   CLI::App* response = app.add_subcommand("response", "steady-state unbalance response over speed (linearized)");
@@ -106,9 +107,9 @@ int main(int argc, char** argv) {
     if (*run) return runCommand(common);
     // Given or not is the option's count: a NaN given on the command line is an error, not "not given".
     if (*modes)
-      return modesCommand(common, modes->get_option("--speed")->count() ? std::optional<double>(speed) : std::nullopt,
-                          count,
-                          modes->get_option("--crank-angle")->count() ? std::optional<double>(crankAngle) : std::nullopt);
+      return modesCommand(
+          common, modes->get_option("--speed")->count() ? std::optional<double>(speed) : std::nullopt, count,
+          modes->get_option("--crank-angle")->count() ? std::optional<double>(crankAngle) : std::nullopt);
     if (*campbell) return campbellCommand(common, speeds, campbellCount, orders, maxDampingRatio);
     if (*response) return responseCommand(common, responseSpeeds, responseShaft, responseStation);
     if (*sweep) {
@@ -142,4 +143,3 @@ int main(int argc, char** argv) {
   }
   return kExitInternal;
 }
-

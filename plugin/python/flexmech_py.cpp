@@ -250,8 +250,8 @@ py::dict campbellBinding(const SceneDocument& doc, const std::string& sceneName,
 // next row, rows and records kept) and cleared afterwards, so that later runs in
 // the process are not interrupted. Returns the command's exit code; the Python side
 // reads summary.csv.
-int sweepBinding(const SceneDocument& doc, const std::string& sceneName, const std::vector<std::string>& vary,
-                 int jobs, bool resume, const std::string& outDir) {
+int sweepBinding(const SceneDocument& doc, const std::string& sceneName, const std::vector<std::string>& vary, int jobs,
+                 bool resume, const std::string& outDir) {
   int code = 0;
   std::exception_ptr error;
   std::atomic<bool> done{false};
@@ -329,8 +329,9 @@ PYBIND11_MODULE(_flexmech, m) {
       .def_property_readonly("file", &SceneDocument::getFile)
       .def("to_toml", &SceneDocument::toToml)
       .def("copy", [](const SceneDocument& d) { return SceneDocument(d); })
-      .def("check", [](const SceneDocument& d) { const scene::SceneModel model(d); },
-           py::call_guard<py::gil_scoped_release>(), "Builds the model once: SceneError if the scene is invalid.");
+      .def(
+          "check", [](const SceneDocument& d) { const scene::SceneModel model(d); },
+          py::call_guard<py::gil_scoped_release>(), "Builds the model once: SceneError if the scene is invalid.");
 
   m.def(
       "load_scene",
@@ -344,8 +345,7 @@ PYBIND11_MODULE(_flexmech, m) {
   m.def("modes", &modesBinding, py::arg("doc"), py::arg("scene_name"), py::arg("speed") = py::none(),
         py::arg("crank_angle_deg") = py::none(), py::arg("count") = 10, py::arg("out_dir") = py::none());
   m.def("campbell", &campbellBinding, py::arg("doc"), py::arg("scene_name"), py::arg("speeds"), py::arg("count"),
-        py::arg("orders"), py::arg("max_damping_ratio"), py::arg("out_dir") = py::none(),
-        py::arg("speeds_spec") = "");
+        py::arg("orders"), py::arg("max_damping_ratio"), py::arg("out_dir") = py::none(), py::arg("speeds_spec") = "");
   m.def("parse_speeds", &cli::parseCampbellSpeeds, py::arg("spec"));
   m.def("sweep", &sweepBinding, py::arg("doc"), py::arg("scene_name"), py::arg("vary"), py::arg("jobs"),
         py::arg("resume"), py::arg("out_dir"));

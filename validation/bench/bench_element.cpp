@@ -11,8 +11,8 @@ namespace fm = flexmech;
 namespace {
 
 const fm::BeamProperties& shaft() {
-  static const fm::BeamProperties p = fm::BeamProperties::from(
-      fm::Material::fromModuli(207e9, 79.5e9, 7800), fm::CrossSection::solidCircle(0.0185));
+  static const fm::BeamProperties p =
+      fm::BeamProperties::from(fm::Material::fromModuli(207e9, 79.5e9, 7800), fm::CrossSection::solidCircle(0.0185));
   return p;
 }
 

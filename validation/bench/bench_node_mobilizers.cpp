@@ -49,8 +49,10 @@ void run(const Option& o, int reps) {
   system.realizeTopology();
   SimTK::State s = system.getDefaultState();
   if (shaft.carries(5, flexmech::Rx)) shaft.setSpinRate(s, 100);
-  if (lateral) shaft.setNodeDisplacement(s, 5, flexmech::Uy, 1e-5);
-  else shaft.setNodeDisplacement(s, 5, flexmech::Rx, 1e-5);
+  if (lateral)
+    shaft.setNodeDisplacement(s, 5, flexmech::Uy, 1e-5);
+  else
+    shaft.setNodeDisplacement(s, 5, flexmech::Rx, 1e-5);
 
   auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < reps; ++i) {

@@ -61,7 +61,8 @@ std::unique_ptr<Model> makeModalRod(int modes) {
   m->rod = std::make_unique<flexmech::FlexibleRod>(m->matter, m->forces, d, m->matter.Ground(), SimTK::Transform());
   m->state = m->system.realizeTopology();
   m->rod->setRootRate(m->state, 100);
-  m->rod->getModalBlocks().front().setQ(m->state, Eigen::VectorXd::Constant(m->rod->getModalBlocks().front().getNumCoordinates(), 1e-5));
+  m->rod->getModalBlocks().front().setQ(
+      m->state, Eigen::VectorXd::Constant(m->rod->getModalBlocks().front().getNumCoordinates(), 1e-5));
   m->system.realize(m->state, SimTK::Stage::Velocity);
   return m;
 }

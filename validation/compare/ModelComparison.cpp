@@ -80,8 +80,8 @@ ModelRun runSimbody(const flexmech::scene::SceneDocument& document) {
   flexmech::RunSettings settings = model.getRunSettings();
   settings.showProgress = false;
   std::ostringstream csv;  // the rows are collected by the observer below
-  const flexmech::RunResult r =
-      flexmech::runSimulation(model.getSystem(), model.getInitialState(), probes, settings, csv, [&](const SimTK::State& s) {
+  const flexmech::RunResult r = flexmech::runSimulation(
+      model.getSystem(), model.getInitialState(), probes, settings, csv, [&](const SimTK::State& s) {
         run.time.push_back(s.getTime());
         for (int k = 0; k < 9; ++k) run.columns[k].push_back(probes[k].evaluate(s));
         run.extraColumns[0].push_back(rod.getNodeDisplacement(s, tip, flexmech::Ux));
@@ -151,9 +151,11 @@ ModelRun runReference(const flexmech::scene::SceneDocument& document, const Comp
                 {"parameters", flexmech_reference::calcParametersJson(scene.parameters)},
                 {"crank_speed_rad_s", model.getCrankSpeed()},
                 {"independent_coordinates", model.getNumIndependent()},
-                {"integrator", {{"type", "classical fixed-step RK4 on Eq. (49)"}, {"step_s", scene.step},
-                                {"steps", std::lround(scene.duration / scene.step)},
-                                {"output_every_steps", scene.outputEvery}}},
+                {"integrator",
+                 {{"type", "classical fixed-step RK4 on Eq. (49)"},
+                  {"step_s", scene.step},
+                  {"steps", std::lround(scene.duration / scene.step)},
+                  {"output_every_steps", scene.outputEvery}}},
                 {"max_abs_energy_residual_J", maxResidual},
                 {"scene_keys_not_used", scene.notes},
                 {"cpu_time_s", run.cpuSeconds},
@@ -180,7 +182,8 @@ ComparisonResult compareModels(const flexmech::scene::SceneDocument& document, c
   const auto& names = getTipColumnNames();
   result.reference = runReference(document, options);
   if (!outDir.empty())
-    for (const auto& [file, run] : {std::pair{"simbody.csv", &result.simbody}, std::pair{"reference.csv", &result.reference}}) {
+    for (const auto& [file, run] :
+         {std::pair{"simbody.csv", &result.simbody}, std::pair{"reference.csv", &result.reference}}) {
       std::vector<std::string> all = names;
       all.insert(all.end(), run->extraNames.begin(), run->extraNames.end());
       auto columns = run->columns;
@@ -190,8 +193,8 @@ ComparisonResult compareModels(const flexmech::scene::SceneDocument& document, c
   const ModelRun &a = result.simbody, &b = result.reference;
   const size_t rows = std::min(a.time.size(), b.time.size());
   if (a.completed && a.time.size() != b.time.size())
-    throw std::runtime_error("the runs have different numbers of output rows (Simbody " + std::to_string(a.time.size()) +
-                             ", reference " + std::to_string(b.time.size()) + ")");
+    throw std::runtime_error("the runs have different numbers of output rows (Simbody " +
+                             std::to_string(a.time.size()) + ", reference " + std::to_string(b.time.size()) + ")");
   for (size_t r = 0; r < rows; ++r)
     if (std::abs(a.time[r] - b.time[r]) > 1e-9 * (1 + std::abs(a.time[r])))
       throw std::runtime_error("output times differ at row " + std::to_string(r));
@@ -234,20 +237,26 @@ ComparisonResult compareModels(const flexmech::scene::SceneDocument& document, c
     writeCsv(outDir / "difference.csv", dnames, time, diff);
     json d = json::array();
     for (const auto& c : result.differences)
-      d.push_back({{"column", c.column}, {"max_abs", c.maxAbs}, {"time_of_max_s", c.timeOfMax}, {"rms", c.rms},
-                   {"peak", c.peak}, {"peak_simbody", c.peakSimbody}, {"peak_reference", c.peakReference},
+      d.push_back({{"column", c.column},
+                   {"max_abs", c.maxAbs},
+                   {"time_of_max_s", c.timeOfMax},
+                   {"rms", c.rms},
+                   {"peak", c.peak},
+                   {"peak_simbody", c.peakSimbody},
+                   {"peak_reference", c.peakReference},
                    {"rel_max", std::isfinite(c.relMax) ? json(c.relMax) : json(nullptr)},
                    {"rel_rms", std::isfinite(c.relRms) ? json(c.relRms) : json(nullptr)}});
-    const json record = {{"program", "compare_models"},
-                         {"scene_file", document.getFile()},
-                         {"overrides", document.getOverrides()},
-                         {"resolved_scene", document.toToml()},
-                         {"window_s", {result.windowStart, jsonNumber(result.windowEnd)}},
-                         {"rows", rows},
-                         {"simbody", a.record},
-                         {"reference", b.record},
-                         {"differences", d},
-                         {"definition", "d = Simbody - reference; rel_* = d / max(|Simbody|, |reference|) over the window"}};
+    const json record = {
+        {"program", "compare_models"},
+        {"scene_file", document.getFile()},
+        {"overrides", document.getOverrides()},
+        {"resolved_scene", document.toToml()},
+        {"window_s", {result.windowStart, jsonNumber(result.windowEnd)}},
+        {"rows", rows},
+        {"simbody", a.record},
+        {"reference", b.record},
+        {"differences", d},
+        {"definition", "d = Simbody - reference; rel_* = d / max(|Simbody|, |reference|) over the window"}};
     std::ofstream(outDir / "record.json") << record.dump(2) << '\n';
   }
   return result;
@@ -260,12 +269,12 @@ std::string formatSummary(const ComparisonResult& r, const std::string& command)
   s << "# Simbody model against the reference formulation\n\n"
     << "Command: `" << command << "`\n\n"
     << "Rod: " << r.simbody.record["rod_elements"].get<int>() << " elements (Simbody node mass "
-    << r.simbody.record["rod_node_mass"].get<std::string>() << "; reference split " << p["regionA_n"].get<int>() << " + "
-    << p["regionB_m"].get<int>() << ", " << p["rodMass"].get<std::string>() << " mass, rdot_i "
+    << r.simbody.record["rod_node_mass"].get<std::string>() << "; reference split " << p["regionA_n"].get<int>()
+    << " + " << p["regionB_m"].get<int>() << ", " << p["rodMass"].get<std::string>() << " mass, rdot_i "
     << (p["keepRdot"].get<bool>() ? "kept" : "dropped") << "). Simbody integrator "
     << r.simbody.record["integrator"]["type"].get<std::string>() << ", accuracy "
-    << r.simbody.record["integrator"]["accuracy"].get<double>() << "; reference RK4, h = "
-    << r.reference.record["integrator"]["step_s"].get<double>() << " s.\n\n"
+    << r.simbody.record["integrator"]["accuracy"].get<double>()
+    << "; reference RK4, h = " << r.reference.record["integrator"]["step_s"].get<double>() << " s.\n\n"
     << "Differences d = Simbody - reference over t = " << r.windowStart << " .. " << r.windowEnd
     << " s, relative to the larger peak of the two runs in the window:\n\n"
     << "| column | peak Simbody | peak reference | max abs(d) | at t [s] | RMS d | max/peak | RMS/peak |\n"
@@ -282,9 +291,9 @@ std::string formatSummary(const ComparisonResult& r, const std::string& command)
       << d.timeOfMax << " | " << d.rms << " | " << rel(d.relMax) << " | " << rel(d.relRms) << " |\n";
   }
   s << "\nCPU time (same process, one after the other): Simbody " << r.simbody.cpuSeconds << " s ("
-    << r.simbody.record["integrator"]["steps_taken"].get<long>() << " steps), reference "
-    << r.reference.cpuSeconds << " s (" << r.reference.record["integrator"]["steps"].get<long>()
-    << " RK4 steps); ratio reference/Simbody " << r.reference.cpuSeconds / std::max(1e-9, r.simbody.cpuSeconds)
+    << r.simbody.record["integrator"]["steps_taken"].get<long>() << " steps), reference " << r.reference.cpuSeconds
+    << " s (" << r.reference.record["integrator"]["steps"].get<long>() << " RK4 steps); ratio reference/Simbody "
+    << r.reference.cpuSeconds / std::max(1e-9, r.simbody.cpuSeconds)
     << ".\n\nReference energy balance: max abs(H - H0 - W_drive - W_nc) = "
     << r.reference.record["max_abs_energy_residual_J"].get<double>() << " J.\n";
   if (!r.simbody.completed) s << "\n**The Simbody run failed:** " << r.simbody.failure << "\n";

@@ -34,8 +34,8 @@ namespace flexmech_compare {
 
 struct ComparisonOptions {
   flexmech_reference::ReferenceSceneOptions reference;
-  double windowStart = 0;                                        ///< t0 [s]
-  double windowEnd = std::numeric_limits<double>::quiet_NaN();   ///< t1 [s]; NaN: the run's end
+  double windowStart = 0;                                       ///< t0 [s]
+  double windowEnd = std::numeric_limits<double>::quiet_NaN();  ///< t1 [s]; NaN: the run's end
 };
 
 /// One run's tip columns at its output times.
@@ -49,7 +49,7 @@ struct ModelRun {
   double cpuSeconds = 0, wallSeconds = 0;
   bool completed = true;
   std::string failure;
-  nlohmann::json record;                     ///< parameters and integrator statistics
+  nlohmann::json record;  ///< parameters and integrator statistics
 };
 
 struct ColumnDifference {

@@ -27,8 +27,9 @@ std::string quote(const std::string& s) { return "'" + s + "'"; }
 
 // Overlay of the two runs per quantity, and the differences, through the project's plot script.
 int plot(const fs::path& dir) {
-  std::string cmd = "/usr/bin/python3 " + quote(FLEXMECH_PLOT_SCRIPT) + " timeseries " + quote((dir / "comparison.png").string()) +
-                    " " + quote((dir / "simbody.csv").string() + ":Simbody") + " " +
+  std::string cmd = "/usr/bin/python3 " + quote(FLEXMECH_PLOT_SCRIPT) + " timeseries " +
+                    quote((dir / "comparison.png").string()) + " " +
+                    quote((dir / "simbody.csv").string() + ":Simbody") + " " +
                     quote((dir / "reference.csv").string() + ":reference");
   std::string dcmd = "/usr/bin/python3 " + quote(FLEXMECH_PLOT_SCRIPT) + " timeseries " +
                      quote((dir / "difference.png").string()) + " " +
@@ -58,7 +59,8 @@ int main(int argc, char** argv) {
   app.add_option("-o,--out", outDir, "output directory");
   app.add_option("--window", window, "T0 T1: time window of the difference metrics [s] (default: the whole run)")
       ->expected(2);
-  app.add_option("--reference-step", step, "RK4 step of the reference [s] when the scene's integrator is not rk4-fixed");
+  app.add_option("--reference-step", step,
+                 "RK4 step of the reference [s] when the scene's integrator is not rk4-fixed");
   app.add_option("--reference-split", split, "rod elements from A to the joint in the reference (default: by length)");
   app.add_option("--reference-mass", mass, "reference rod kinetic energy")
       ->check(CLI::IsMember({"consistent", "rigid-half-elements"}));
@@ -71,8 +73,8 @@ int main(int argc, char** argv) {
   flexmech_compare::ComparisonOptions options;
   options.reference.step = step;
   options.reference.regionA = split;
-  options.reference.rodMass = mass == "consistent" ? flexmech_reference::RodMass::Consistent
-                                                   : flexmech_reference::RodMass::RigidHalfElements;
+  options.reference.rodMass =
+      mass == "consistent" ? flexmech_reference::RodMass::Consistent : flexmech_reference::RodMass::RigidHalfElements;
   options.reference.keepRdot = !noRdot;
   if (window.size() == 2) {
     if (!(window[1] > window[0])) {

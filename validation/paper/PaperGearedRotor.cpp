@@ -53,14 +53,12 @@ PaperGearedRotor::PaperGearedRotor(const GearedRotorParameters& p)
   mesh.validate();
   const double centre = (mesh.baseRadius1 + mesh.baseRadius2) / std::cos(mesh.pressureAngle);
   driving_ = std::make_unique<FlexibleShaft>(matter_, forces_, describe(p.drivingStations, "driving shaft"));
-  driven_ = std::make_unique<FlexibleShaft>(
-      matter_, forces_, describe(p.drivenStations, "driven shaft"),
-      SimTK::Transform(SimTK::Vec3(0, centre * std::cos(mesh.centreLineAngle),
-                                   centre * std::sin(mesh.centreLineAngle))));
+  driven_ = std::make_unique<FlexibleShaft>(matter_, forces_, describe(p.drivenStations, "driven shaft"),
+                                            SimTK::Transform(SimTK::Vec3(0, centre * std::cos(mesh.centreLineAngle),
+                                                                         centre * std::sin(mesh.centreLineAngle))));
   for (int station : {1, 5, 6, 10}) {
     const auto [shaft, node] = getStationNode(station);
-    bearings_.emplace_back(forces_, shaft == 0 ? *driving_ : *driven_, node, p.bearingStiffness,
-                           p.bearingDamping);
+    bearings_.emplace_back(forces_, shaft == 0 ? *driving_ : *driven_, node, p.bearingStiffness, p.bearingDamping);
   }
   mesh_ = GearMesh(forces_, *driving_, getStationNode(3).second, *driven_, getStationNode(8).second, mesh);
   switch (p.drive) {
@@ -75,8 +73,8 @@ std::pair<int, int> PaperGearedRotor::getStationNode(int station) const {
   const int driving = static_cast<int>(parameters_.drivingStations.size());
   const int driven = static_cast<int>(parameters_.drivenStations.size());
   if (station < 1 || station > driving + driven)
-    throw std::out_of_range("PaperGearedRotor: station must be 1.." + std::to_string(driving + driven) +
-                            " (got " + std::to_string(station) + ")");
+    throw std::out_of_range("PaperGearedRotor: station must be 1.." + std::to_string(driving + driven) + " (got " +
+                            std::to_string(station) + ")");
   if (station <= driving) return {0, (station - 1) * n};
   return {1, (station - driving - 1) * n};
 }
@@ -93,9 +91,7 @@ const RotorModel& PaperGearedRotor::getRotorModel() {
   return *model_;
 }
 
-SimTK::State PaperGearedRotor::calcNominalState() {
-  return getRotorModel().calcSteadySpinState(parameters_.speed);
-}
+SimTK::State PaperGearedRotor::calcNominalState() { return getRotorModel().calcSteadySpinState(parameters_.speed); }
 
 double PaperGearedRotor::calcTotalEnergy(const SimTK::State& s) const {
   double E = matter_.calcKineticEnergy(s);

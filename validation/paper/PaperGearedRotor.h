@@ -43,21 +43,21 @@ Assumptions, each filling a gap of the paper (it does not say):
 namespace flexmech {
 
 struct GearedRotorParameters {
-  double youngsModulus = 207e9;   ///< [Pa]
-  double shearModulus = 79.5e9;   ///< [Pa]
-  double density = 7800;          ///< [kg/m^3]
-  double shaftRadius = 0.0185;    ///< [m]
+  double youngsModulus = 207e9;  ///< [Pa]
+  double shearModulus = 79.5e9;  ///< [Pa]
+  double density = 7800;         ///< [kg/m^3]
+  double shaftRadius = 0.0185;   ///< [m]
   double shearFactor = 0.886;
   std::vector<double> drivingStations{0, 0.0635, 0.127, 0.1905, 0.254};
   std::vector<double> drivenStations{0, 0.0635, 0.127, 0.1905, 0.254, 0.284};
-  int elementsPerSpan = 1;        ///< subdivide every paper element
+  int elementsPerSpan = 1;                                               ///< subdivide every paper element
   Eigen::Matrix2d bearingStiffness = 1e6 * Eigen::Matrix2d::Identity();  ///< [N/m]
   Eigen::Matrix2d bearingDamping = 3000 * Eigen::Matrix2d::Identity();   ///< [N s/m]
   RigidDisk gear{1.84, 0.0018, 0.0009};
   GearMeshParameters mesh = defaultMesh();
-  double speed = 100;             ///< driving shaft [rad/s]
+  double speed = 100;  ///< driving shaft [rad/s]
   Drive::Kind drive = Drive::Kind::PrescribedSpeed;
-  double driveTorque = 0;         ///< for Drive::Kind::ConstantTorque [N m]
+  double driveTorque = 0;  ///< for Drive::Kind::ConstantTorque [N m]
   MassRepresentation mass = MassRepresentation::RigidHalfElements;
   NodeCoordinates coordinates = NodeCoordinates::Paper5;
 

@@ -21,7 +21,8 @@ inline SystemMatrices assembleFriswell591() {
     B::diskInertia(i, disk.mass, disk.polarInertia, disk.diametralInertia);
     rotor.addDisk(rotor.findNode(B::diskStation[i]), disk);
   }
-  for (int node : {0, 6}) rotor.addBearing(node, Eigen::Matrix2d::Identity() * B::bearingStiffness, Eigen::Matrix2d::Zero());
+  for (int node : {0, 6})
+    rotor.addBearing(node, Eigen::Matrix2d::Identity() * B::bearingStiffness, Eigen::Matrix2d::Zero());
   return rotor.assemble(MassRepresentation::Consistent);
 }
 

@@ -22,7 +22,7 @@ struct Friswell591 {
   static constexpr double speed4000rpm = 4000 * 3.14159265358979323846 / 30;
   /// Natural frequencies [rad/s] at 0 rev/min (each a double root) and at 4000 rev/min.
   static constexpr std::array<double, 3> at0rpm{86.65811435, 274.31285391, 716.78631221};
-  static constexpr std::array<double, 6> at4000rpm{85.389467, 87.7958637, 251.78460413,
+  static constexpr std::array<double, 6> at4000rpm{85.389467,    87.7958637,   251.78460413,
                                                    294.71333087, 600.17936195, 827.07536193};
   /// Disk mass, polar and diametral inertia from the geometry (thin-walled formulas
   /// of a solid annulus: I_P = m (D^2 + d^2)/8, I_D = I_P/2 + m t^2/12).

@@ -54,9 +54,8 @@ inline BeamModel makePlanarModel(double L, const BeamProperties& p, const Suppor
 /// Exact frequencies [rad/s] of the same case (x-y plane rigidities).
 inline std::vector<double> calcExactPlanarFrequencies(double L, const BeamProperties& p, const SupportCase& c,
                                                       int count) {
-  return analytic::calcExactBendingFrequencies({{L, p.EIz, p.kGAy, p.rhoA, p.rhoIz}, c.left, c.right,
-                                                interiorStations(L, c)},
-                                               count);
+  return analytic::calcExactBendingFrequencies(
+      {{L, p.EIz, p.kGAy, p.rhoA, p.rhoIz}, c.left, c.right, interiorStations(L, c)}, count);
 }
 
 /// Lowest `count` elastic frequencies [rad/s]: rigid-body modes (below 1e-7 of the

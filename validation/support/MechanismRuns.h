@@ -47,10 +47,9 @@ inline TipHistory runTipHistory(const std::string& sceneFile, int elements, doub
   doc.applyOverride("run.output_interval=" + dt.str());
   const scene::SceneModel model(doc);
   const QuickReturnMechanism* m = &model.getMechanism();
-  const std::vector<Probe> probes{{"v_m", [m](const SimTK::State& s) { return m->calcTipDeflection(s).v; }},
-                                  {"v_pin_m", [m](const SimTK::State& s) {
-                                     return m->calcTipDeflectionInPinFrame(s).v;
-                                   }}};
+  const std::vector<Probe> probes{
+      {"v_m", [m](const SimTK::State& s) { return m->calcTipDeflection(s).v; }},
+      {"v_pin_m", [m](const SimTK::State& s) { return m->calcTipDeflectionInPinFrame(s).v; }}};
   RunSettings settings = model.getRunSettings();
   settings.showProgress = false;
   std::ostringstream csv;
@@ -79,8 +78,7 @@ inline TipHistory runTipHistory(const std::string& sceneFile, int elements, doub
 
 /// max_k |a.v(t_k) - b.v(t_k)| over the common output times (same scene settings).
 inline double calcMaxDifference(const TipHistory& a, const TipHistory& b) {
-  if (a.time.size() != b.time.size())
-    throw std::invalid_argument("calcMaxDifference: histories of different lengths");
+  if (a.time.size() != b.time.size()) throw std::invalid_argument("calcMaxDifference: histories of different lengths");
   double d = 0;
   for (size_t k = 0; k < a.v.size(); ++k) d = std::max(d, std::abs(a.v[k] - b.v[k]));
   return d;

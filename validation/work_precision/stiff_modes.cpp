@@ -88,7 +88,8 @@ BeamModel paperShaft(int split, double kb, double rotaryScale = 1) {
   BeamModel shaft(stations, std::vector<BeamProperties>(stations.size() - 1, p));
   shaft.setCarriedDofs({Uy, Uz, Rx, Ry, Rz});
   shaft.addDisk(shaft.findNode(0.127), RigidDisk{1.84, 0.0018, 0.0009});
-  for (double x : {0.0, 0.254}) shaft.addBearing(shaft.findNode(x), kb * Eigen::Matrix2d::Identity(), Eigen::Matrix2d::Zero());
+  for (double x : {0.0, 0.254})
+    shaft.addBearing(shaft.findNode(x), kb * Eigen::Matrix2d::Identity(), Eigen::Matrix2d::Zero());
   // The drive holds the spin at station 0 (prescribed speed): no rigid torsion mode.
   shaft.fix(0, Rx);
   return shaft;
@@ -127,7 +128,8 @@ int main(int argc, char** argv) {
     }
     for (bool axial : {true, false})
       for (double s : {1.0, 16.0}) {
-        const double w = highest(paperRod(6, s, axial)), e = lowestShift(paperRod(6, 1, axial), paperRod(6, s, axial), 8);
+        const double w = highest(paperRod(6, s, axial)),
+                     e = lowestShift(paperRod(6, 1, axial), paperRod(6, s, axial), 8);
         sc << "rod6," << s << ',' << (axial ? "carried" : "dropped") << ',' << w << ',' << e << '\n';
         std::printf("rod 6  rotary inertia x%-3g u %s omega_max %.4g rad/s  lowest 8 moved by up to %.3g\n", s,
                     axial ? "carried" : "dropped", w, e);

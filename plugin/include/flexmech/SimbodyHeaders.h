@@ -19,9 +19,9 @@ with -UNDEBUG. That case is refused below at compile time rather than left to cr
 at run time; define FLEXMECH_ALLOW_EARLIER_SIMBODY_INCLUDE if the earlier inclusion
 was itself made with NDEBUG undefined.
 */
-#if defined(NDEBUG) && defined(SimTK_SimTKCOMMON_STATE_IMPL_H_) && \
-    !defined(FLEXMECH_ALLOW_EARLIER_SIMBODY_INCLUDE)
-#error "Simbody's headers were included with NDEBUG before flexmech's: State's layout then differs from Debian's libSimTKcommon (built without NDEBUG) and the program crashes. Include flexmech's headers first (flexmech/SimbodyHeaders.h)."
+#if defined(NDEBUG) && defined(SimTK_SimTKCOMMON_STATE_IMPL_H_) && !defined(FLEXMECH_ALLOW_EARLIER_SIMBODY_INCLUDE)
+#error \
+    "Simbody's headers were included with NDEBUG before flexmech's: State's layout then differs from Debian's libSimTKcommon (built without NDEBUG) and the program crashes. Include flexmech's headers first (flexmech/SimbodyHeaders.h)."
 #endif
 #pragma push_macro("NDEBUG")
 #undef NDEBUG

@@ -10,14 +10,13 @@ namespace flexmech {
 CampbellDiagram calcCampbellDiagram(const std::function<std::vector<ComplexMode>(double)>& modesAt,
                                     const std::vector<double>& speeds, int numModes) {
   if (numModes < 1)
-    throw std::invalid_argument("calcCampbellDiagram: numModes must be at least 1 (got " +
-                                std::to_string(numModes) + ")");
+    throw std::invalid_argument("calcCampbellDiagram: numModes must be at least 1 (got " + std::to_string(numModes) +
+                                ")");
   if (speeds.empty()) throw std::invalid_argument("calcCampbellDiagram: no speeds given");
   for (size_t j = 1; j < speeds.size(); ++j)
     if (!(speeds[j] > speeds[j - 1]))
-      throw std::invalid_argument("calcCampbellDiagram: speeds must increase (speed " +
-                                  std::to_string(j) + " = " + std::to_string(speeds[j]) +
-                                  " rad/s after " + std::to_string(speeds[j - 1]) + ")");
+      throw std::invalid_argument("calcCampbellDiagram: speeds must increase (speed " + std::to_string(j) + " = " +
+                                  std::to_string(speeds[j]) + " rad/s after " + std::to_string(speeds[j - 1]) + ")");
   CampbellDiagram d;
   d.speeds = speeds;
   const int ns = static_cast<int>(speeds.size());
@@ -36,20 +35,17 @@ CampbellDiagram calcCampbellDiagram(const std::function<std::vector<ComplexMode>
       ++k;
     }
     if (k < numModes)
-      throw std::runtime_error("calcCampbellDiagram: only " + std::to_string(k) +
-                               " oscillating modes at " + std::to_string(speeds[j]) +
-                               " rad/s (asked for " + std::to_string(numModes) + ")");
+      throw std::runtime_error("calcCampbellDiagram: only " + std::to_string(k) + " oscillating modes at " +
+                               std::to_string(speeds[j]) + " rad/s (asked for " + std::to_string(numModes) + ")");
   }
   return d;
 }
 
-std::vector<CriticalSpeed> findCriticalSpeeds(const CampbellDiagram& d,
-                                              const std::vector<double>& orders) {
+std::vector<CriticalSpeed> findCriticalSpeeds(const CampbellDiagram& d, const std::vector<double>& orders) {
   std::vector<CriticalSpeed> out;
   for (double m : orders) {
     if (!(m > 0) || !std::isfinite(m))
-      throw std::invalid_argument("findCriticalSpeeds: orders must be positive (got " +
-                                  std::to_string(m) + ")");
+      throw std::invalid_argument("findCriticalSpeeds: orders must be positive (got " + std::to_string(m) + ")");
     for (int k = 0; k < d.getNumModes(); ++k)
       for (size_t j = 1; j < d.speeds.size(); ++j) {
         const double a = d.frequencies(j - 1, k) - m * std::abs(d.speeds[j - 1]);
@@ -74,8 +70,7 @@ void writeCampbellCsv(const CampbellDiagram& d, const std::string& path) {
   if (!f) throw std::runtime_error("writeCampbellCsv: cannot open '" + path + "'");
   f.precision(10);
   f << "speed_rad_s";
-  for (int k = 0; k < d.getNumModes(); ++k)
-    f << ",omega_d" << k + 1 << "_rad_s,zeta" << k + 1 << ",whirl" << k + 1;
+  for (int k = 0; k < d.getNumModes(); ++k) f << ",omega_d" << k + 1 << "_rad_s,zeta" << k + 1 << ",whirl" << k + 1;
   f << "\n";
   for (size_t j = 0; j < d.speeds.size(); ++j) {
     f << d.speeds[j];

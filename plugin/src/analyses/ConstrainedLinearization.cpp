@@ -28,8 +28,7 @@ ConstrainedLinearization linearizeConstrained(const SimTK::MultibodySystem& syst
                                               const ConstrainedLinearizationOptions& o) {
   if (!(o.qStep > 0 && std::isfinite(o.qStep) && o.relativeUStep > 0 && std::isfinite(o.relativeUStep)))
     throw std::invalid_argument("linearizeConstrained: the steps must be positive and finite (got qStep = " +
-                                std::to_string(o.qStep) + ", relativeUStep = " + std::to_string(o.relativeUStep) +
-                                ")");
+                                std::to_string(o.qStep) + ", relativeUStep = " + std::to_string(o.relativeUStep) + ")");
   const SimTK::SimbodyMatterSubsystem& matter = system.getMatterSubsystem();
   SimTK::State s = state0;
   const int nq = s.getNQ(), nu = s.getNU();

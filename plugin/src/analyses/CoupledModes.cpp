@@ -11,15 +11,17 @@ const char* toString(ModeLocation l) { return l == ModeLocation::Rod ? "rod" : "
 CoupledModalAnalysis::CoupledModalAnalysis(const RotorModel& rotor, const QuickReturnMechanism& mechanism)
     : system_(rotor.getSystem()), rotor_(&rotor), mechanism_(mechanism) {
   if (mechanism.getCrank().isDriven())
-    throw std::invalid_argument("CoupledModalAnalysis: the crank is driven, not welded to the rotor "
-                                "(use the constructor without a rotor)");
+    throw std::invalid_argument(
+        "CoupledModalAnalysis: the crank is driven, not welded to the rotor "
+        "(use the constructor without a rotor)");
 }
 
 CoupledModalAnalysis::CoupledModalAnalysis(const SimTK::MultibodySystem& system, const QuickReturnMechanism& mechanism)
     : system_(system), mechanism_(mechanism) {
   if (!mechanism.getCrank().isDriven())
-    throw std::invalid_argument("CoupledModalAnalysis: the crank is welded to a body; pass the RotorModel "
-                                "that holds it");
+    throw std::invalid_argument(
+        "CoupledModalAnalysis: the crank is welded to a body; pass the RotorModel "
+        "that holds it");
 }
 
 void CoupledModalAnalysis::findCoordinates() const {
@@ -54,8 +56,10 @@ void CoupledModalAnalysis::findCoordinates() const {
           physicalRows_.push_back(std::move(row));
         }
         const int v = static_cast<int>(physicalRows_.size()) - 2;
-        if (rotor_->getSpeedRatio(i) < 0) physicalPairs_.emplace_back(v + 1, v);
-        else physicalPairs_.emplace_back(v, v + 1);
+        if (rotor_->getSpeedRatio(i) < 0)
+          physicalPairs_.emplace_back(v + 1, v);
+        else
+          physicalPairs_.emplace_back(v, v + 1);
       }
     }
   }
@@ -98,8 +102,9 @@ SimTK::State CoupledModalAnalysis::calcOperatingPoint(double phi0, double speed)
     const double a0 = crankAngleAt(0), a1 = crankAngleAt(0.1);
     const double slope = std::remainder(a1 - a0, 2 * M_PI) / 0.1;
     if (!(std::abs(slope) > 1e-6))
-      throw std::invalid_argument("CoupledModalAnalysis: the crank does not turn with the rotor's spin (is it "
-                                  "welded to a node that carries the spin?)");
+      throw std::invalid_argument(
+          "CoupledModalAnalysis: the crank does not turn with the rotor's spin (is it "
+          "welded to a node that carries the spin?)");
     const double a = crankAngleAt(std::remainder(phi0 - a0, 2 * M_PI) / slope);
     if (std::abs(std::remainder(a - phi0, 2 * M_PI)) > 1e-9)
       throw std::logic_error("CoupledModalAnalysis: could not set the crank angle");
@@ -127,7 +132,8 @@ SimTK::State CoupledModalAnalysis::calcOperatingPoint(double phi0, double speed)
   system_.realize(s, SimTK::Stage::Velocity);
   double worst = 0;
   for (int i = 0; i < s.getNQErr(); ++i) worst = std::max(worst, std::abs(s.getQErr()[i]));
-  for (int i = 0; i < s.getNUErr(); ++i) worst = std::max(worst, std::abs(s.getUErr()[i]) / std::max(1.0, std::abs(speed)));
+  for (int i = 0; i < s.getNUErr(); ++i)
+    worst = std::max(worst, std::abs(s.getUErr()[i]) / std::max(1.0, std::abs(speed)));
   if (worst > 1e-9) {
     std::ostringstream o;
     o << "CoupledModalAnalysis: the operating point violates the constraints by " << worst;
@@ -172,7 +178,8 @@ std::vector<CoupledMode> CoupledModalAnalysis::calcModes(const ConstrainedLinear
     // coordinates hold more than a trace of the kinetic energy.
     Eigen::VectorXcd physical = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(physicalRows_.size()));
     for (size_t r = 0; r < physicalRows_.size(); ++r)
-      for (const auto& [u, coefficient] : physicalRows_[r]) physical(static_cast<Eigen::Index>(r)) += coefficient * x(u);
+      for (const auto& [u, coefficient] : physicalRows_[r])
+        physical(static_cast<Eigen::Index>(r)) += coefficient * x(u);
     double lateralEnergy = 0;
     for (int u : lateralMobilities_) lateralEnergy += massDiagonal(u) * std::norm(x(u));
     double totalEnergy = 0;

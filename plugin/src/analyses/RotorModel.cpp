@@ -20,7 +20,8 @@ int LinearizedRotor::indexOf(int shaft, int node, int dof) const {
 
 int LinearizedRotor::indexOfMobility(SimTK::MobilizedBodyIndex body, int mobility) const {
   for (size_t i = 0; i < coordinates.size(); ++i)
-    if (coordinates[i].mobility.body == body && coordinates[i].mobility.mobility == mobility) return static_cast<int>(i);
+    if (coordinates[i].mobility.body == body && coordinates[i].mobility.mobility == mobility)
+      return static_cast<int>(i);
   return -1;
 }
 
@@ -52,9 +53,7 @@ void RotorModel::addGearMesh(const GearMesh& g) {
   knownForces_.push_back(keyOf(g));
 }
 
-void RotorModel::addLinearForce(std::function<LinearForceMatrices()> m) {
-  forces_.push_back(std::move(m));
-}
+void RotorModel::addLinearForce(std::function<LinearForceMatrices()> m) { forces_.push_back(std::move(m)); }
 
 void RotorModel::addLinearForce(const SimTK::Force& force, std::function<LinearForceMatrices()> m) {
   forces_.push_back(std::move(m));
@@ -75,15 +74,14 @@ void RotorModel::addRotatingBody(const SimTK::MobilizedBody& body, int mobility,
   if (body.getMobilizedBodyIndex() == 0)
     throw std::invalid_argument("RotorModel::addRotatingBody: Ground does not rotate");
   if (mobility < 0)
-    throw std::invalid_argument("RotorModel::addRotatingBody: mobility " + std::to_string(mobility) +
-                                " of body " + std::to_string(int(body.getMobilizedBodyIndex())) + " does not exist");
+    throw std::invalid_argument("RotorModel::addRotatingBody: mobility " + std::to_string(mobility) + " of body " +
+                                std::to_string(int(body.getMobilizedBodyIndex())) + " does not exist");
   rotating_.push_back({body.getMobilizedBodyIndex(), mobility, ratio});
 }
 
 void RotorModel::setDrive(const Drive& drive, double ratio) {
   if (!std::isfinite(ratio))
-    throw std::invalid_argument("RotorModel::setDrive: speed ratio must be finite (got " +
-                                std::to_string(ratio) + ")");
+    throw std::invalid_argument("RotorModel::setDrive: speed ratio must be finite (got " + std::to_string(ratio) + ")");
   drive_ = drive;
   driveRatio_ = ratio;
 }
@@ -125,8 +123,8 @@ SimTK::Vector residual(const SimTK::MultibodySystem& system, const SimTK::State&
   system.realize(s, SimTK::Stage::Dynamics);
   SimTK::Vector r;
   system.getMatterSubsystem().calcResidualForceIgnoringConstraints(
-      s, system.getMobilityForces(s, SimTK::Stage::Dynamics),
-      system.getRigidBodyForces(s, SimTK::Stage::Dynamics), SimTK::Vector(s.getNU(), 0.0), r);
+      s, system.getMobilityForces(s, SimTK::Stage::Dynamics), system.getRigidBodyForces(s, SimTK::Stage::Dynamics),
+      SimTK::Vector(s.getNU(), 0.0), r);
   return r;
 }
 
@@ -145,15 +143,24 @@ SimTK::Vector forceOf(const SimTK::MultibodySystem& system, const SimTK::Force& 
 // What a Simbody force is, for messages.
 std::string describe(const SimTK::Force& f) {
   std::string kind = "a force";
-  if (SimTK::Force::Gravity::isInstanceOf(f)) kind = "Force::Gravity";
-  else if (SimTK::Force::UniformGravity::isInstanceOf(f)) kind = "Force::UniformGravity";
-  else if (SimTK::Force::LinearBushing::isInstanceOf(f)) kind = "Force::LinearBushing";
-  else if (SimTK::Force::MobilityLinearSpring::isInstanceOf(f)) kind = "Force::MobilityLinearSpring";
-  else if (SimTK::Force::MobilityLinearDamper::isInstanceOf(f)) kind = "Force::MobilityLinearDamper";
-  else if (SimTK::Force::MobilityConstantForce::isInstanceOf(f)) kind = "Force::MobilityConstantForce";
-  else if (SimTK::Force::TwoPointLinearSpring::isInstanceOf(f)) kind = "Force::TwoPointLinearSpring";
-  else if (SimTK::Force::TwoPointLinearDamper::isInstanceOf(f)) kind = "Force::TwoPointLinearDamper";
-  else if (SimTK::Force::Custom::isInstanceOf(f)) kind = "a Force::Custom";
+  if (SimTK::Force::Gravity::isInstanceOf(f))
+    kind = "Force::Gravity";
+  else if (SimTK::Force::UniformGravity::isInstanceOf(f))
+    kind = "Force::UniformGravity";
+  else if (SimTK::Force::LinearBushing::isInstanceOf(f))
+    kind = "Force::LinearBushing";
+  else if (SimTK::Force::MobilityLinearSpring::isInstanceOf(f))
+    kind = "Force::MobilityLinearSpring";
+  else if (SimTK::Force::MobilityLinearDamper::isInstanceOf(f))
+    kind = "Force::MobilityLinearDamper";
+  else if (SimTK::Force::MobilityConstantForce::isInstanceOf(f))
+    kind = "Force::MobilityConstantForce";
+  else if (SimTK::Force::TwoPointLinearSpring::isInstanceOf(f))
+    kind = "Force::TwoPointLinearSpring";
+  else if (SimTK::Force::TwoPointLinearDamper::isInstanceOf(f))
+    kind = "Force::TwoPointLinearDamper";
+  else if (SimTK::Force::Custom::isInstanceOf(f))
+    kind = "a Force::Custom";
   return "force " + std::to_string(int(f.getForceIndex())) + " (" + kind + ") of force subsystem " +
          std::to_string(int(f.getForceSubsystem().getMySubsystemIndex()));
 }
@@ -220,9 +227,8 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
   for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
     const SimTK::MobilizedBody& mb = matter.getMobilizedBody(b);
     if (mb.getNumQ(s) != mb.getNumU(s))
-      throw std::invalid_argument("RotorModel::linearize: mobilized body " + std::to_string(int(b)) +
-                                  " has " + std::to_string(mb.getNumQ(s)) + " q but " +
-                                  std::to_string(mb.getNumU(s)) +
+      throw std::invalid_argument("RotorModel::linearize: mobilized body " + std::to_string(int(b)) + " has " +
+                                  std::to_string(mb.getNumQ(s)) + " q but " + std::to_string(mb.getNumU(s)) +
                                   " u (quaternions?); linearization needs qdot = u");
     for (int k = 0; k < mb.getNumU(s); ++k) {
       if (held.count({int(b), k})) continue;
@@ -232,9 +238,8 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
         c = it->second;
       } else {
         if (method == LinearizationMethod::ForceElements)
-          throw std::invalid_argument("RotorModel::linearize: mobility " + std::to_string(k) +
-                                      " of body " + std::to_string(int(b)) +
-                                      " is not a shaft coordinate; use FiniteDifference");
+          throw std::invalid_argument("RotorModel::linearize: mobility " + std::to_string(k) + " of body " +
+                                      std::to_string(int(b)) + " is not a shaft coordinate; use FiniteDifference");
         c.mobility = {b, k, 1.0};
       }
       c.uIndex = int(mb.getFirstUIndex(s)) + k;
@@ -250,8 +255,7 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
   matter.calcM(s, Mfull);
   lin.M.resize(n, n);
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      lin.M(i, j) = S(i) * S(j) * Mfull(lin.coordinates[i].uIndex, lin.coordinates[j].uIndex);
+    for (int j = 0; j < n; ++j) lin.M(i, j) = S(i) * S(j) * Mfull(lin.coordinates[i].uIndex, lin.coordinates[j].uIndex);
 
   lin.K = MatrixXd::Zero(n, n);
   lin.C = MatrixXd::Zero(n, n);
@@ -335,8 +339,7 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
       if (!SimTK::ForceSubsystem::isInstanceOf(subsystem)) continue;
       const SimTK::ForceSubsystem& anyForces = SimTK::ForceSubsystem::downcast(subsystem);
       if (!SimTK::GeneralForceSubsystem::isInstanceOf(anyForces))
-        throw std::invalid_argument("RotorModel::linearize (ForceElements): subsystem " +
-                                    std::to_string(int(sub)) +
+        throw std::invalid_argument("RotorModel::linearize (ForceElements): subsystem " + std::to_string(int(sub)) +
                                     " is a force subsystem other than a GeneralForceSubsystem, whose forces the model "
                                     "cannot enumerate; use FiniteDifference");
       const auto& forceSubsystem = SimTK::GeneralForceSubsystem::downcast(anyForces);
@@ -344,8 +347,8 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
         const SimTK::Force& force = forceSubsystem.getForce(fi);
         if (force.isDisabled(s)) continue;
         const ForceKey key = keyOf(force);
-        const bool asked =
-            std::any_of(differenced_.begin(), differenced_.end(), [&](const SimTK::Force& f) { return keyOf(f) == key; });
+        const bool asked = std::any_of(differenced_.begin(), differenced_.end(),
+                                       [&](const SimTK::Force& f) { return keyOf(f) == key; });
         if (!asked && (std::count(knownForces_.begin(), knownForces_.end(), key) ||
                        std::count(excitations_.begin(), excitations_.end(), key)))
           continue;
@@ -412,8 +415,10 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
         rows.push_back(r);
       }
       const int v = static_cast<int>(rows.size()) - 2;
-      if (shafts_[si].ratio < 0) lin.physicalPairs.emplace_back(v + 1, v);
-      else lin.physicalPairs.emplace_back(v, v + 1);
+      if (shafts_[si].ratio < 0)
+        lin.physicalPairs.emplace_back(v + 1, v);
+      else
+        lin.physicalPairs.emplace_back(v, v + 1);
     }
   }
   lin.physicalLateral.resize(static_cast<Eigen::Index>(rows.size()), n);
@@ -424,8 +429,10 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
     if (c.dof != Uy || c.node < 0) continue;
     const int w = lin.indexOf(c.shaft, c.node, Uz);
     if (w < 0) continue;
-    if (shafts_[c.shaft].ratio < 0) lin.whirlPairs.emplace_back(w, i);
-    else lin.whirlPairs.emplace_back(i, w);
+    if (shafts_[c.shaft].ratio < 0)
+      lin.whirlPairs.emplace_back(w, i);
+    else
+      lin.whirlPairs.emplace_back(i, w);
   }
   return lin;
 }

@@ -14,8 +14,9 @@ std::vector<UnbalanceResponsePoint> calcUnbalanceResponse(const RotorModel& roto
   const double ratio = std::abs(rotor.getSpeedRatio(loads.front().shaft));
   for (const UnbalanceLoad& l : loads)
     if (std::abs(std::abs(rotor.getSpeedRatio(l.shaft)) - ratio) > 1e-12 * ratio)
-      throw std::invalid_argument("unbalance response: unbalances on shafts turning at different speeds excite "
-                                  "different frequencies; one frequency only");
+      throw std::invalid_argument(
+          "unbalance response: unbalances on shafts turning at different speeds excite "
+          "different frequencies; one frequency only");
   using cd = std::complex<double>;
   const cd i(0, 1);
   std::vector<UnbalanceResponsePoint> out;
@@ -36,8 +37,7 @@ std::vector<UnbalanceResponsePoint> calcUnbalanceResponse(const RotorModel& roto
       F(ww) += -i * Fv;
     }
     const int v = lin.indexOf(shaft, node, Uy), ww = lin.indexOf(shaft, node, Uz);
-    if (v < 0 || ww < 0)
-      throw std::invalid_argument("unbalance response: the station has no V and W coordinates");
+    if (v < 0 || ww < 0) throw std::invalid_argument("unbalance response: the station has no V and W coordinates");
     const Eigen::MatrixXcd Z = lin.K.cast<cd>() - (w * w) * lin.M.cast<cd>() + (i * w) * lin.C.cast<cd>();
     const Eigen::VectorXcd X = Z.partialPivLu().solve(F);
     out.push_back({speed, w, X(v), X(ww)});

@@ -29,12 +29,11 @@ class RodElasticImpl : public SimTK::Force::Custom::Implementation {
   Eigen::Matrix<double, 12, 1> elementVector(const SimTK::State& s, int e, bool rates) const {
     Eigen::Matrix<double, 12, 1> q = Eigen::Matrix<double, 12, 1>::Zero();
     for (int end = 0; end < 2; ++end)
-      for (int dof : kAll)
-        q(6 * end + dof) = rates ? links_[e + end].getU(s, dof) : links_[e + end].getQ(s, dof);
+      for (int dof : kAll) q(6 * end + dof) = rates ? links_[e + end].getU(s, dof) : links_[e + end].getQ(s, dof);
     return q;
   }
-  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
-                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector& mobilityForces) const override {
     for (size_t e = 0; e < K_.size(); ++e) {
       Eigen::Matrix<double, 12, 1> q = elementVector(s, static_cast<int>(e), false);
       if (betaK_ != 0) q += betaK_ * elementVector(s, static_cast<int>(e), true);
@@ -108,10 +107,11 @@ void RodDescription::validate() const {
     throw std::invalid_argument(w + ": the first station is the pivot A and must be 0 (got " + num(stations[0]) + ")");
   for (size_t i = 1; i < stations.size(); ++i)
     if (!(stations[i] > stations[i - 1]) || !std::isfinite(stations[i]))
-      throw std::invalid_argument(w + ": stations must increase; station " + std::to_string(i) +
-                                  " (" + num(stations[i]) + " m) is not beyond " + num(stations[i - 1]) + " m");
+      throw std::invalid_argument(w + ": stations must increase; station " + std::to_string(i) + " (" +
+                                  num(stations[i]) + " m) is not beyond " + num(stations[i - 1]) + " m");
   if (mass == MassRepresentation::Consistent && representation == BeamRepresentation::Nodes)
-    throw std::invalid_argument(w + ": the consistent mass matrix cannot be held by node bodies (use the modal "
+    throw std::invalid_argument(w +
+                                ": the consistent mass matrix cannot be held by node bodies (use the modal "
                                 "representation for a consistent-mass model)");
   if (representation == BeamRepresentation::Modal) {
     modal.validate(w);
@@ -130,8 +130,8 @@ BeamModel RodDescription::toBeamModel() const {
 }
 
 FlexibleRod::FlexibleRod(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
-                         const RodDescription& d, const SimTK::MobilizedBody& parent,
-                         const SimTK::Transform& X_PA, RodRoot root)
+                         const RodDescription& d, const SimTK::MobilizedBody& parent, const SimTK::Transform& X_PA,
+                         RodRoot root)
     : FlexibleBeam("rod", d.name, d.representation), description_(d), root_(root) {
   description_.validate();
   if (isModal())
@@ -143,7 +143,8 @@ FlexibleRod::FlexibleRod(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralFo
 namespace {
 SimTK::MobilizedBody makeRoot(SimTK::MobilizedBody& parent, const SimTK::Transform& X_PA,
                               const SimTK::MassProperties& mass, RodRoot root) {
-  if (root == RodRoot::Pin) return SimTK::MobilizedBody::Pin(parent, X_PA, SimTK::Body::Rigid(mass), SimTK::Transform());
+  if (root == RodRoot::Pin)
+    return SimTK::MobilizedBody::Pin(parent, X_PA, SimTK::Body::Rigid(mass), SimTK::Transform());
   return SimTK::MobilizedBody::Weld(parent, X_PA, SimTK::Body::Rigid(mass), SimTK::Transform());
 }
 }  // namespace
@@ -181,15 +182,27 @@ void FlexibleRod::buildNodes(SimTK::GeneralForceSubsystem& forces, const SimTK::
   const SimTK::Transform X_BM(R_FM());
   for (int i = 1; i < n; ++i) {
     NodeLink l;
-    auto set = [&](int dof, int mobility, double sign) { l.mobility[dof] = mobility; l.sign[dof] = sign; };
+    auto set = [&](int dof, int mobility, double sign) {
+      l.mobility[dof] = mobility;
+      l.sign[dof] = sign;
+    };
     const SimTK::Transform X_PF(R_FM(), SimTK::Vec3(description_.stations[i], 0, 0));
     const SimTK::Body::Rigid body(toMassProperties(inertias_[i]));
     if (description_.torsion) {
       l.body = SimTK::MobilizedBody::Bushing(rootBody, X_PF, body, X_BM);
-      set(Rz, 0, 1); set(Ry, 1, -1); set(Rx, 2, 1); set(Uz, 3, 1); set(Uy, 4, -1); set(Ux, 5, 1);
+      set(Rz, 0, 1);
+      set(Ry, 1, -1);
+      set(Rx, 2, 1);
+      set(Uz, 3, 1);
+      set(Uy, 4, -1);
+      set(Ux, 5, 1);
     } else {
       l.body = detail::makeNodeMobilizer(rootBody, X_PF, body, X_BM, {true, true, false, true, true, true});
-      set(Rz, 0, 1); set(Ry, 1, -1); set(Uz, 2, 1); set(Uy, 3, -1); set(Ux, 4, 1);
+      set(Rz, 0, 1);
+      set(Ry, 1, -1);
+      set(Uz, 2, 1);
+      set(Uy, 3, -1);
+      set(Ux, 4, 1);
     }
     links_.push_back(l);
   }
@@ -203,8 +216,8 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
   SimTK::MobilizedBody parent = parentIn;
   const std::string where = "rod '" + description_.name + "'";
   const ModalOptions& o = description_.modal;
-  const double support = description_.modalSupportStation > 0 ? description_.modalSupportStation
-                                                              : 0.5 * description_.getLength();
+  const double support =
+      description_.modalSupportStation > 0 ? description_.modalSupportStation : 0.5 * description_.getLength();
   const BasisMesh mesh = makeBasisMesh(description_.stations, description_.elements, o.basisElements, {support});
   nodeStations_ = mesh.stations;
   nodeElements_ = mesh.elements;
@@ -241,7 +254,8 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
     r(i) = h.coordinates[i].dof == Uy ? mesh.stations[h.coordinates[i].node] : 1.0;
   const double J_A = r.dot(h.M * r);
   double rodMass = 0;
-  for (size_t e = 0; e < mesh.elements.size(); ++e) rodMass += mesh.elements[e].rhoA * (mesh.stations[e + 1] - mesh.stations[e]);
+  for (size_t e = 0; e < mesh.elements.size(); ++e)
+    rodMass += mesh.elements[e].rhoA * (mesh.stations[e + 1] - mesh.stations[e]);
 
   std::vector<double> L;
   double Jcarriers = 0;
@@ -261,12 +275,14 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
   }
   const double Jrocker = J_A - Jcarriers;
   if (!(Jrocker > 1e-9 * J_A))
-    throw std::logic_error(where + ": the modal carriers hold all of the rod's inertia about A (Bessel's "
-                           "inequality violated: " + num(J_A) + " kg m^2 against " + num(Jcarriers) + ")");
+    throw std::logic_error(where +
+                           ": the modal carriers hold all of the rod's inertia about A (Bessel's "
+                           "inequality violated: " +
+                           num(J_A) + " kg m^2 against " + num(Jcarriers) + ")");
   NodeLink rootLink;
-  rootLink.body = makeRoot(parent, X_PA,
-                           SimTK::MassProperties(rodMass, SimTK::Vec3(0), SimTK::Inertia(1e-6 * Jrocker, Jrocker, Jrocker)),
-                           root_);
+  rootLink.body =
+      makeRoot(parent, X_PA,
+               SimTK::MassProperties(rodMass, SimTK::Vec3(0), SimTK::Inertia(1e-6 * Jrocker, Jrocker, Jrocker)), root_);
   SimTK::MobilizedBody rocker = rootLink.body;
 
   blocks_.reserve(2);
@@ -280,8 +296,8 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
   int outOfPlaneBlock = -1;
   if (op.numModes > 0 || !op.staticCorrections.empty()) {
     outOfPlaneBlock = static_cast<int>(blocks_.size());
-    blocks_.emplace_back(matter, ModalBasis(outOfPlane, op), rocker, [&](int) { return SimTK::Transform(alongZ); },
-                         residualLimit);
+    blocks_.emplace_back(
+        matter, ModalBasis(outOfPlane, op), rocker, [&](int) { return SimTK::Transform(alongZ); }, residualLimit);
   }
   for (const ModalCarriers& b : blocks_) forceBlocks.push_back(&b);
 
@@ -295,13 +311,14 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
     links_.push_back(std::move(link));
   }
   links_[0].body = rocker;
-  modalForce_ = ModalElasticForce(forces, forceBlocks, std::vector<bool>(forceBlocks.size(), false),
-                                  SimTK::MobilizedBody(), 0);
+  modalForce_ =
+      ModalElasticForce(forces, forceBlocks, std::vector<bool>(forceBlocks.size(), false), SimTK::MobilizedBody(), 0);
 }
 
 const SimTK::MobilizedBody& FlexibleRod::getNodeBody(int node) const {
   if (isModal())
-    throw std::invalid_argument("rod '" + description_.name + "': a modal rod has no node bodies (its bodies are "
+    throw std::invalid_argument("rod '" + description_.name +
+                                "': a modal rod has no node bodies (its bodies are "
                                 "the rocker and the modal carriers; see getBodies)");
   return links_.at(node).body;
 }

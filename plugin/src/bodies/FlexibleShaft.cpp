@@ -50,11 +50,9 @@ std::vector<int> carriedDofs(NodeCoordinates c) {
   return {};
 }
 
-ShaftDescription ShaftDescription::uniform(double length, int n, const BeamProperties& p,
-                                           std::string name) {
+ShaftDescription ShaftDescription::uniform(double length, int n, const BeamProperties& p, std::string name) {
   if (!(length > 0) || !std::isfinite(length))
-    throw std::invalid_argument("shaft '" + name + "': length must be positive and finite (got " +
-                                fmt(length) + " m)");
+    throw std::invalid_argument("shaft '" + name + "': length must be positive and finite (got " + fmt(length) + " m)");
   if (n < 1)
     throw std::invalid_argument("shaft '" + name + "': number of elements must be at least 1 (got " +
                                 std::to_string(n) + ")");
@@ -75,20 +73,20 @@ NodeCoordinates ShaftDescription::getNodeCoordinates(int node) const {
 void ShaftDescription::validate() const {
   const std::string where = "shaft '" + name + "'";
   if (stations.size() < 2)
-    throw std::invalid_argument(where + ": at least two stations are needed (got " +
-                                std::to_string(stations.size()) + ")");
+    throw std::invalid_argument(where + ": at least two stations are needed (got " + std::to_string(stations.size()) +
+                                ")");
   if (elements.size() + 1 != stations.size())
     throw std::invalid_argument(where + ": " + std::to_string(stations.size()) + " stations need " +
                                 std::to_string(stations.size() - 1) + " element properties (got " +
                                 std::to_string(elements.size()) + ")");
   for (size_t i = 0; i < stations.size(); ++i) {
     if (!std::isfinite(stations[i]))
-      throw std::invalid_argument(where + ": station " + std::to_string(i) + " is not finite (got " +
-                                  fmt(stations[i]) + ")");
+      throw std::invalid_argument(where + ": station " + std::to_string(i) + " is not finite (got " + fmt(stations[i]) +
+                                  ")");
     if (i > 0 && !(stations[i] > stations[i - 1]))
-      throw std::invalid_argument(where + ": stations must increase; station " + std::to_string(i) +
-                                  " (" + fmt(stations[i]) + " m) is not beyond station " +
-                                  std::to_string(i - 1) + " (" + fmt(stations[i - 1]) + " m)");
+      throw std::invalid_argument(where + ": stations must increase; station " + std::to_string(i) + " (" +
+                                  fmt(stations[i]) + " m) is not beyond station " + std::to_string(i - 1) + " (" +
+                                  fmt(stations[i - 1]) + " m)");
   }
   for (size_t e = 0; e < elements.size(); ++e) {
     const BeamProperties& p = elements[e];
@@ -97,32 +95,34 @@ void ShaftDescription::validate() const {
         (std::isfinite(p.kGAy) && std::abs(p.kGAy - p.kGAz) > tol * std::max(p.kGAy, p.kGAz)) ||
         std::abs(p.rhoIy - p.rhoIz) > tol * std::max(p.rhoIy, p.rhoIz))
       throw std::invalid_argument(where + ": element " + std::to_string(e) +
-                                  " is not axisymmetric (EIy = " + fmt(p.EIy) + ", EIz = " +
-                                  fmt(p.EIz) + " N m^2, kGAy = " + fmt(p.kGAy) + ", kGAz = " +
-                                  fmt(p.kGAz) +
+                                  " is not axisymmetric (EIy = " + fmt(p.EIy) + ", EIz = " + fmt(p.EIz) +
+                                  " N m^2, kGAy = " + fmt(p.kGAy) + ", kGAz = " + fmt(p.kGAz) +
                                   " N); a spinning shaft's stiffness in the non-rotating frame "
                                   "needs an axisymmetric section");
   }
   for (const ShaftDisk& d : disks) {
     if (d.node < 0 || d.node >= getNumNodes())
-      throw std::out_of_range(where + ": disk at node " + std::to_string(d.node) +
-                              ", but the shaft has nodes 0.." + std::to_string(getNumNodes() - 1));
+      throw std::out_of_range(where + ": disk at node " + std::to_string(d.node) + ", but the shaft has nodes 0.." +
+                              std::to_string(getNumNodes() - 1));
     d.disk.validate();
   }
   for (const auto& [n, c] : nodeCoordinates)
     if (n < 0 || n >= getNumNodes())
       throw std::out_of_range(where + ": coordinates set for node " + std::to_string(n) +
-                              ", but the shaft has nodes 0.." + std::to_string(getNumNodes() - 1) +
-                              " (" + toString(c) + ")");
+                              ", but the shaft has nodes 0.." + std::to_string(getNumNodes() - 1) + " (" + toString(c) +
+                              ")");
   if (mass == MassRepresentation::Consistent && representation == BeamRepresentation::Nodes)
-    throw std::invalid_argument(where + ": the consistent mass matrix couples nodes and cannot be "
+    throw std::invalid_argument(where +
+                                ": the consistent mass matrix couples nodes and cannot be "
                                 "held by node bodies; choose row-sum, hrz or rigid-half-elements (or the "
                                 "modal representation, which is built on the consistent matrix)");
   if (representation == BeamRepresentation::Modal) {
     modal.validate(where);
     if (!nodeCoordinates.empty() || coordinates == NodeCoordinates::Full6 || coordinates == NodeCoordinates::Pinned)
-      throw std::invalid_argument(where + ": a modal shaft carries paper5, lateral or torsion coordinates, the same "
-                                  "at every node (got " + std::string(toString(coordinates)) +
+      throw std::invalid_argument(where +
+                                  ": a modal shaft carries paper5, lateral or torsion coordinates, the same "
+                                  "at every node (got " +
+                                  std::string(toString(coordinates)) +
                                   (nodeCoordinates.empty() ? "" : " with per-node overrides") + ")");
     for (const std::vector<int>* list : {&modalInterfaceNodes, &modalStationBodies, &modalMomentNodes})
       for (int n : *list)
@@ -141,22 +141,21 @@ BeamModel ShaftDescription::toBeamModel() const {
   return m;
 }
 
-FlexibleShaft::FlexibleShaft(SimTK::SimbodyMatterSubsystem& matter,
-                             SimTK::GeneralForceSubsystem& forces, const ShaftDescription& d,
-                             const SimTK::MobilizedBody& parent, const SimTK::Transform& X_PS)
+FlexibleShaft::FlexibleShaft(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+                             const ShaftDescription& d, const SimTK::MobilizedBody& parent,
+                             const SimTK::Transform& X_PS)
     : FlexibleBeam("shaft", d.name, d.representation), description_(d), X_PS_(X_PS) {
   build(matter, forces, parent);
 }
 
-FlexibleShaft::FlexibleShaft(SimTK::SimbodyMatterSubsystem& matter,
-                             SimTK::GeneralForceSubsystem& forces, const ShaftDescription& d,
-                             const SimTK::Transform& X_GS)
+FlexibleShaft::FlexibleShaft(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+                             const ShaftDescription& d, const SimTK::Transform& X_GS)
     : FlexibleBeam("shaft", d.name, d.representation), description_(d), X_PS_(X_GS) {
   build(matter, forces, matter.Ground());
 }
 
-void FlexibleShaft::build(SimTK::SimbodyMatterSubsystem& matter,
-                          SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& parentIn) {
+void FlexibleShaft::build(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+                          const SimTK::MobilizedBody& parentIn) {
   description_.validate();
   SimTK::MobilizedBody parent = parentIn;  // handle copy: the same body
   parentIndex_ = parent.getMobilizedBodyIndex();
@@ -169,16 +168,14 @@ void FlexibleShaft::build(SimTK::SimbodyMatterSubsystem& matter,
   inertias_.assign(static_cast<size_t>(n), NodeInertia());
   std::vector<TimoshenkoElement> elements;
   for (int e = 0; e + 1 < n; ++e) {
-    elements.emplace_back(description_.stations[e + 1] - description_.stations[e],
-                          description_.elements[e]);
+    elements.emplace_back(description_.stations[e + 1] - description_.stations[e], description_.elements[e]);
     inertias_[e] += calcNodeInertia(elements.back(), 0, nodeMass);
     inertias_[e + 1] += calcNodeInertia(elements.back(), 1, nodeMass);
   }
   for (const ShaftDisk& sd : description_.disks) {
     NodeInertia disk;
     disk.mass = sd.disk.mass;
-    disk.inertiaAboutNode.diagonal() << sd.disk.polarInertia, sd.disk.diametralInertia,
-        sd.disk.diametralInertia;
+    disk.inertiaAboutNode.diagonal() << sd.disk.polarInertia, sd.disk.diametralInertia, sd.disk.diametralInertia;
     inertias_[sd.node] += disk;
   }
   if (isModal()) {
@@ -194,16 +191,15 @@ void FlexibleShaft::build(SimTK::SimbodyMatterSubsystem& matter,
     for (int dof : carriedDofs(c)) {
       const double inertia = dof <= Uz ? I.mass : I.inertiaAboutNode(dof - Rx, dof - Rx);
       if (!(inertia > 0))
-        throw std::invalid_argument(where + ": node " + std::to_string(i) + " carries " +
-                                    dofName(dof) + " but has no inertia for it (" + fmt(inertia) +
+        throw std::invalid_argument(where + ": node " + std::to_string(i) + " carries " + dofName(dof) +
+                                    " but has no inertia for it (" + fmt(inertia) +
                                     "); choose a mass representation with rotary inertia, add a "
                                     "disk, or do not carry the dof");
     }
     // Simbody would refuse it with an internal error; say which node and why.
     if (const std::string why = describeNonRigidInertia(I); !why.empty())
-      throw std::invalid_argument(where + ": node " + std::to_string(i) + " (station " +
-                                  fmt(description_.stations[i]) + " m) with mass '" +
-                                  toString(description_.mass) + "': " + why +
+      throw std::invalid_argument(where + ": node " + std::to_string(i) + " (station " + fmt(description_.stations[i]) +
+                                  " m) with mass '" + toString(description_.mass) + "': " + why +
                                   "; use 'rigid-half-elements' (always a rigid body's inertia) or "
                                   "longer elements");
     const SimTK::Body::Rigid body(toMassProperties(I));
@@ -216,7 +212,12 @@ void FlexibleShaft::build(SimTK::SimbodyMatterSubsystem& matter,
     switch (c) {
       case NodeCoordinates::Full6:
         link.body = SimTK::MobilizedBody::Bushing(parent, X_PF, body, X_BM);
-        set(Rz, 0, 1); set(Ry, 1, -1); set(Rx, 2, 1); set(Uz, 3, 1); set(Uy, 4, -1); set(Ux, 5, 1);
+        set(Rz, 0, 1);
+        set(Ry, 1, -1);
+        set(Rx, 2, 1);
+        set(Uz, 3, 1);
+        set(Uy, 4, -1);
+        set(Ux, 5, 1);
         break;
       case NodeCoordinates::Paper5:
         if (description_.paper5Mobilizer == Paper5Mobilizer::BushingWithLockedAxial) {
@@ -225,18 +226,24 @@ void FlexibleShaft::build(SimTK::SimbodyMatterSubsystem& matter,
           locked_.push_back({b.getMobilizedBodyIndex(), 5, 1});
           link.body = b;
         } else if (description_.paper5Mobilizer == Paper5Mobilizer::FunctionBased) {
-          std::vector<const SimTK::Function*> f{identity(), identity(), identity(),
-                                                identity(), identity(), zero()};
+          std::vector<const SimTK::Function*> f{identity(), identity(), identity(), identity(), identity(), zero()};
           std::vector<std::vector<int>> args{{0}, {1}, {2}, {3}, {4}, {}};
           link.body = SimTK::MobilizedBody::FunctionBased(parent, X_PF, body, X_BM, 5, f, args);
         } else {
           link.body = detail::makeNodeMobilizer(parent, X_PF, body, X_BM, {true, true, true, true, true, false});
         }
-        set(Rz, 0, 1); set(Ry, 1, -1); set(Rx, 2, 1); set(Uz, 3, 1); set(Uy, 4, -1);
+        set(Rz, 0, 1);
+        set(Ry, 1, -1);
+        set(Rx, 2, 1);
+        set(Uz, 3, 1);
+        set(Uy, 4, -1);
         break;
       case NodeCoordinates::LateralOnly: {
         link.body = detail::makeNodeMobilizer(parent, X_PF, body, X_BM, {true, true, false, true, true, false});
-        set(Rz, 0, 1); set(Ry, 1, -1); set(Uz, 2, 1); set(Uy, 3, -1);
+        set(Rz, 0, 1);
+        set(Ry, 1, -1);
+        set(Uz, 2, 1);
+        set(Uy, 3, -1);
         break;
       }
       case NodeCoordinates::TorsionOnly:
@@ -245,7 +252,9 @@ void FlexibleShaft::build(SimTK::SimbodyMatterSubsystem& matter,
         break;
       case NodeCoordinates::Pinned:
         link.body = SimTK::MobilizedBody::Gimbal(parent, X_PF, body, X_BM);
-        set(Rz, 0, 1); set(Ry, 1, -1); set(Rx, 2, 1);
+        set(Rz, 0, 1);
+        set(Ry, 1, -1);
+        set(Rx, 2, 1);
         break;
     }
     links_.push_back(link);
@@ -259,8 +268,8 @@ void FlexibleShaft::build(SimTK::SimbodyMatterSubsystem& matter,
 
 double FlexibleShaft::getStation(int node) const {
   if (node < 0 || node >= getNumNodes())
-    throw std::out_of_range("shaft '" + getName() + "': node " + std::to_string(node) +
-                            " does not exist (nodes 0.." + std::to_string(getNumNodes() - 1) + ")");
+    throw std::out_of_range("shaft '" + getName() + "': node " + std::to_string(node) + " does not exist (nodes 0.." +
+                            std::to_string(getNumNodes() - 1) + ")");
   return description_.stations[node];
 }
 
@@ -310,8 +319,7 @@ const NodeInertia& FlexibleShaft::getNodeInertia(int node) const {
 MobilityRef FlexibleShaft::getMobility(int node, int dof) const {
   if (!carries(node, dof))
     throw std::invalid_argument("shaft '" + getName() + "': node " + std::to_string(node) + " (" +
-                                toString(getNodeCoordinates(node)) + ") does not carry " +
-                                dofName(dof));
+                                toString(getNodeCoordinates(node)) + ") does not carry " + dofName(dof));
   if (!links_[node].isSingleCoordinate(dof))
     throw std::invalid_argument("shaft '" + getName() + "': " + dofName(dof) + " of node " + std::to_string(node) +
                                 " of a modal shaft is a combination of modal coordinates, not one coordinate");
@@ -353,14 +361,16 @@ void FlexibleShaft::setSpinAngle(SimTK::State& s, double angle) const {
 
 const ShaftElasticForce& FlexibleShaft::getElasticForce() const {
   if (isModal())
-    throw std::logic_error("shaft '" + getName() + "': a modal shaft's elastic force acts on its modal coordinates "
+    throw std::logic_error("shaft '" + getName() +
+                           "': a modal shaft's elastic force acts on its modal coordinates "
                            "(no element force)");
   return elastic_;
 }
 
 LinearForceMatrices FlexibleShaft::calcGyroscopicMatrices() const {
   if (isModal())
-    throw std::invalid_argument("shaft '" + getName() + "': a modal shaft's gyroscopic terms act on modal "
+    throw std::invalid_argument("shaft '" + getName() +
+                                "': a modal shaft's gyroscopic terms act on modal "
                                 "coordinates; linearize it by finite differences");
   LinearForceMatrices m;
   std::vector<double> polar;
@@ -390,7 +400,8 @@ void FlexibleShaft::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gen
   SimTK::MobilizedBody parent = parentIn;
   const std::string where = "shaft '" + getName() + "'";
   if (parentIndex_ != SimTK::GroundIndex)
-    throw std::invalid_argument(where + ": a modal shaft's frame must be fixed in Ground (its carriers and "
+    throw std::invalid_argument(where +
+                                ": a modal shaft's frame must be fixed in Ground (its carriers and "
                                 "modes are in the non-rotating frame S)");
   const ShaftDescription& d = description_;
   const bool lateral = d.coordinates != NodeCoordinates::TorsionOnly;
@@ -432,7 +443,8 @@ void FlexibleShaft::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gen
         spin = std::move(f);
         break;
       }
-      if (fraction < 1e-6) throw std::logic_error(where + ": no inertia share for the station body at node " + std::to_string(node));
+      if (fraction < 1e-6)
+        throw std::logic_error(where + ": no inertia share for the station body at node " + std::to_string(node));
     }
     stationShares.push_back(take);
   }
@@ -477,12 +489,13 @@ void FlexibleShaft::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gen
     const Eigen::VectorXd ones = Eigen::VectorXd::Ones(spin.M.rows());
     const double J = ones.dot(spin.M * ones);
     double mass = 0;
-    for (size_t e = 0; e < mesh.elements.size(); ++e) mass += mesh.elements[e].rhoA * (mesh.stations[e + 1] - mesh.stations[e]);
+    for (size_t e = 0; e < mesh.elements.size(); ++e)
+      mass += mesh.elements[e].rhoA * (mesh.stations[e + 1] - mesh.stations[e]);
     for (const ShaftDisk& sd : d.disks) mass += sd.disk.mass;
-    reference_ = SimTK::MobilizedBody::Pin(parent, X_PS_ * SimTK::Transform(R_SF()),
-                                           SimTK::Body::Rigid(SimTK::MassProperties(mass, SimTK::Vec3(0),
-                                                                                    SimTK::Inertia(J, J, J))),
-                                           SimTK::Transform(R_SF()));
+    reference_ = SimTK::MobilizedBody::Pin(
+        parent, X_PS_ * SimTK::Transform(R_SF()),
+        SimTK::Body::Rigid(SimTK::MassProperties(mass, SimTK::Vec3(0), SimTK::Inertia(J, J, J))),
+        SimTK::Transform(R_SF()));
   }
   blocks_.reserve(2);
   int lateralBlock = -1, torsionBlock = -1;
@@ -490,12 +503,14 @@ void FlexibleShaft::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gen
   std::vector<bool> gyroscopic;
   if (lateral) {  // never empty: the four rigid modes
     lateralBlock = static_cast<int>(blocks_.size());
-    blocks_.emplace_back(matter, ModalBasis(lat, lo), parent, [&](int) { return X_PS_; }, residualLimit);
+    blocks_.emplace_back(
+        matter, ModalBasis(lat, lo), parent, [&](int) { return X_PS_; }, residualLimit);
     gyroscopic.push_back(torsion);
   }
   if (torsion && (to.numModes > 0 || !to.staticCorrections.empty())) {
     torsionBlock = static_cast<int>(blocks_.size());
-    blocks_.emplace_back(matter, ModalBasis(tor, to), parent, [&](int) { return X_PS_; }, residualLimit);
+    blocks_.emplace_back(
+        matter, ModalBasis(tor, to), parent, [&](int) { return X_PS_; }, residualLimit);
     gyroscopic.push_back(false);
   }
   for (const ModalCarriers& b : blocks_) forceBlocks.push_back(&b);

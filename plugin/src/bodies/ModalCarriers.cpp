@@ -22,8 +22,9 @@ BasisMesh makeBasisMesh(const std::vector<double>& stations, const std::vector<B
   for (double x : extra)
     if (x - x0 > 1e-9 && x - x0 < length - 1e-9) required.push_back(x - x0);
   std::sort(required.begin(), required.end());
-  required.erase(std::unique(required.begin(), required.end(), [](double a, double b) { return std::abs(a - b) <= 1e-9; }),
-                 required.end());
+  required.erase(
+      std::unique(required.begin(), required.end(), [](double a, double b) { return std::abs(a - b) <= 1e-9; }),
+      required.end());
   BasisMesh mesh;
   try {
     mesh.stations = BeamModel::calcMeshStations(length, basisElements, required);
@@ -41,7 +42,8 @@ BasisMesh makeBasisMesh(const std::vector<double>& stations, const std::vector<B
   return mesh;
 }
 
-std::vector<int> selectModeCounts(const std::vector<Eigen::VectorXd>& w, const ModalOptions& o, const std::string& where) {
+std::vector<int> selectModeCounts(const std::vector<Eigen::VectorXd>& w, const ModalOptions& o,
+                                  const std::string& where) {
   std::vector<int> counts(w.size(), 0);
   if (o.cutoff > 0) {
     double lowest = INFINITY;
@@ -53,15 +55,16 @@ std::vector<int> selectModeCounts(const std::vector<Eigen::VectorXd>& w, const M
     for (int c : counts) total += c;
     if (total == 0)
       throw ModalOptionError("cutoff", where + ": cutoff " + detail::formatValue(o.cutoff) +
-                                  " rad/s lies below the first mode (" + detail::formatValue(lowest) + " rad/s)");
+                                           " rad/s lies below the first mode (" + detail::formatValue(lowest) +
+                                           " rad/s)");
     return counts;
   }
   int available = 0;
   for (const auto& f : w) available += static_cast<int>(f.size());
   if (o.modes > available)
     throw ModalOptionError("modes", where + ": modes = " + std::to_string(o.modes) + " but the basis model (" +
-                                std::to_string(o.basisElements) + " elements) has only " + std::to_string(available) +
-                                " modes; refine basis_elements");
+                                        std::to_string(o.basisElements) + " elements) has only " +
+                                        std::to_string(available) + " modes; refine basis_elements");
   for (int k = 0; k < o.modes; ++k) {  // take the lowest remaining across blocks
     int best = -1;
     for (size_t b = 0; b < w.size(); ++b)
@@ -81,20 +84,24 @@ ModalCarriers::ModalCarriers(SimTK::SimbodyMatterSubsystem&, ModalBasis basis, c
     const double w = basis_.getFrequencies()(k);
     if (limit > 0 && w > limit) mass_(k) = (w / limit) * (w / limit);
   }
-  auto pointMass = [](double m) { return SimTK::Body::Rigid(SimTK::MassProperties(m, SimTK::Vec3(0), SimTK::Inertia(0))); };
+  auto pointMass = [](double m) {
+    return SimTK::Body::Rigid(SimTK::MassProperties(m, SimTK::Vec3(0), SimTK::Inertia(0)));
+  };
   if (parent.isGround()) {
     // Mass-normalised coordinates on unit-mass bodies at Ground's origin.
     for (int k = 0; k < n;) {
       const int share = n - k >= 3 ? 3 : 1;
-      SimTK::MobilizedBody body = share == 3 ? SimTK::MobilizedBody(SimTK::MobilizedBody::Translation(parent, pointMass(1)))
-                                             : SimTK::MobilizedBody(SimTK::MobilizedBody::Slider(parent, pointMass(1)));
+      SimTK::MobilizedBody body = share == 3
+                                      ? SimTK::MobilizedBody(SimTK::MobilizedBody::Translation(parent, pointMass(1)))
+                                      : SimTK::MobilizedBody(SimTK::MobilizedBody::Slider(parent, pointMass(1)));
       for (int j = 0; j < share; ++j) coordinates_.push_back({body, j, 1 / std::sqrt(mass_(k + j)), true});
       bodies_.push_back(body);
       k += share;
     }
   } else {
     for (int k = 0; k < n; ++k) {
-      SimTK::MobilizedBody body = SimTK::MobilizedBody::Slider(parent, X_PF(k), pointMass(mass_(k)), SimTK::Transform());
+      SimTK::MobilizedBody body =
+          SimTK::MobilizedBody::Slider(parent, X_PF(k), pointMass(mass_(k)), SimTK::Transform());
       coordinates_.push_back({body, 0, 1.0, false});
       bodies_.push_back(body);
     }
@@ -180,7 +187,8 @@ class ModalElasticForce::Impl : public SimTK::Force::Custom::Implementation {
     std::vector<NodeLink> links;
     for (const Block& b : blocks_) {
       NodeLink l;
-      for (const CarrierCoordinate& c : b.carriers) l.modal[0].push_back({c.body, c.mobility, c.scale, c.alongGroundAxis});
+      for (const CarrierCoordinate& c : b.carriers)
+        l.modal[0].push_back({c.body, c.mobility, c.scale, c.alongGroundAxis});
       links.push_back(std::move(l));
     }
     NodeLink spin;

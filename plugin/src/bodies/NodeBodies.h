@@ -21,9 +21,7 @@ inline SimTK::MassProperties toMassProperties(const NodeInertia& n) {
                                SimTK::Inertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)));
 }
 
-inline SimTK::Function* makeIdentityFunction() {
-  return new SimTK::Function::Linear(SimTK::Vector(SimTK::Vec2(1, 0)));
-}
+inline SimTK::Function* makeIdentityFunction() { return new SimTK::Function::Linear(SimTK::Vector(SimTK::Vec2(1, 0))); }
 inline SimTK::Function* makeZeroFunction() { return new SimTK::Function::Constant(0.0, 0); }
 
 }  // namespace flexmech::detail

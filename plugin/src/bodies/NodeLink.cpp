@@ -8,7 +8,8 @@ ResolvedNodeLink::ResolvedNodeLink(const NodeLink& link, const SimTK::State& s) 
   // Every flexmech mobilizer has qdot = u (NodeLink.h), so mobility m is both
   // the m-th q and the m-th u of its mobilizer.
   auto add = [&](int dof, const SimTK::MobilizedBody& body, int mobility, double c) {
-    dofs_[dof].push_back({SimTK::QIndex(body.getFirstQIndex(s) + mobility), SimTK::UIndex(body.getFirstUIndex(s) + mobility), c});
+    dofs_[dof].push_back(
+        {SimTK::QIndex(body.getFirstQIndex(s) + mobility), SimTK::UIndex(body.getFirstUIndex(s) + mobility), c});
   };
   for (int dof = 0; dof < 6; ++dof) {
     if (link.mobility[dof] >= 0) add(dof, link.body, link.mobility[dof], link.sign[dof]);
@@ -27,7 +28,8 @@ NodeLinkSet::NodeLinkSet(std::vector<NodeLink> links) : links_(std::move(links))
 
 void NodeLinkSet::allocate(SimTK::State& s) const {
   if (!anchor_.isEmptyHandle())
-    cache_ = anchor_.getMatterSubsystem().allocateLazyCacheEntry(s, SimTK::Stage::Instance, new SimTK::Value<std::vector<ResolvedNodeLink>>());
+    cache_ = anchor_.getMatterSubsystem().allocateLazyCacheEntry(s, SimTK::Stage::Instance,
+                                                                 new SimTK::Value<std::vector<ResolvedNodeLink>>());
 }
 
 const std::vector<ResolvedNodeLink>& NodeLinkSet::resolve(const SimTK::State& s) const {

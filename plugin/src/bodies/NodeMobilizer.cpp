@@ -113,7 +113,9 @@ class NodeMobilizerImpl : public SimTK::MobilizedBody::Custom::Implementation {
       if (slot_[k] >= 0) out[slot_[k]] = all[k];
   }
   void check(int n) const {
-    if (n != n_) throw std::logic_error("node mobilizer: called with " + std::to_string(n) + " coordinates, has " + std::to_string(n_));
+    if (n != n_)
+      throw std::logic_error("node mobilizer: called with " + std::to_string(n) + " coordinates, has " +
+                             std::to_string(n_));
   }
   std::array<bool, 6> carried_;
   int slot_[6];
@@ -127,8 +129,8 @@ SimTK::MobilizedBody makeNodeMobilizer(SimTK::MobilizedBody& parent, const SimTK
                                        const std::array<bool, 6>& carried) {
   int n = 0;
   for (bool c : carried) n += c;
-  return SimTK::MobilizedBody::Custom(parent, new NodeMobilizerImpl(parent.updMatterSubsystem(), carried, n), X_PF, body,
-                                      X_BM);
+  return SimTK::MobilizedBody::Custom(parent, new NodeMobilizerImpl(parent.updMatterSubsystem(), carried, n), X_PF,
+                                      body, X_BM);
 }
 
 }  // namespace flexmech::detail

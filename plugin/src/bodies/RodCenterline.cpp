@@ -46,26 +46,24 @@ Cubic cubic(double a, double l, double phi) {
 
 }  // namespace
 
-RodCenterline::RodCenterline(std::vector<double> stations, std::vector<BeamProperties> elements,
-                             double smoothing)
+RodCenterline::RodCenterline(std::vector<double> stations, std::vector<BeamProperties> elements, double smoothing)
     : stations_(std::move(stations)), elements_(std::move(elements)), smoothing_(smoothing) {
-  if (stations_.size() < 2)
-    throw std::invalid_argument("RodCenterline: at least two stations are needed");
+  if (stations_.size() < 2) throw std::invalid_argument("RodCenterline: at least two stations are needed");
   if (elements_.size() + 1 != stations_.size())
-    throw std::invalid_argument("RodCenterline: " + std::to_string(stations_.size()) +
-                                " stations need " + std::to_string(stations_.size() - 1) +
-                                " element properties (got " + std::to_string(elements_.size()) + ")");
+    throw std::invalid_argument("RodCenterline: " + std::to_string(stations_.size()) + " stations need " +
+                                std::to_string(stations_.size() - 1) + " element properties (got " +
+                                std::to_string(elements_.size()) + ")");
   for (size_t i = 1; i < stations_.size(); ++i)
     if (!(stations_[i] > stations_[i - 1]))
-      throw std::invalid_argument("RodCenterline: stations must increase (station " +
-                                  std::to_string(i) + ")");
+      throw std::invalid_argument("RodCenterline: stations must increase (station " + std::to_string(i) + ")");
   if (!(smoothing_ >= 0 && smoothing_ <= 0.5))
-    throw std::invalid_argument("RodCenterline: smoothing must be in [0, 0.5] of the shorter "
-                                "neighbouring element (got " + std::to_string(smoothing_) + ")");
+    throw std::invalid_argument(
+        "RodCenterline: smoothing must be in [0, 0.5] of the shorter "
+        "neighbouring element (got " +
+        std::to_string(smoothing_) + ")");
 }
 
-void RodCenterline::addElement(int e, double s, double W, double dW, double ddW,
-                               CenterlineSample& out) const {
+void RodCenterline::addElement(int e, double s, double W, double dW, double ddW, CenterlineSample& out) const {
   const double x0 = stations_[e], l = stations_[e + 1] - x0, a = (s - x0) / l;
   const BeamProperties& p = elements_[e];
   auto add = [&](int field, int node, int dof, double n, double d, double dd) {
@@ -105,8 +103,7 @@ CenterlineSample RodCenterline::sample(double s) const {
     const auto it = std::lower_bound(stations_.begin(), stations_.end(), s);
     for (int n : {static_cast<int>(it - stations_.begin()) - 1, static_cast<int>(it - stations_.begin())}) {
       if (n < 1 || n > ne - 1) continue;
-      const double delta = smoothing_ * std::min(stations_[n] - stations_[n - 1],
-                                                 stations_[n + 1] - stations_[n]);
+      const double delta = smoothing_ * std::min(stations_[n] - stations_[n - 1], stations_[n + 1] - stations_[n]);
       if (std::abs(s - stations_[n]) >= delta) continue;
       const double h = 2 * delta, t = (s - stations_[n] + delta) / h;
       const double w = t * t * t * (10 - 15 * t + 6 * t * t);
@@ -125,11 +122,9 @@ CenterlineSample RodCenterline::sample(double s) const {
   return out;
 }
 
-double RodCenterline::value(const std::vector<CenterlineTerm>& terms, const Eigen::MatrixXd& q,
-                            int order) {
+double RodCenterline::value(const std::vector<CenterlineTerm>& terms, const Eigen::MatrixXd& q, int order) {
   double f = 0;
-  for (const CenterlineTerm& t : terms)
-    f += (order == 0 ? t.n : order == 1 ? t.ds : t.dss) * q(t.node, t.dof);
+  for (const CenterlineTerm& t : terms) f += (order == 0 ? t.n : order == 1 ? t.ds : t.dss) * q(t.node, t.dof);
   return f;
 }
 

@@ -25,7 +25,8 @@ class ConstrainedQLayout {
   /// First constrained-q index of each constrained mobilizer (by ConstrainedMobilizerIndex).
   const std::vector<int>& getOffsets(const SimTK::Subsystem& matter, const SimTK::State& state) const {
     if (!matter.isCacheValueRealized(state, cache_)) {
-      std::vector<int>& offsets = SimTK::Value<std::vector<int>>::updDowncast(matter.updCacheEntry(state, cache_)).upd();
+      std::vector<int>& offsets =
+          SimTK::Value<std::vector<int>>::updDowncast(matter.updCacheEntry(state, cache_)).upd();
       offsets.clear();
       int next = 0;
       for (const SimTK::MobilizedBody& b : bodies_) {

@@ -50,12 +50,14 @@ class LinearCoordinateConstraint::Impl : public SimTK::Constraint::Custom::Imple
                           SimTK::Array_<SimTK::Real>& perr) const override {
     evaluate(s, q, perr);
   }
-  void calcPositionDotErrors(const SimTK::State& s, const SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>&,
+  void calcPositionDotErrors(const SimTK::State& s,
+                             const SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>&,
                              const SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& qd,
                              SimTK::Array_<SimTK::Real>& pverr) const override {
     evaluate(s, qd, pverr);
   }
-  void calcPositionDotDotErrors(const SimTK::State& s, const SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>&,
+  void calcPositionDotDotErrors(const SimTK::State& s,
+                                const SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>&,
                                 const SimTK::Array_<SimTK::Real, SimTK::ConstrainedQIndex>& qdd,
                                 SimTK::Array_<SimTK::Real>& paerr) const override {
     evaluate(s, qdd, paerr);

@@ -21,11 +21,14 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
   // pin: a body; or, with station != nullptr, a modal shaft's node without a
   // body (then `pin` is unused and X_BC places C in the node frame).
   Impl(SimTK::SimbodyMatterSubsystem& matter, const FlexibleRod& rod, const SimTK::MobilizedBody* pin,
-       const FlexibleShaft* shaft, int node, const SimTK::Rotation& R_BC, const SimTK::Vec3& p,
-       const SimTK::Vec3& axis, bool rotational, double smoothing)
+       const FlexibleShaft* shaft, int node, const SimTK::Rotation& R_BC, const SimTK::Vec3& p, const SimTK::Vec3& axis,
+       bool rotational, double smoothing)
       : Implementation(matter, rotational ? 3 : 2, 0, 0),
         centerline_(rod.getNodeStations(), rod.getNodeElements(), smoothing),
-        p_(p), axis_(axis.normalize()), rotational_(rotational), n_(rod.getNumNodes()) {
+        p_(p),
+        axis_(axis.normalize()),
+        rotational_(rotational),
+        n_(rod.getNumNodes()) {
     root_ = addConstrainedBody(rod.getRootBody());
     if (pin) {
       pin_ = addConstrainedBody(*pin);
@@ -134,17 +137,17 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     double V = 0, W = 0, phi = 0, B = 0, Gamma = 0;
   };
   struct Pos {
-    SimTK::Rotation R;   // R_AF
-    SimTK::Vec3 d;       // P - A, in A
-    SimTK::Vec3 X;       // R^T d
-    SimTK::Vec3 z;       // pin axis in A
-    Eigen::MatrixXd q;   // node dofs
+    SimTK::Rotation R;  // R_AF
+    SimTK::Vec3 d;      // P - A, in A
+    SimTK::Vec3 X;      // R^T d
+    SimTK::Vec3 z;      // pin axis in A
+    Eigen::MatrixXd q;  // node dofs
     CenterlineSample smp;
     double s = 0;
-    SimTK::Transform X_AC;  // the pin's frame
-    StationDofs pin;        // its dofs, for a pin on a modal station
-    Eigen::MatrixXd row[4]; // [field] (coordinates x 3 orders)
-    double value[4][3] = {};  // f(q) per field and order
+    SimTK::Transform X_AC;                  // the pin's frame
+    StationDofs pin;                        // its dofs, for a pin on a modal station
+    Eigen::MatrixXd row[4];                 // [field] (coordinates x 3 orders)
+    double value[4][3] = {};                // f(q) per field and order
     std::vector<SimTK::Vec3> axis, moment;  // per coordinate, sliders only: a and a x d in A
   };
   // Rates of the rod's fields (Velocity stage) and of the pin, and the pin's
@@ -190,7 +193,8 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
         return ~VP[0] * P.moment[j] + ~P.axis[j] * (V_A(c.body)[1] - VP[1]);
       }
       default:
-        return x ? (*x)[SimTK::ConstrainedQIndex((*offset)[c.mobilizer] + c.q)] : getOneQDotFromState(s, c.mobilizer, c.q);
+        return x ? (*x)[SimTK::ConstrainedQIndex((*offset)[c.mobilizer] + c.q)]
+                 : getOneQDotFromState(s, c.mobilizer, c.q);
     }
   }
   // A: Simbody's acceleration array; the velocity-dependent part of a slider's
@@ -290,8 +294,8 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
   SimTK::SpatialVec stationAcceleration(const StationDofs& d, const StationDofs& r, const StationDofs& ra) const {
     const StationAxes a = axes(d);
     const SimTK::Vec3 w12 = r.Gamma * a.z + r.B * a.y1;
-    const SimTK::Vec3 al = ra.Gamma * a.z + ra.B * a.y1 + r.B * r.Gamma * (a.z % a.y1) + ra.phi * a.x2 +
-                           r.phi * (w12 % a.x2);
+    const SimTK::Vec3 al =
+        ra.Gamma * a.z + ra.B * a.y1 + r.B * r.Gamma * (a.z % a.y1) + ra.phi * a.x2 + r.phi * (w12 % a.x2);
     return {X_GS_.R() * al, X_GS_.R() * SimTK::Vec3(0, ra.V, ra.W)};
   }
   // Adds the generalized forces of a spatial force at C to the per-coordinate forces fx.
@@ -299,7 +303,8 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
                                    Eigen::VectorXd& fx) const {
     const StationAxes a = axes(d);
     const SimTK::Rotation& R = X_GS_.R();
-    const double Q[6] = {0, ~Fo * (R * SimTK::Vec3(0, 1, 0)), ~Fo * (R * a.z), ~T * (R * a.x2), ~T * (R * a.y1), ~T * (R * a.z)};
+    const double Q[6] = {
+        0, ~Fo * (R * SimTK::Vec3(0, 1, 0)), ~Fo * (R * a.z), ~T * (R * a.x2), ~T * (R * a.y1), ~T * (R * a.z)};
     for (int dof : {Uy, Uz, Rx, Ry, Rz})
       for (const Term& t : stationTerms_[dof]) fx(t.coordinate) += t.c * Q[dof];
   }
@@ -332,7 +337,8 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
   // coordinates x: f(x) = row[f][order] . x (order 0, 1, 2: value, d/ds,
   // d2/ds2), so every velocity- and acceleration-level call (Simbody makes one
   // per constraint-matrix column) is a few dot products.
-  void fillPosition(Pos& P, const SimTK::Transform& X_AF, const SimTK::Transform& X_AC, const Eigen::VectorXd& x) const {
+  void fillPosition(Pos& P, const SimTK::Transform& X_AF, const SimTK::Transform& X_AC,
+                    const Eigen::VectorXd& x) const {
     P.R = X_AF.R();
     P.d = X_AC * p_ - X_AF.p();
     P.X = ~P.R * P.d;
@@ -559,8 +565,8 @@ SlidingJoint::SlidingJoint(SimTK::SimbodyMatterSubsystem& matter, const Flexible
 SlidingJoint::SlidingJoint(SimTK::SimbodyMatterSubsystem& matter, const FlexibleRod& rod, const FlexibleShaft& shaft,
                            int node, const SimTK::Rotation& R_BC, const SimTK::Vec3& pinStation,
                            const SimTK::Vec3& pinAxis, bool rotationalCondition, double smoothing)
-    : SimTK::Constraint::Custom(new Impl(matter, rod, nullptr, &shaft, node, R_BC, pinStation, pinAxis,
-                                         rotationalCondition, smoothing)) {}
+    : SimTK::Constraint::Custom(
+          new Impl(matter, rod, nullptr, &shaft, node, R_BC, pinStation, pinAxis, rotationalCondition, smoothing)) {}
 
 SimTK::Transform SlidingJoint::calcPinFrame(const SimTK::State& s) const { return getImpl().positionFromState(s).X_AC; }
 SimTK::Vec3 SlidingJoint::calcPinVelocity(const SimTK::State& s) const {
@@ -568,9 +574,7 @@ SimTK::Vec3 SlidingJoint::calcPinVelocity(const SimTK::State& s) const {
   return impl.pinPointVelocity(impl.positionFromState(s), impl.ratesFromCache(s).V_AC);
 }
 
-const SlidingJoint::Impl& SlidingJoint::getImpl() const {
-  return dynamic_cast<const Impl&>(getImplementation());
-}
+const SlidingJoint::Impl& SlidingJoint::getImpl() const { return dynamic_cast<const Impl&>(getImplementation()); }
 bool SlidingJoint::hasRotationalCondition() const { return getImpl().rotational_; }
 const RodCenterline& SlidingJoint::getCenterline() const { return getImpl().centerline_; }
 SlidingJointState SlidingJoint::calcState(const SimTK::State& s) const { return getImpl().calcState(s); }

@@ -21,31 +21,27 @@ MatrixXd SystemMatrices::expandToNodes(const Eigen::VectorXd& reduced, int numNo
   return full;
 }
 
-BeamModel::BeamModel(std::vector<double> stations, std::vector<BeamProperties> props)
-    : stations_(std::move(stations)) {
+BeamModel::BeamModel(std::vector<double> stations, std::vector<BeamProperties> props) : stations_(std::move(stations)) {
   if (stations_.size() < 2)
-    throw std::invalid_argument("beam: at least two stations are needed (got " +
-                                std::to_string(stations_.size()) + ")");
+    throw std::invalid_argument("beam: at least two stations are needed (got " + std::to_string(stations_.size()) +
+                                ")");
   if (props.size() != stations_.size() - 1)
     throw std::invalid_argument("beam: " + std::to_string(stations_.size()) + " stations need " +
-                                std::to_string(stations_.size() - 1) +
-                                " element properties (got " + std::to_string(props.size()) + ")");
+                                std::to_string(stations_.size() - 1) + " element properties (got " +
+                                std::to_string(props.size()) + ")");
   for (size_t i = 0; i + 1 < stations_.size(); ++i) {
     const double l = stations_[i + 1] - stations_[i];
     if (!(l > 0))
-      throw std::invalid_argument("beam: stations must increase; station " + std::to_string(i + 1) +
-                                  " (" + detail::formatValue(stations_[i + 1]) +
-                                  " m) is not beyond station " + std::to_string(i) + " (" +
-                                  detail::formatValue(stations_[i]) + " m)");
+      throw std::invalid_argument("beam: stations must increase; station " + std::to_string(i + 1) + " (" +
+                                  detail::formatValue(stations_[i + 1]) + " m) is not beyond station " +
+                                  std::to_string(i) + " (" + detail::formatValue(stations_[i]) + " m)");
     elements_.emplace_back(l, props[i]);
   }
 }
 
 BeamModel BeamModel::uniform(double length, int n, const BeamProperties& p) {
   detail::requirePositive(length, "length [m]", "beam");
-  if (n < 1)
-    throw std::invalid_argument("beam: number of elements must be at least 1 (got " +
-                                std::to_string(n) + ")");
+  if (n < 1) throw std::invalid_argument("beam: number of elements must be at least 1 (got " + std::to_string(n) + ")");
   std::vector<double> x(n + 1);
   for (int i = 0; i <= n; ++i) x[i] = length * i / n;
   return BeamModel(std::move(x), std::vector<BeamProperties>(n, p));
@@ -72,8 +68,7 @@ std::vector<double> BeamModel::calcMeshStations(double length, int n, std::vecto
   for (int s = 0; s < spans; ++s) {
     const double span = cuts[s + 1] - cuts[s];
     const int left = spans - s - 1;  // spans still to mesh after this one, one element each at least
-    int ns = s + 1 == spans ? n - used
-                            : std::max(1, static_cast<int>(std::lround(n * span / length)));
+    int ns = s + 1 == spans ? n - used : std::max(1, static_cast<int>(std::lround(n * span / length)));
     ns = std::min(ns, n - used - left);
     used += ns;
     for (int i = 1; i <= ns; ++i) x.push_back(i == ns ? cuts[s + 1] : cuts[s] + span * i / ns);

@@ -4,8 +4,7 @@
 
 namespace flexmech {
 
-BeamProperties BeamProperties::from(const Material& material, const CrossSection& section,
-                                    BeamTheory theory) {
+BeamProperties BeamProperties::from(const Material& material, const CrossSection& section, BeamTheory theory) {
   material.validate();
   section.validate();
   const double E = material.youngsModulus, G = material.shearModulus, rho = material.density;

@@ -18,16 +18,13 @@ inline std::string formatValue(double value) {
 /// Throws std::invalid_argument "<where>: <what> must be positive and finite (got v)".
 inline void requirePositive(double value, const std::string& what, const std::string& where) {
   if (!(value > 0) || !std::isfinite(value))
-    throw std::invalid_argument(where + ": " + what + " must be positive and finite (got " +
-                                formatValue(value) + ")");
+    throw std::invalid_argument(where + ": " + what + " must be positive and finite (got " + formatValue(value) + ")");
 }
 
 /// As requirePositive, but +infinity is allowed (a rigid limit).
-inline void requirePositiveOrInfinite(double value, const std::string& what,
-                                      const std::string& where) {
+inline void requirePositiveOrInfinite(double value, const std::string& what, const std::string& where) {
   if (!(value > 0) || std::isnan(value))
-    throw std::invalid_argument(where + ": " + what + " must be positive (got " +
-                                formatValue(value) + ")");
+    throw std::invalid_argument(where + ": " + what + " must be positive (got " + formatValue(value) + ")");
 }
 
 inline void requireNonNegative(double value, const std::string& what, const std::string& where) {

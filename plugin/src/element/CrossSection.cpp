@@ -13,8 +13,10 @@ constexpr double kPi = 3.14159265358979323846;
 
 void requirePoisson(double nu, const std::string& name) {
   if (!(nu > -1.0 && nu < 0.5))
-    throw std::invalid_argument("section '" + name + "': Poisson ratio for the shear factor must lie in "
-                                "(-1, 0.5) (got " + detail::formatValue(nu) + ")");
+    throw std::invalid_argument("section '" + name +
+                                "': Poisson ratio for the shear factor must lie in "
+                                "(-1, 0.5) (got " +
+                                detail::formatValue(nu) + ")");
 }
 
 // Saint-Venant torsion constant of a b x h rectangle, b >= h (Timoshenko & Goodier):
@@ -48,8 +50,7 @@ CrossSection CrossSection::hollowCircle(double ro, double ri, double nu, std::st
   detail::requirePositive(ri, "inner radius [m]", where);
   if (!(ri < ro))
     throw std::invalid_argument(where + ": inner radius (" + detail::formatValue(ri) +
-                                ") must be smaller than the outer radius (" +
-                                detail::formatValue(ro) + ")");
+                                ") must be smaller than the outer radius (" + detail::formatValue(ro) + ")");
   requirePoisson(nu, name);
   CrossSection s;
   s.shape = SectionShape::HollowCircle;
@@ -81,8 +82,7 @@ CrossSection CrossSection::rectangle(double b, double h, double nu, std::string 
   return s;
 }
 
-CrossSection CrossSection::general(double area, double Iy, double Iz, double J, double k,
-                                   std::string name) {
+CrossSection CrossSection::general(double area, double Iy, double Iz, double J, double k, std::string name) {
   CrossSection s;
   s.shape = SectionShape::General;
   s.name = std::move(name);

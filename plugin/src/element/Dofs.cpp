@@ -17,8 +17,7 @@ MatrixXd selectElementDofs(const Matrix12& full, const std::vector<int>& perNode
   for (int node = 0; node < 2; ++node)
     for (int dof : perNodeOrder) {
       if (dof < 0 || dof >= kDofsPerNode)
-        throw std::out_of_range("selectElementDofs: dof index " + std::to_string(dof) +
-                                " is not in 0..5");
+        throw std::out_of_range("selectElementDofs: dof index " + std::to_string(dof) + " is not in 0..5");
       index.push_back(node * kDofsPerNode + dof);
     }
   MatrixXd reduced(2 * n, 2 * n);

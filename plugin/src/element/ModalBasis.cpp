@@ -68,10 +68,9 @@ ModalBasis::ModalBasis(const SystemMatrices& system, const ModalBasisOptions& op
   const int first = options.keepRigidModes ? 0 : rigidCount;
   const int kept = rigidCount + elastic;  // modes [first, kept) join the basis
   if (kept == first && options.staticCorrections.empty())
-    throw std::invalid_argument("modal basis: cutoff " + std::to_string(options.cutoff) +
-                                " rad/s is below the first elastic mode (" +
-                                std::to_string(all.omega(std::min<Eigen::Index>(rigidCount, n - 1))) +
-                                " rad/s): the basis would be empty");
+    throw std::invalid_argument(
+        "modal basis: cutoff " + std::to_string(options.cutoff) + " rad/s is below the first elastic mode (" +
+        std::to_string(all.omega(std::min<Eigen::Index>(rigidCount, n - 1))) + " rad/s): the basis would be empty");
   numNormal_ = kept - first;
 
   // Residual static shapes of the listed unit loads, from the dropped elastic modes.
@@ -97,8 +96,10 @@ ModalBasis::ModalBasis(const SystemMatrices& system, const ModalBasisOptions& op
   omega_.resize(shapes_.cols());
   omega_.head(numNormal_) = all.omega.segment(first, numNormal_);
   omega_.tail(correction.cols()) = correctionOmega;
-  G_ = system.G.size() ? MatrixXd(shapes_.transpose() * system.G * shapes_) : MatrixXd::Zero(shapes_.cols(), shapes_.cols());
-  C_ = system.C.size() ? MatrixXd(shapes_.transpose() * system.C * shapes_) : MatrixXd::Zero(shapes_.cols(), shapes_.cols());
+  G_ = system.G.size() ? MatrixXd(shapes_.transpose() * system.G * shapes_)
+                       : MatrixXd::Zero(shapes_.cols(), shapes_.cols());
+  C_ = system.C.size() ? MatrixXd(shapes_.transpose() * system.C * shapes_)
+                       : MatrixXd::Zero(shapes_.cols(), shapes_.cols());
 }
 
 double ModalBasis::getMaxFrequency() const { return omega_.size() ? omega_.maxCoeff() : 0.0; }

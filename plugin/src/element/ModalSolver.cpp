@@ -44,17 +44,18 @@ UndampedModes calcUndampedModes(const MatrixXd& M, const MatrixXd& K) {
   if (ns > 0) {
     Eigen::FullPivLU<MatrixXd> lu(Kss);
     if (!lu.isInvertible())
-      throw std::runtime_error("calcUndampedModes: massless coordinates without stiffness "
-                               "(a carried dof has neither inertia nor support)");
+      throw std::runtime_error(
+          "calcUndampedModes: massless coordinates without stiffness "
+          "(a carried dof has neither inertia nor support)");
     condensation = -lu.solve(Kms.transpose());
     Kmm += Kms * condensation;
   }
   if (Eigen::LLT<MatrixXd>(Mmm).info() != Eigen::Success)
-    throw std::runtime_error("calcUndampedModes: the mass matrix is not positive definite "
-                             "(a carried dof has no inertia of its own)");
+    throw std::runtime_error(
+        "calcUndampedModes: the mass matrix is not positive definite "
+        "(a carried dof has no inertia of its own)");
   Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> solver(0.5 * (Kmm + Kmm.transpose()), Mmm);
-  if (solver.info() != Eigen::Success)
-    throw std::runtime_error("calcUndampedModes: the eigensolver did not converge");
+  if (solver.info() != Eigen::Success) throw std::runtime_error("calcUndampedModes: the eigensolver did not converge");
   UndampedModes modes;
   // Rigid-body modes come out as tiny eigenvalues of either sign: clamp at 0.
   modes.omega = solver.eigenvalues().cwiseMax(0.0).cwiseSqrt();
@@ -146,9 +147,8 @@ std::vector<ComplexMode> calcStateSpaceModes(const MatrixXd& M, const MatrixXd& 
   }
   std::sort(oscillating.begin(), oscillating.end(),
             [](const ComplexMode& a, const ComplexMode& b) { return a.dampedFrequency < b.dampedFrequency; });
-  std::sort(real.begin(), real.end(), [](const ComplexMode& a, const ComplexMode& b) {
-    return a.naturalFrequency < b.naturalFrequency;
-  });
+  std::sort(real.begin(), real.end(),
+            [](const ComplexMode& a, const ComplexMode& b) { return a.naturalFrequency < b.naturalFrequency; });
   oscillating.insert(oscillating.end(), real.begin(), real.end());
   return oscillating;
 }

@@ -63,8 +63,7 @@ NodeInertia rigidHalfInertia(const TimoshenkoElement& e, int end) {
   n.mass = p.rhoA * half;
   n.centroid = Eigen::Vector3d((end == 0 ? 1.0 : -1.0) * half / 2, 0, 0);
   const double bar = p.rhoA * half * half * half / 3;  // rhoA Int_0^{l/2} x^2 dx
-  n.inertiaAboutNode.diagonal() << p.torsionalInertia * half, p.rhoIy * half + bar,
-      p.rhoIz * half + bar;
+  n.inertiaAboutNode.diagonal() << p.torsionalInertia * half, p.rhoIy * half + bar, p.rhoIz * half + bar;
   return n;
 }
 
@@ -81,8 +80,8 @@ const char* toString(MassRepresentation r) {
 }
 
 MassRepresentation massRepresentationFromString(const std::string& name) {
-  for (auto r : {MassRepresentation::Consistent, MassRepresentation::RowSum,
-                 MassRepresentation::HRZ, MassRepresentation::RigidHalfElements})
+  for (auto r : {MassRepresentation::Consistent, MassRepresentation::RowSum, MassRepresentation::HRZ,
+                 MassRepresentation::RigidHalfElements})
     if (name == toString(r)) return r;
   throw std::invalid_argument("unknown mass representation '" + name +
                               "' (allowed: consistent, row-sum, hrz, rigid-half-elements)");
@@ -141,8 +140,7 @@ Matrix12 calcElementMass(const TimoshenkoElement& e, MassRepresentation r) {
   switch (r) {
     case MassRepresentation::Consistent: return e.calcConsistentMass();
     case MassRepresentation::HRZ: return hrzMass(e);
-    default:
-      return blockDiagonal(calcNodeInertia(e, 0, r).calcBlock(), calcNodeInertia(e, 1, r).calcBlock());
+    default: return blockDiagonal(calcNodeInertia(e, 0, r).calcBlock(), calcNodeInertia(e, 1, r).calcBlock());
   }
 }
 

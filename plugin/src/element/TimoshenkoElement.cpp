@@ -13,15 +13,15 @@ using Row = Eigen::Matrix<double, 1, 12>;
 
 // 4-point Gauss-Legendre on [0, 1]: exact for polynomials of degree 7, more than
 // the degree-6 integrands of the consistent mass matrix.
-constexpr std::array<double, 4> kGaussPoint{0.0694318442029737, 0.3300094782075719,
-                                            0.6699905217924281, 0.9305681557970263};
-constexpr std::array<double, 4> kGaussWeight{0.1739274225687269, 0.3260725774312731,
-                                             0.3260725774312731, 0.1739274225687269};
+constexpr std::array<double, 4> kGaussPoint{0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
+                                            0.9305681557970263};
+constexpr std::array<double, 4> kGaussWeight{0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
+                                             0.1739274225687269};
 
 // Interpolation rows of the six fields and of their strains at one station.
 struct FieldRows {
-  Row u, v, w, alpha, beta, gamma;           // displacements and rotations
-  Row du, dv, dw, dalpha, dbeta, dgamma;     // their s-derivatives
+  Row u, v, w, alpha, beta, gamma;        // displacements and rotations
+  Row du, dv, dw, dalpha, dbeta, dgamma;  // their s-derivatives
 };
 
 FieldRows calcFieldRows(double a, double l, const BeamProperties& p) {
@@ -30,8 +30,7 @@ FieldRows calcFieldRows(double a, double l, const BeamProperties& p) {
   const BendingShape xy = calcBendingShape(a, l, p.calcPhiXY(l));
   const BendingShape xz = calcBendingShape(a, l, p.calcPhiXZ(l));
   FieldRows r;
-  for (Row* row : {&r.u, &r.v, &r.w, &r.alpha, &r.beta, &r.gamma, &r.du, &r.dv, &r.dw,
-                   &r.dalpha, &r.dbeta, &r.dgamma})
+  for (Row* row : {&r.u, &r.v, &r.w, &r.alpha, &r.beta, &r.gamma, &r.du, &r.dv, &r.dw, &r.dalpha, &r.dbeta, &r.dgamma})
     row->setZero();
   for (int k = 0; k < 2; ++k) {
     const int n = k == 0 ? n1 : n2;
@@ -99,8 +98,8 @@ Matrix12 TimoshenkoElement::calcConsistentMass() const {
     const FieldRows r = calcFieldRows(kGaussPoint[g], l, p);
     const double w = kGaussWeight[g] * l;
     M += w * (p.rhoA * (r.u.transpose() * r.u + r.v.transpose() * r.v + r.w.transpose() * r.w) +
-              p.torsionalInertia * r.alpha.transpose() * r.alpha +
-              p.rhoIy * r.beta.transpose() * r.beta + p.rhoIz * r.gamma.transpose() * r.gamma);
+              p.torsionalInertia * r.alpha.transpose() * r.alpha + p.rhoIy * r.beta.transpose() * r.beta +
+              p.rhoIz * r.gamma.transpose() * r.gamma);
   }
   return 0.5 * (M + M.transpose());
 }
@@ -117,8 +116,7 @@ Matrix12 TimoshenkoElement::calcGyroscopic() const {
   return G;
 }
 
-SectionDisplacement TimoshenkoElement::interpolate(double a,
-                                                   const Eigen::Matrix<double, 12, 1>& q) const {
+SectionDisplacement TimoshenkoElement::interpolate(double a, const Eigen::Matrix<double, 12, 1>& q) const {
   const FieldRows r = calcFieldRows(a, length_, properties_);
   return {r.u.dot(q), r.v.dot(q), r.w.dot(q), r.alpha.dot(q), r.beta.dot(q), r.gamma.dot(q)};
 }

@@ -10,8 +10,8 @@ namespace {
 void checkFinite(const Eigen::Matrix2d& A, const char* what, const std::string& where) {
   if (!A.allFinite()) {
     std::ostringstream o;
-    o << where << ": " << what << " must be finite (got [" << A(0, 0) << ", " << A(0, 1) << "; "
-      << A(1, 0) << ", " << A(1, 1) << "])";
+    o << where << ": " << what << " must be finite (got [" << A(0, 0) << ", " << A(0, 1) << "; " << A(1, 0) << ", "
+      << A(1, 1) << "])";
     throw std::invalid_argument(o.str());
   }
 }
@@ -20,15 +20,19 @@ void checkFinite(const Eigen::Matrix2d& A, const char* what, const std::string& 
 
 class Bearing::Impl : public SimTK::Force::Custom::Implementation {
  public:
-  Impl(NodeLink node, SimTK::MobilizedBody housing, SimTK::Transform X_HB, bool toGround,
-       Eigen::Matrix2d K, Eigen::Matrix2d C)
-      : node_(std::move(node)), links_({node_}), housing_(std::move(housing)), X_HB_(X_HB), toGround_(toGround),
-        K_(K), C_(C) {}
+  Impl(NodeLink node, SimTK::MobilizedBody housing, SimTK::Transform X_HB, bool toGround, Eigen::Matrix2d K,
+       Eigen::Matrix2d C)
+      : node_(std::move(node)),
+        links_({node_}),
+        housing_(std::move(housing)),
+        X_HB_(X_HB),
+        toGround_(toGround),
+        K_(K),
+        C_(C) {}
   void realizeTopology(SimTK::State& s) const override { links_.allocate(s); }
 
   // r = p_N - p_Bo in Ground, and the bearing frame's orientation in Ground.
-  void kinematics(const SimTK::State& s, Eigen::Vector2d* d, Eigen::Vector2d* ddot,
-                  SimTK::Vec3* p_GN) const {
+  void kinematics(const SimTK::State& s, Eigen::Vector2d* d, Eigen::Vector2d* ddot, SimTK::Vec3* p_GN) const {
     if (node_.isModal()) {  // a modal shaft's bearings are to Ground (checked at construction)
       const ResolvedNodeLink& n = links_.resolve(s)[0];
       if (d) *d << n.getQ(s.getQ(), Uy), n.getQ(s.getQ(), Uz);
@@ -51,8 +55,8 @@ class Bearing::Impl : public SimTK::Force::Custom::Implementation {
     }
   }
 
-  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
-                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector& mobilityForces) const override {
     Eigen::Vector2d d, dd;
     if (node_.isModal()) {  // to Ground: d = (V, W), forces on the node's dofs (NodeLink.h)
       kinematics(s, &d, &dd, nullptr);
@@ -68,8 +72,7 @@ class Bearing::Impl : public SimTK::Force::Custom::Implementation {
     const SimTK::Rotation R_GB = housing_.getBodyRotation(s) * X_HB_.R();
     const SimTK::Vec3 F_G = R_GB * SimTK::Vec3(0, F(0), F(1));
     node_.body.applyForceToBodyPoint(s, SimTK::Vec3(0), F_G, bodyForces);
-    if (!toGround_)
-      housing_.applyForceToBodyPoint(s, housing_.findStationAtGroundPoint(s, pN), -F_G, bodyForces);
+    if (!toGround_) housing_.applyForceToBodyPoint(s, housing_.findStationAtGroundPoint(s, pN), -F_G, bodyForces);
   }
 
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override {
@@ -93,58 +96,51 @@ class Bearing::Impl : public SimTK::Force::Custom::Implementation {
   bool onNodeCoordinates_ = false;  // built by the Ground constructor: d = (V, W)
 };
 
-Bearing::Bearing(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node,
-                 const Eigen::Matrix2d& K, const Eigen::Matrix2d& C)
+Bearing::Bearing(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node, const Eigen::Matrix2d& K,
+                 const Eigen::Matrix2d& C)
     : SimTK::Force::Custom(forces, [&]() -> Impl* {
-        const std::string where = "bearing at node " + std::to_string(node) + " of shaft '" +
-                                  shaft.getName() + "'";
+        const std::string where = "bearing at node " + std::to_string(node) + " of shaft '" + shaft.getName() + "'";
         checkFinite(K, "stiffness [N/m]", where);
         checkFinite(C, "damping [N s/m]", where);
         if (shaft.getParentIndex() != SimTK::GroundIndex)
-          throw std::invalid_argument(where + ": a bearing to Ground needs a shaft whose parent is "
+          throw std::invalid_argument(where +
+                                      ": a bearing to Ground needs a shaft whose parent is "
                                       "Ground (parent body index " +
-                                      std::to_string(int(shaft.getParentIndex())) +
-                                      "); use the housing constructor");
+                                      std::to_string(int(shaft.getParentIndex())) + "); use the housing constructor");
         if (!shaft.carries(node, Uy) || !shaft.carries(node, Uz))
-          throw std::invalid_argument(where + ": the node (" +
-                                      toString(shaft.getNodeCoordinates(node)) +
+          throw std::invalid_argument(where + ": the node (" + toString(shaft.getNodeCoordinates(node)) +
                                       ") carries no lateral displacement");
-        const SimTK::Transform X_GB =
-            shaft.getX_PS() * SimTK::Transform(SimTK::Vec3(shaft.getStation(node), 0, 0));
-        Impl* impl = new Impl(shaft.getNodeLink(node),
-                              shaft.getNodeLink(node).body.getMatterSubsystem().getGround(), X_GB, true, K, C);
+        const SimTK::Transform X_GB = shaft.getX_PS() * SimTK::Transform(SimTK::Vec3(shaft.getStation(node), 0, 0));
+        Impl* impl = new Impl(shaft.getNodeLink(node), shaft.getNodeLink(node).body.getMatterSubsystem().getGround(),
+                              X_GB, true, K, C);
         impl->onNodeCoordinates_ = true;
         return impl;
       }()) {}
 
 Bearing::Bearing(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node,
-                 const SimTK::MobilizedBody& housing, const SimTK::Transform& X_HB,
-                 const Eigen::Matrix2d& K, const Eigen::Matrix2d& C)
+                 const SimTK::MobilizedBody& housing, const SimTK::Transform& X_HB, const Eigen::Matrix2d& K,
+                 const Eigen::Matrix2d& C)
     : SimTK::Force::Custom(forces, [&]() -> Impl* {
-        const std::string where = "bearing at node " + std::to_string(node) + " of shaft '" +
-                                  shaft.getName() + "'";
+        const std::string where = "bearing at node " + std::to_string(node) + " of shaft '" + shaft.getName() + "'";
         checkFinite(K, "stiffness [N/m]", where);
         checkFinite(C, "damping [N s/m]", where);
         if (!shaft.carries(node, Uy) || !shaft.carries(node, Uz))
-          throw std::invalid_argument(where + ": the node (" +
-                                      toString(shaft.getNodeCoordinates(node)) +
+          throw std::invalid_argument(where + ": the node (" + toString(shaft.getNodeCoordinates(node)) +
                                       ") carries no lateral displacement");
         if (shaft.isModal())
-          throw std::invalid_argument(where + ": a bearing on a modal shaft acts to Ground (use the Ground "
+          throw std::invalid_argument(where +
+                                      ": a bearing on a modal shaft acts to Ground (use the Ground "
                                       "constructor)");
-        return new Impl(shaft.getNodeLink(node), housing, X_HB,
-                        housing.getMobilizedBodyIndex() == SimTK::GroundIndex, K, C);
+        return new Impl(shaft.getNodeLink(node), housing, X_HB, housing.getMobilizedBodyIndex() == SimTK::GroundIndex,
+                        K, C);
       }()) {}
 
-Bearing Bearing::isotropic(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft,
-                           int node, double k, double c) {
-  return Bearing(forces, shaft, node, k * Eigen::Matrix2d::Identity(),
-                 c * Eigen::Matrix2d::Identity());
+Bearing Bearing::isotropic(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node, double k,
+                           double c) {
+  return Bearing(forces, shaft, node, k * Eigen::Matrix2d::Identity(), c * Eigen::Matrix2d::Identity());
 }
 
-const Bearing::Impl& Bearing::getImpl() const {
-  return dynamic_cast<const Impl&>(getImplementation());
-}
+const Bearing::Impl& Bearing::getImpl() const { return dynamic_cast<const Impl&>(getImplementation()); }
 
 const Eigen::Matrix2d& Bearing::getStiffness() const { return getImpl().K_; }
 const Eigen::Matrix2d& Bearing::getDamping() const { return getImpl().C_; }
@@ -161,19 +157,16 @@ Eigen::Vector2d Bearing::calcDeflectionRate(const SimTK::State& s) const {
   return dd;
 }
 
-double Bearing::calcPotentialEnergy(const SimTK::State& s) const {
-  return getImpl().calcPotentialEnergy(s);
-}
+double Bearing::calcPotentialEnergy(const SimTK::State& s) const { return getImpl().calcPotentialEnergy(s); }
 
-double Bearing::calcDissipatedPower(const SimTK::State& s) const {
-  return getImpl().dissipatedPower(s);
-}
+double Bearing::calcDissipatedPower(const SimTK::State& s) const { return getImpl().dissipatedPower(s); }
 
 LinearForceMatrices Bearing::calcLinearMatrices() const {
   const Impl& b = getImpl();
   if (!b.onNodeCoordinates_)
-    throw std::invalid_argument("Bearing::calcLinearMatrices: only a bearing between Ground and a "
-                                "shaft on Ground has matrices on the node's own coordinates");
+    throw std::invalid_argument(
+        "Bearing::calcLinearMatrices: only a bearing between Ground and a "
+        "shaft on Ground has matrices on the node's own coordinates");
   LinearForceMatrices m;
   for (int dof : {static_cast<int>(Uy), static_cast<int>(Uz)})
     m.dofs.push_back({b.node_.body.getMobilizedBodyIndex(), b.node_.mobility[dof], b.node_.sign[dof]});

@@ -22,8 +22,7 @@ void requireFinite(double v, const char* what, const std::string& w) {
 
 }  // namespace
 
-Drive Drive::prescribedSpeed(SimTK::SimbodyMatterSubsystem&, const FlexibleShaft& shaft, int node,
-                             double speed) {
+Drive Drive::prescribedSpeed(SimTK::SimbodyMatterSubsystem&, const FlexibleShaft& shaft, int node, double speed) {
   requireFinite(speed, "speed [rad/s]", where(shaft, node));
   Drive d;
   d.kind_ = Kind::PrescribedSpeed;
@@ -31,13 +30,12 @@ Drive Drive::prescribedSpeed(SimTK::SimbodyMatterSubsystem&, const FlexibleShaft
   d.spin_ = shaft.getMobility(node, Rx);  // throws if the node does not spin
   d.node_ = shaft.getNodeLink(node);
   SimTK::MobilizedBody body = d.node_.body;
-  d.constraint_ = SimTK::Constraint::ConstantSpeed(body, SimTK::MobilizerUIndex(d.spin_.mobility),
-                                                   d.spin_.sign * speed);
+  d.constraint_ =
+      SimTK::Constraint::ConstantSpeed(body, SimTK::MobilizerUIndex(d.spin_.mobility), d.spin_.sign * speed);
   return d;
 }
 
-Drive Drive::constantTorque(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft,
-                            int node, double torque) {
+Drive Drive::constantTorque(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node, double torque) {
   requireFinite(torque, "torque [N m]", where(shaft, node));
   Drive d;
   d.kind_ = Kind::ConstantTorque;
@@ -50,8 +48,7 @@ Drive Drive::constantTorque(SimTK::GeneralForceSubsystem& forces, const Flexible
 }
 
 void Drive::setSpeed(SimTK::State& s, double speed) const {
-  if (kind_ != Kind::PrescribedSpeed)
-    throw std::logic_error("Drive::setSpeed: the drive does not prescribe a speed");
+  if (kind_ != Kind::PrescribedSpeed) throw std::logic_error("Drive::setSpeed: the drive does not prescribe a speed");
   if (!std::isfinite(speed))
     throw std::invalid_argument("Drive::setSpeed: speed must be finite (got " + std::to_string(speed) + ")");
   constraint_.setSpeed(s, spin_.sign * speed);

@@ -14,8 +14,8 @@ std::string fmt(double v) { return detail::formatValue(v); }
 
 void requirePositive(double v, const char* what) {
   if (!(v > 0) || !std::isfinite(v))
-    throw std::invalid_argument(std::string("gear mesh: ") + what + " must be positive and finite (got " +
-                                fmt(v) + ")");
+    throw std::invalid_argument(std::string("gear mesh: ") + what + " must be positive and finite (got " + fmt(v) +
+                                ")");
 }
 
 const int kMeshDofs[3] = {Uy, Uz, Rx};
@@ -28,36 +28,32 @@ void GearMeshParameters::validate() const {
     throw std::invalid_argument("gear mesh: mesh damping c_h [N s/m] must be zero or positive (got " +
                                 fmt(meshDamping) + ")");
   if (!(pressureAngle >= 0 && pressureAngle < M_PI / 2))
-    throw std::invalid_argument("gear mesh: pressure angle must be in [0, pi/2) rad (got " +
-                                fmt(pressureAngle) + " rad)");
+    throw std::invalid_argument("gear mesh: pressure angle must be in [0, pi/2) rad (got " + fmt(pressureAngle) +
+                                " rad)");
   if (!std::isfinite(centreLineAngle))
-    throw std::invalid_argument("gear mesh: centre-line angle must be finite (got " +
-                                fmt(centreLineAngle) + ")");
+    throw std::invalid_argument("gear mesh: centre-line angle must be finite (got " + fmt(centreLineAngle) + ")");
   requirePositive(baseRadius1, "base radius r1 [m]");
   requirePositive(baseRadius2, "base radius r2 [m]");
   if (teeth1 < 1 || teeth2 < 1)
-    throw std::invalid_argument("gear mesh: tooth numbers must be at least 1 (got N1 = " +
-                                std::to_string(teeth1) + ", N2 = " + std::to_string(teeth2) + ")");
+    throw std::invalid_argument("gear mesh: tooth numbers must be at least 1 (got N1 = " + std::to_string(teeth1) +
+                                ", N2 = " + std::to_string(teeth2) + ")");
   const double ratioR = baseRadius1 / baseRadius2, ratioN = double(teeth1) / teeth2;
   if (std::abs(ratioR - ratioN) > kGearRatioTolerance * ratioN)
     throw std::invalid_argument("gear mesh: base radii must be in the ratio of the tooth numbers to within " +
                                 fmt(100 * kGearRatioTolerance) + " % (r1/r2 = " + fmt(ratioR) + ", N1/N2 = " +
                                 fmt(ratioN) + ", off by " + fmt(100 * std::abs(ratioR - ratioN) / ratioN) + " %)");
   if (!std::isfinite(nominalSpeed1))
-    throw std::invalid_argument("gear mesh: nominal speed of gear 1 must be finite (got " +
-                                fmt(nominalSpeed1) + ")");
+    throw std::invalid_argument("gear mesh: nominal speed of gear 1 must be finite (got " + fmt(nominalSpeed1) + ")");
   for (size_t k = 0; k < transmissionError.size(); ++k) {
     const TransmissionErrorHarmonic& h = transmissionError[k];
     if (!std::isfinite(h.order) || !std::isfinite(h.amplitude) || !std::isfinite(h.phase))
       throw std::invalid_argument("gear mesh: transmission-error harmonic " + std::to_string(k) +
-                                  " has a non-finite value (order " + fmt(h.order) + ", amplitude " +
-                                  fmt(h.amplitude) + ", phase " + fmt(h.phase) + ")");
+                                  " has a non-finite value (order " + fmt(h.order) + ", amplitude " + fmt(h.amplitude) +
+                                  ", phase " + fmt(h.phase) + ")");
   }
 }
 
-double GearMeshParameters::calcToothPassingFrequency() const {
-  return teeth1 * std::abs(nominalSpeed1);
-}
+double GearMeshParameters::calcToothPassingFrequency() const { return teeth1 * std::abs(nominalSpeed1); }
 
 Eigen::Vector2d GearMeshParameters::calcLineOfAction() const {
   return {std::sin(pressureAngle - centreLineAngle), std::cos(pressureAngle - centreLineAngle)};
@@ -80,8 +76,7 @@ double GearMeshParameters::calcTransmissionError(double t) const {
 double GearMeshParameters::calcTransmissionErrorRate(double t) const {
   const double w = calcToothPassingFrequency();
   double e = 0;
-  for (const auto& h : transmissionError)
-    e += h.amplitude * h.order * w * std::cos(h.order * w * t + h.phase);
+  for (const auto& h : transmissionError) e += h.amplitude * h.order * w * std::cos(h.order * w * t + h.phase);
   return e;
 }
 
@@ -109,18 +104,12 @@ class GearMesh::Impl : public SimTK::Force::Custom::Implementation {
     }
     return x;
   }
-  double delta(const SimTK::State& s) const {
-    return h_.dot(q(s)) + p_.calcTransmissionError(s.getTime());
-  }
-  double deltaDot(const SimTK::State& s) const {
-    return h_.dot(qdot(s)) + p_.calcTransmissionErrorRate(s.getTime());
-  }
-  double force(const SimTK::State& s) const {
-    return p_.meshStiffness * delta(s) + p_.meshDamping * deltaDot(s);
-  }
+  double delta(const SimTK::State& s) const { return h_.dot(q(s)) + p_.calcTransmissionError(s.getTime()); }
+  double deltaDot(const SimTK::State& s) const { return h_.dot(qdot(s)) + p_.calcTransmissionErrorRate(s.getTime()); }
+  double force(const SimTK::State& s) const { return p_.meshStiffness * delta(s) + p_.meshDamping * deltaDot(s); }
 
-  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
-                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector& mobilityForces) const override {
     const double f = force(s);
     const std::vector<ResolvedNodeLink>& g = links_.resolve(s);
     for (int i = 0; i < 3; ++i) {
@@ -144,41 +133,35 @@ GearMesh::GearMesh(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& sh
                    const FlexibleShaft& shaft2, int node2, const GearMeshParameters& p)
     : SimTK::Force::Custom(forces, [&]() -> Impl* {
         p.validate();
-        const std::string where = "gear mesh between node " + std::to_string(node1) + " of '" +
-                                  shaft1.getName() + "' and node " + std::to_string(node2) +
-                                  " of '" + shaft2.getName() + "'";
+        const std::string where = "gear mesh between node " + std::to_string(node1) + " of '" + shaft1.getName() +
+                                  "' and node " + std::to_string(node2) + " of '" + shaft2.getName() + "'";
         if (shaft1.getParentIndex() != shaft2.getParentIndex())
-          throw std::invalid_argument(where + ": the two shafts must have the same parent body "
-                                      "(parents " + std::to_string(int(shaft1.getParentIndex())) +
-                                      " and " + std::to_string(int(shaft2.getParentIndex())) + ")");
-        const double misalignment =
-            (shaft1.getX_PS().R().asMat33() - shaft2.getX_PS().R().asMat33()).norm();
+          throw std::invalid_argument(where +
+                                      ": the two shafts must have the same parent body "
+                                      "(parents " +
+                                      std::to_string(int(shaft1.getParentIndex())) + " and " +
+                                      std::to_string(int(shaft2.getParentIndex())) + ")");
+        const double misalignment = (shaft1.getX_PS().R().asMat33() - shaft2.getX_PS().R().asMat33()).norm();
         if (misalignment > 1e-12)
-          throw std::invalid_argument(where + ": the shaft frames must have the same orientation "
+          throw std::invalid_argument(where +
+                                      ": the shaft frames must have the same orientation "
                                       "(parallel axes); rotation matrices differ by " +
                                       fmt(misalignment));
         bool any = false;
         for (int d : kMeshDofs) any = any || shaft1.carries(node1, d) || shaft2.carries(node2, d);
-        if (!any)
-          throw std::invalid_argument(where + ": the gear nodes carry none of V, W, phi");
+        if (!any) throw std::invalid_argument(where + ": the gear nodes carry none of V, W, phi");
         return new Impl(shaft1.getNodeLink(node1), shaft2.getNodeLink(node2), p);
       }()) {}
 
-const GearMesh::Impl& GearMesh::getImpl() const {
-  return dynamic_cast<const Impl&>(getImplementation());
-}
+const GearMesh::Impl& GearMesh::getImpl() const { return dynamic_cast<const Impl&>(getImplementation()); }
 
 const GearMeshParameters& GearMesh::getParameters() const { return getImpl().p_; }
 Eigen::Matrix<double, 6, 1> GearMesh::getCoordinates(const SimTK::State& s) const { return getImpl().q(s); }
-Eigen::Matrix<double, 6, 1> GearMesh::getCoordinateRates(const SimTK::State& s) const {
-  return getImpl().qdot(s);
-}
+Eigen::Matrix<double, 6, 1> GearMesh::getCoordinateRates(const SimTK::State& s) const { return getImpl().qdot(s); }
 double GearMesh::calcDeflection(const SimTK::State& s) const { return getImpl().delta(s); }
 double GearMesh::calcDeflectionRate(const SimTK::State& s) const { return getImpl().deltaDot(s); }
 double GearMesh::calcMeshForce(const SimTK::State& s) const { return getImpl().force(s); }
-double GearMesh::calcPotentialEnergy(const SimTK::State& s) const {
-  return getImpl().calcPotentialEnergy(s);
-}
+double GearMesh::calcPotentialEnergy(const SimTK::State& s) const { return getImpl().calcPotentialEnergy(s); }
 double GearMesh::calcDissipatedPower(const SimTK::State& s) const {
   const double dd = getImpl().deltaDot(s);
   return getImpl().p_.meshDamping * dd * dd;

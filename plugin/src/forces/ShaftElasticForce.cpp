@@ -28,8 +28,8 @@ class ShaftElasticForce::Impl : public SimTK::Force::Custom::Implementation {
     return q;
   }
 
-  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
-                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector& mobilityForces) const override {
     const std::vector<ResolvedNodeLink>& nodes = links_.resolve(s);
     for (int e = 0; e < static_cast<int>(K_.size()); ++e) {
       const Eigen::Matrix<double, 12, 1> f = -(K_[e] * elementVector(s, e));
@@ -64,8 +64,7 @@ class ShaftElasticForce::Impl : public SimTK::Force::Custom::Implementation {
       for (int d = 0; d < kDofsPerNode; ++d)
         if (nodes_[i].carries(d)) {
           index[i * kDofsPerNode + d] = static_cast<int>(m.dofs.size());
-          m.dofs.push_back({nodes_[i].body.getMobilizedBodyIndex(), nodes_[i].mobility[d],
-                            nodes_[i].sign[d]});
+          m.dofs.push_back({nodes_[i].body.getMobilizedBodyIndex(), nodes_[i].mobility[d], nodes_[i].sign[d]});
         }
     const int size = static_cast<int>(m.dofs.size());
     m.K = Eigen::MatrixXd::Zero(size, size);
@@ -93,25 +92,20 @@ class ShaftElasticForce::Impl : public SimTK::Force::Custom::Implementation {
   std::string name_;
 };
 
-ShaftElasticForce::ShaftElasticForce(SimTK::GeneralForceSubsystem& forces,
-                                     std::vector<NodeLink> nodes, std::vector<Matrix12> K,
-                                     std::string name)
+ShaftElasticForce::ShaftElasticForce(SimTK::GeneralForceSubsystem& forces, std::vector<NodeLink> nodes,
+                                     std::vector<Matrix12> K, std::string name)
     : SimTK::Force::Custom(forces, [&]() -> Impl* {
         if (nodes.size() < 2 || K.size() + 1 != nodes.size())
-          throw std::invalid_argument("ShaftElasticForce '" + name + "': " +
-                                      std::to_string(nodes.size()) + " nodes need " +
-                                      std::to_string(nodes.empty() ? 0 : nodes.size() - 1) +
-                                      " element stiffness matrices (got " +
-                                      std::to_string(K.size()) + ")");
+          throw std::invalid_argument("ShaftElasticForce '" + name + "': " + std::to_string(nodes.size()) +
+                                      " nodes need " + std::to_string(nodes.empty() ? 0 : nodes.size() - 1) +
+                                      " element stiffness matrices (got " + std::to_string(K.size()) + ")");
         for (size_t e = 0; e < K.size(); ++e)
           for (int n : {static_cast<int>(Rx), kDofsPerNode + Rx})
             for (int j = 0; j < 12; ++j)
               if (j != Rx && j != kDofsPerNode + Rx && (K[e](n, j) != 0 || K[e](j, n) != 0))
-                throw std::invalid_argument(
-                    "ShaftElasticForce '" + name + "': element " + std::to_string(e) +
-                    " couples torsion to dof " + std::to_string(j) +
-                    " (K = " + std::to_string(K[e](n, j)) +
-                    "); the twist form needs uncoupled torsion");
+                throw std::invalid_argument("ShaftElasticForce '" + name + "': element " + std::to_string(e) +
+                                            " couples torsion to dof " + std::to_string(j) + " (K = " +
+                                            std::to_string(K[e](n, j)) + "); the twist form needs uncoupled torsion");
         return new Impl(std::move(nodes), std::move(K), name);
       }()) {}
 
@@ -119,19 +113,14 @@ const ShaftElasticForce::Impl& ShaftElasticForce::getImpl() const {
   return dynamic_cast<const Impl&>(getImplementation());
 }
 
-Eigen::Matrix<double, 12, 1> ShaftElasticForce::calcElementVector(const SimTK::State& s,
-                                                                   int e) const {
+Eigen::Matrix<double, 12, 1> ShaftElasticForce::calcElementVector(const SimTK::State& s, int e) const {
   return getImpl().elementVector(s, e);
 }
 
-double ShaftElasticForce::calcPotentialEnergy(const SimTK::State& s) const {
-  return getImpl().calcPotentialEnergy(s);
-}
+double ShaftElasticForce::calcPotentialEnergy(const SimTK::State& s) const { return getImpl().calcPotentialEnergy(s); }
 
 double ShaftElasticForce::calcDissipatedPower(const SimTK::State&) const { return 0.0; }
 
-LinearForceMatrices ShaftElasticForce::calcLinearMatrices() const {
-  return getImpl().linearMatrices();
-}
+LinearForceMatrices ShaftElasticForce::calcLinearMatrices() const { return getImpl().linearMatrices(); }
 
 }  // namespace flexmech

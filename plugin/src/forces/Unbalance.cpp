@@ -28,7 +28,8 @@ Unbalance::Unbalance(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& 
                      double eccentricity, double phase)
     : SimTK::Force::Custom(forces, [&] {
         const std::string where = "unbalance at node " + std::to_string(node) + " of shaft '" + shaft.getName() + "'";
-        if (!(mass >= 0 && std::isfinite(mass) && eccentricity >= 0 && std::isfinite(eccentricity) && std::isfinite(phase)))
+        if (!(mass >= 0 && std::isfinite(mass) && eccentricity >= 0 && std::isfinite(eccentricity) &&
+              std::isfinite(phase)))
           throw std::invalid_argument(where + ": mass and eccentricity must be finite and >= 0");
         for (int dof : {Uy, Uz, Rx})
           if (!shaft.carries(node, dof))

@@ -6,16 +6,13 @@
 
 namespace flexmech {
 
-const char* toString(RodAngleFormula f) {
-  return f == RodAngleFormula::LawOfSines ? "law-of-sines" : "printed-eq28";
-}
+const char* toString(RodAngleFormula f) { return f == RodAngleFormula::LawOfSines ? "law-of-sines" : "printed-eq28"; }
 
-QuickReturnGeometry::QuickReturnGeometry(double lg, double lc, RodAngleFormula f)
-    : lg_(lg), lc_(lc), formula_(f) {
+QuickReturnGeometry::QuickReturnGeometry(double lg, double lc, RodAngleFormula f) : lg_(lg), lc_(lc), formula_(f) {
   if (!(std::isfinite(lg) && std::isfinite(lc) && lg > 0 && lc > 0)) {
     std::ostringstream o;
-    o << "QuickReturnGeometry: l_g and l_c must be positive and finite (got l_g = " << lg
-      << " m, l_c = " << lc << " m)";
+    o << "QuickReturnGeometry: l_g and l_c must be positive and finite (got l_g = " << lg << " m, l_c = " << lc
+      << " m)";
     throw std::invalid_argument(o.str());
   }
   if (!(lc < lg)) {

@@ -37,8 +37,8 @@ SimTK::MassProperties Crank::calcMassProperties(double l, double m) {
   return SimTK::MassProperties(m, SimTK::Vec3(l / 2, 0, 0), SimTK::Inertia(0, m * l * l / 3, m * l * l / 3));
 }
 
-Crank Crank::welded(SimTK::SimbodyMatterSubsystem&, const SimTK::MobilizedBody& parentIn,
-                    const SimTK::Transform& X_PC, double length, double mass) {
+Crank Crank::welded(SimTK::SimbodyMatterSubsystem&, const SimTK::MobilizedBody& parentIn, const SimTK::Transform& X_PC,
+                    double length, double mass) {
   checkCrank(length, mass);
   Crank c;
   c.length_ = length;
@@ -49,8 +49,8 @@ Crank Crank::welded(SimTK::SimbodyMatterSubsystem&, const SimTK::MobilizedBody& 
   return c;
 }
 
-Crank Crank::driven(SimTK::SimbodyMatterSubsystem&, const SimTK::MobilizedBody& parentIn,
-                    const SimTK::Transform& X_PC, double length, double mass, double speed) {
+Crank Crank::driven(SimTK::SimbodyMatterSubsystem&, const SimTK::MobilizedBody& parentIn, const SimTK::Transform& X_PC,
+                    double length, double mass, double speed) {
   checkCrank(length, mass);
   if (!std::isfinite(speed)) throw std::invalid_argument("Crank: the drive speed must be finite");
   Crank c;
@@ -116,8 +116,10 @@ QuickReturnMechanism::QuickReturnMechanism(SimTK::SimbodyMatterSubsystem& matter
                                            const QuickReturnOptions& o, const SimTK::Transform& X_GO)
     : options_(o), geometry_(o.pivotDistance, o.crankLength, o.formula), X_GO_(X_GO) {
   if (!shaft.isModal())
-    throw std::invalid_argument("QuickReturnMechanism: the station constructor is for a modal shaft; weld the crank "
-                                "to the node body of shaft '" + shaft.getName() + "' instead");
+    throw std::invalid_argument(
+        "QuickReturnMechanism: the station constructor is for a modal shaft; weld the crank "
+        "to the node body of shaft '" +
+        shaft.getName() + "' instead");
   crank_ = Crank::onModalStation(o.crankLength, o.crankMass);
   build(matter, forces, &shaft, node, R_BC);
 }
@@ -201,8 +203,9 @@ double QuickReturnMechanism::calcResidual(const SimTK::State& s) const {
 
 SimTK::Vec3 QuickReturnMechanism::calcPivotForceOnRod(const SimTK::State& s) const {
   if (rod_->isModal())
-    throw std::invalid_argument("QuickReturnMechanism: the pivot reaction of a modal rod is not available (its "
-                                "rocker holds the rod's mass at A; FlexibleRod.h)");
+    throw std::invalid_argument(
+        "QuickReturnMechanism: the pivot reaction of a modal rod is not available (its "
+        "rocker holds the rod's mass at A; FlexibleRod.h)");
   return rod_->getRootBody().findMobilizerReactionOnBodyAtMInGround(s)[1];
 }
 

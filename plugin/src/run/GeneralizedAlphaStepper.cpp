@@ -17,7 +17,8 @@ void GeneralizedAlphaOptions::validate() const {
   };
   if (!(rhoInf >= 0 && rhoInf <= 1)) bad("rho_inf", rhoInf, "in [0, 1]");
   if (!(accuracy > 0 && accuracy < 1)) bad("accuracy", accuracy, "in (0, 1)");
-  if (!(constraintTolerance > 0 && constraintTolerance < 1)) bad("constraint_tolerance", constraintTolerance, "in (0, 1)");
+  if (!(constraintTolerance > 0 && constraintTolerance < 1))
+    bad("constraint_tolerance", constraintTolerance, "in (0, 1)");
   if (newtonIterationLimit < 1) bad("newton_iteration_limit", newtonIterationLimit, "at least 1");
   if (jacobianRefreshSteps < 1) bad("jacobian_refresh_steps", jacobianRefreshSteps, "at least 1");
 }
@@ -109,7 +110,10 @@ void GeneralizedAlphaStepper::formJacobian(SimTK::State& s, double t, const SimT
       for (; c < groups_.size(); ++c) {
         bool free = true;
         for (const int i : pattern_[j])
-          if (used[c][i]) { free = false; break; }
+          if (used[c][i]) {
+            free = false;
+            break;
+          }
         if (free) break;
       }
       if (c == groups_.size()) {
@@ -227,8 +231,8 @@ void GeneralizedAlphaStepper::step(SimTK::State& s, double h, IntegratorStatisti
       if (jacobianFresh_ && jacobianFull_) {
         std::ostringstream out;
         out.precision(9);
-        out << "generalized-alpha: the Newton solve did not converge at t = " << t0 << " s (step h = " << h
-            << " s, " << iterations << " iterations with a fresh Jacobian, limit " << options_.newtonIterationLimit
+        out << "generalized-alpha: the Newton solve did not converge at t = " << t0 << " s (step h = " << h << " s, "
+            << iterations << " iterations with a fresh Jacobian, limit " << options_.newtonIterationLimit
             << "): last correction " << correction << " (relative to the states' scales; tolerance "
             << options_.accuracy << "), residual " << residual
             << " (largest |v_{n+alpha_m} - f|); a smaller fixed_step may help";

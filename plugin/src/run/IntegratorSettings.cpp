@@ -10,9 +10,9 @@
 namespace flexmech {
 
 const std::vector<std::string>& IntegratorSettings::getTypeNames() {
-  static const std::vector<std::string> names{"rk-merson", "rk-feldberg", "rk3",          "rk2",
-                                              "cpodes",    "verlet",      "semi-explicit-euler2",
-                                              "explicit-euler", "rk4-fixed", "generalized-alpha"};
+  static const std::vector<std::string> names{
+      "rk-merson", "rk-feldberg",      "rk3", "rk2", "cpodes", "verlet", "semi-explicit-euler2", "explicit-euler",
+      "rk4-fixed", "generalized-alpha"};
   return names;
 }
 
@@ -44,13 +44,20 @@ void IntegratorSettings::validate() const {
 std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system, const IntegratorSettings& s) {
   s.validate();
   std::unique_ptr<SimTK::Integrator> integ;
-  if (s.type == "rk-merson") integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
-  else if (s.type == "rk-feldberg") integ = std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(system);
-  else if (s.type == "rk3") integ = std::make_unique<SimTK::RungeKutta3Integrator>(system);
-  else if (s.type == "rk2") integ = std::make_unique<SimTK::RungeKutta2Integrator>(system);
-  else if (s.type == "verlet") integ = std::make_unique<SimTK::VerletIntegrator>(system);
-  else if (s.type == "semi-explicit-euler2") integ = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(system);
-  else if (s.type == "explicit-euler") integ = std::make_unique<SimTK::ExplicitEulerIntegrator>(system);
+  if (s.type == "rk-merson")
+    integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+  else if (s.type == "rk-feldberg")
+    integ = std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(system);
+  else if (s.type == "rk3")
+    integ = std::make_unique<SimTK::RungeKutta3Integrator>(system);
+  else if (s.type == "rk2")
+    integ = std::make_unique<SimTK::RungeKutta2Integrator>(system);
+  else if (s.type == "verlet")
+    integ = std::make_unique<SimTK::VerletIntegrator>(system);
+  else if (s.type == "semi-explicit-euler2")
+    integ = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(system);
+  else if (s.type == "explicit-euler")
+    integ = std::make_unique<SimTK::ExplicitEulerIntegrator>(system);
   else if (s.type == "cpodes") {
     auto cp = std::make_unique<SimTK::CPodesIntegrator>(system, SimTK::CPodes::BDF, SimTK::CPodes::Newton);
     if (s.orderLimit > 0) cp->setOrderLimit(s.orderLimit);

@@ -20,23 +20,24 @@ SimTK::Vec3 PolylineDecorations::calcDrawnPoint(const SimTK::State& state, const
   const SimTK::MobilizedBody& parent = body.getParentMobilizedBody();
   const SimTK::Transform& X_GP = parent.getBodyTransform(state);
   const SimTK::Transform X_PB0 = body.getInboardFrame(state) * ~body.getOutboardFrame(state);
-  const SimTK::Vec3 p_P = ~X_GP * p_GP;  // the point in the parent frame, now
+  const SimTK::Vec3 p_P = ~X_GP * p_GP;   // the point in the parent frame, now
   const SimTK::Vec3 p_P0 = X_PB0 * p_BP;  // and in the undeformed pose
   return X_GP * (p_P0 + magnification_ * (p_P - p_P0));
 }
 
 void PolylineDecorations::generateDecorations(const SimTK::State& state,
                                               SimTK::Array_<SimTK::DecorativeGeometry>& geometry) {
-  static const SimTK::Vec3 palette[] = {SimTK::Blue, SimTK::Red, SimTK::Green, SimTK::Orange, SimTK::Purple,
-                                        SimTK::Cyan};
+  static const SimTK::Vec3 palette[] = {SimTK::Blue,   SimTK::Red,    SimTK::Green,
+                                        SimTK::Orange, SimTK::Purple, SimTK::Cyan};
   int colour = 0;
   for (const BodyPolyline& line : lines_) {
     const SimTK::Vec3 rgb = palette[colour++ % 6];
     SimTK::Vec3 previous;
     for (std::size_t k = 0; k < line.points.size(); ++k) {
       const auto& [body, p_BP] = line.points[k];
-      const SimTK::Vec3 p = line.elastic ? body.findStationLocationInGround(state, line.calcPointInBody(state, k, magnification_))
-                                         : calcDrawnPoint(state, body, p_BP, line.deformable);
+      const SimTK::Vec3 p =
+          line.elastic ? body.findStationLocationInGround(state, line.calcPointInBody(state, k, magnification_))
+                       : calcDrawnPoint(state, body, p_BP, line.deformable);
       geometry.push_back(SimTK::DecorativeSphere(0.004).setTransform(p).setColor(rgb));
       if (k > 0) geometry.push_back(SimTK::DecorativeLine(previous, p).setColor(rgb).setLineThickness(3));
       previous = p;

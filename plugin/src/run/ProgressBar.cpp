@@ -11,7 +11,10 @@ ProgressBar::ProgressBar(double endTime, std::FILE* stream)
     : ProgressBar(endTime, stream, stream && isatty(fileno(stream))) {}
 
 ProgressBar::ProgressBar(double endTime, std::FILE* stream, bool enabled)
-    : endTime_(endTime), stream_(stream), enabled_(enabled && stream), start_(std::chrono::steady_clock::now()),
+    : endTime_(endTime),
+      stream_(stream),
+      enabled_(enabled && stream),
+      start_(std::chrono::steady_clock::now()),
       lastDraw_(start_) {}
 
 std::string ProgressBar::formatLine(double t, double wall) const {
@@ -26,8 +29,8 @@ std::string ProgressBar::formatLine(double t, double wall) const {
     std::snprintf(eta, sizeof eta, "%ld:%02ld", left / 60, left % 60);
   }
   char line[160];
-  std::snprintf(line, sizeof line, "[%s] %3.0f%%  t = %.4g / %.4g s  %.3g sim-s/s  ETA %s", bar.c_str(),
-                100 * fraction, t, endTime_, rate, eta);
+  std::snprintf(line, sizeof line, "[%s] %3.0f%%  t = %.4g / %.4g s  %.3g sim-s/s  ETA %s", bar.c_str(), 100 * fraction,
+                t, endTime_, rate, eta);
   return line;
 }
 

@@ -203,7 +203,9 @@ RunResult runSimulation(const SimTK::MultibodySystem& system, const SimTK::State
       result.failure = "interrupted by the caller " + at(current->getTime());
     else
       result.failure = "interrupted by signal " + std::to_string(*settings.interrupt) + " (" +
-                       (*settings.interrupt == SIGTERM ? "SIGTERM" : *settings.interrupt == SIGINT ? "SIGINT" : "signal") +
+                       (*settings.interrupt == SIGTERM  ? "SIGTERM"
+                        : *settings.interrupt == SIGINT ? "SIGINT"
+                                                        : "signal") +
                        ") " + at(current->getTime());
     return true;
   };
@@ -222,8 +224,10 @@ RunResult runSimulation(const SimTK::MultibodySystem& system, const SimTK::State
           const double span = target - s.getTime();
           const long n = std::max(1L, static_cast<long>(std::ceil(span / settings.integrator.fixedStep - 1e-9)));
           for (long i = 0; i < n && !(i % kCpuCheckSteps == 0 && overCpuLimit()); ++i) {
-            if (alpha) alpha->step(s, span / n, result.statistics);
-            else stepRk4(system, s, span / n, settings.integrator.constraintTolerance, result.statistics);
+            if (alpha)
+              alpha->step(s, span / n, result.statistics);
+            else
+              stepRk4(system, s, span / n, settings.integrator.constraintTolerance, result.statistics);
           }
         }
       }

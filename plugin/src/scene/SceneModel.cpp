@@ -40,15 +40,17 @@ void checkProbeName(const SceneTable& t, const std::string& name) {
   if (name == "time_s") throw t.makeError("name", "'time_s' is the time column's name; choose another");
   for (const char c : name)
     if (c == ',' || c == '"' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-      throw t.makeError("name", "must not contain commas, quotes, line breaks or control characters (it is a "
-                                "CSV column's name)");
+      throw t.makeError("name",
+                        "must not contain commas, quotes, line breaks or control characters (it is a "
+                        "CSV column's name)");
 }
 
 // A whole-number key bounded by the limits the scene format states.
 int getBoundedInteger(const SceneTable& t, const std::string& key, int minimum, int maximum, const std::string& why) {
   const int n = t.getInteger(key, minimum);
   if (n > maximum)
-    throw t.makeError(key, "must be at most " + std::to_string(maximum) + " (got " + std::to_string(n) + "; " + why + ")");
+    throw t.makeError(key,
+                      "must be at most " + std::to_string(maximum) + " (got " + std::to_string(n) + "; " + why + ")");
   return n;
 }
 
@@ -67,8 +69,7 @@ double getSpeed(const SceneTable& t, const std::string& key, double fallback) {
 // the deflections (micrometres) need.
 double getLength(const SceneTable& t, const std::string& key) {
   const double x = t.getPositive(key);
-  if (x > kMaxLength)
-    throw t.makeError(key, "must be at most " + format(kMaxLength) + " m (got " + format(x) + " m)");
+  if (x > kMaxLength) throw t.makeError(key, "must be at most " + format(kMaxLength) + " m (got " + format(x) + " m)");
   return x;
 }
 
@@ -92,17 +93,19 @@ auto withContext(const SceneTable& table, const std::string& key, F&& f) -> decl
 // Sizes that would overflow the row count, leave a step unused or never end.
 void checkRunSize(const SceneTable& integrator, const SceneTable& run, const RunSettings& r) {
   if (r.duration > kMaxDuration)
-    throw run.makeError("duration", "must be at most " + format(kMaxDuration) + " s (got " + format(r.duration) + " s)");
+    throw run.makeError("duration",
+                        "must be at most " + format(kMaxDuration) + " s (got " + format(r.duration) + " s)");
   const double rows = r.duration / r.outputInterval;
   if (!(rows <= kMaxRows))
     throw run.makeError("output_interval", "gives " + format(rows) + " rows over the duration (" + format(r.duration) +
-                                               " s); at most " + format(kMaxRows) + " rows: output_interval >= " +
-                                               format(r.duration / kMaxRows) + " s");
+                                               " s); at most " + format(kMaxRows) +
+                                               " rows: output_interval >= " + format(r.duration / kMaxRows) + " s");
   const IntegratorSettings& i = r.integrator;
   for (const auto& [key, step] : {std::pair<const char*, double>{"fixed_step", i.fixedStep}, {"max_step", i.maxStep}}) {
     if (step > 0 && r.duration / step > kMaxSteps)
       throw integrator.makeError(key, "gives " + format(r.duration / step) + " steps over the duration; at most " +
-                                          format(kMaxSteps) + ": " + key + " >= " + format(r.duration / kMaxSteps) + " s");
+                                          format(kMaxSteps) + ": " + key + " >= " + format(r.duration / kMaxSteps) +
+                                          " s");
   }
 }
 
@@ -140,9 +143,8 @@ CrossSection readSection(const SceneTable& t, const std::string& name, double nu
     });
   } else if (shape == "rectangle") {
     t.requireOnly(keysOf("sections.NAME", shape));
-    s = withContext(t, "width", [&] {
-      return CrossSection::rectangle(t.getPositive("width"), t.getPositive("height"), nu, name);
-    });
+    s = withContext(t, "width",
+                    [&] { return CrossSection::rectangle(t.getPositive("width"), t.getPositive("height"), nu, name); });
   } else {
     t.requireOnly(keysOf("sections.NAME", shape));
     if (!t.has("shear_factor")) throw t.makeError("shear_factor", "missing (a general section has no default)");
@@ -215,8 +217,8 @@ int SceneModel::findNode(const SceneTable& t, int shaft, const std::string& key)
     stations += (n ? ", " : "") + format(s.getStation(n));
   }
   const bool outside = x < s.getStation(0) || x > s.getStation(s.getNumNodes() - 1);
-  throw t.makeError(key, "station " + format(x) + " m " + (outside ? "lies outside" : "is not a node of") +
-                             " shaft '" + shafts_[shaft].name + "' (nodes at " + stations + " m)");
+  throw t.makeError(key, "station " + format(x) + " m " + (outside ? "lies outside" : "is not a node of") + " shaft '" +
+                             shafts_[shaft].name + "' (nodes at " + stations + " m)");
 }
 
 SceneModel::SceneModel(const SceneDocument& document, ScenePurpose purpose)
@@ -250,15 +252,17 @@ SceneModel::SceneModel(const SceneDocument& document, ScenePurpose purpose)
     if (integrator.getNumber(key, 0.5) >= 1) throw integrator.makeError(key, "must be below 1 (a relative tolerance)");
   // Tighter than a few ulps of a double cannot be met: the step shrinks without end.
   if (integ.accuracy < kMinAccuracy)
-    throw integrator.makeError("accuracy", "must be at least " + format(kMinAccuracy) + " (got " + format(integ.accuracy) +
-                                               "; a double holds about 16 digits)");
+    throw integrator.makeError("accuracy", "must be at least " + format(kMinAccuracy) + " (got " +
+                                               format(integ.accuracy) + "; a double holds about 16 digits)");
   if (integ.constraintTolerance < kMinConstraintTolerance)
-    throw integrator.makeError("constraint_tolerance", "must be at least " + format(kMinConstraintTolerance) + " (got " +
-                                                           format(integ.constraintTolerance) + "; a double holds about 16 digits)");
+    throw integrator.makeError("constraint_tolerance", "must be at least " + format(kMinConstraintTolerance) +
+                                                           " (got " + format(integ.constraintTolerance) +
+                                                           "; a double holds about 16 digits)");
   integ.fixedStep = integrator.getNonNegative("fixed_step", 0);
   integ.maxStep = integrator.getNonNegative("max_step", 0);
   integ.orderLimit = integrator.getInteger("order_limit", 0, 0);
-  if (integ.orderLimit > 5) throw integrator.makeError("order_limit", "must be 1 to 5 (got " + std::to_string(integ.orderLimit) + ")");
+  if (integ.orderLimit > 5)
+    throw integrator.makeError("order_limit", "must be 1 to 5 (got " + std::to_string(integ.orderLimit) + ")");
   if (integ.orderLimit > 0 && integ.type != "cpodes")
     throw integrator.makeError("order_limit", "applies to type 'cpodes' only (type is '" + integ.type + "')");
   if (integ.isHandRolledRk4() && integ.fixedStep <= 0)
@@ -270,8 +274,8 @@ SceneModel::SceneModel(const SceneDocument& document, ScenePurpose purpose)
   const double rhoDefault = IntegratorSettings().rhoInf;
   integ.rhoInf = integrator.getNumber("rho_inf", rhoDefault);
   if (!(integ.rhoInf >= 0 && integ.rhoInf <= 1))
-    throw integrator.makeError("rho_inf", "must be in [0, 1] (the spectral radius at infinite step; got " +
-                                              format(integ.rhoInf) + ")");
+    throw integrator.makeError(
+        "rho_inf", "must be in [0, 1] (the spectral radius at infinite step; got " + format(integ.rhoInf) + ")");
   if (integ.rhoInf != rhoDefault && !integ.isGeneralizedAlpha())
     throw integrator.makeError("rho_inf", "applies to type 'generalized-alpha' only (type is '" + integ.type + "')");
   withContext(integrator, "type", [&] { integ.validate(); });
@@ -295,9 +299,8 @@ SceneModel::SceneModel(const SceneDocument& document, ScenePurpose purpose)
   }
   makeInitialState();
   if (mechanism_) {
-    mechanismModes_ = mechanism_->getCrank().isDriven()
-                          ? std::make_unique<CoupledModalAnalysis>(system_, *mechanism_)
-                          : std::make_unique<CoupledModalAnalysis>(*rotor_, *mechanism_);
+    mechanismModes_ = mechanism_->getCrank().isDriven() ? std::make_unique<CoupledModalAnalysis>(system_, *mechanism_)
+                                                        : std::make_unique<CoupledModalAnalysis>(*rotor_, *mechanism_);
   }
   buildProbes(root);
   // Last, so that every table the builders read is checked first, in their order
@@ -356,11 +359,13 @@ void SceneModel::buildShafts(const SceneTable& root) {
                                         std::to_string(stations.size()) + ")");
     for (const double x : stations)
       if (std::abs(x) > kMaxLength)
-        throw t.makeError("stations", "stations must lie within +-" + format(kMaxLength) + " m (got " + format(x) + " m)");
+        throw t.makeError("stations",
+                          "stations must lie within +-" + format(kMaxLength) + " m (got " + format(x) + " m)");
     // Both would leave one of them silently unused.
     if (t.has("section") && t.has("sections"))
-      throw t.makeError("section", "give either section (one for every element) or sections (one per element), "
-                                   "not both");
+      throw t.makeError("section",
+                        "give either section (one for every element) or sections (one per element), "
+                        "not both");
     std::vector<std::string> sectionNames;
     if (t.has("sections")) {
       const toml::value& list = t.getValue().as_table().at("sections");
@@ -383,23 +388,26 @@ void SceneModel::buildShafts(const SceneTable& root) {
     d.name = entry.name;
     d.stations = stations;
     for (const std::string& sn : sectionNames) {
-      if (!sections.has(sn)) throw t.makeError(t.has("sections") ? "sections" : "section", "no section named '" + sn + "'");
+      if (!sections.has(sn))
+        throw t.makeError(t.has("sections") ? "sections" : "section", "no section named '" + sn + "'");
       const CrossSection cs = readSection(sections.getTable(sn), sn, material.calcPoissonRatio());
-      d.elements.push_back(withContext(sections.getTable(sn), "shape", [&] { return BeamProperties::from(material, cs, theory); }));
+      d.elements.push_back(
+          withContext(sections.getTable(sn), "shape", [&] { return BeamProperties::from(material, cs, theory); }));
     }
     const std::string coords = t.getChoice("coordinates", choicesOf("shafts[]", "coordinates"), "paper5");
-    d.coordinates = coords == "paper5"  ? NodeCoordinates::Paper5
-                    : coords == "full6" ? NodeCoordinates::Full6
+    d.coordinates = coords == "paper5"    ? NodeCoordinates::Paper5
+                    : coords == "full6"   ? NodeCoordinates::Full6
                     : coords == "lateral" ? NodeCoordinates::LateralOnly
                                           : NodeCoordinates::TorsionOnly;
-    d.mass = massRepresentationFromString(
-        t.getChoice("mass", choicesOf("shafts[]", "mass"), toString(kDefaultNodeMass)));
+    d.mass =
+        massRepresentationFromString(t.getChoice("mass", choicesOf("shafts[]", "mass"), toString(kDefaultNodeMass)));
     readRepresentation(t, d.representation, d.modal);
     d.modal.scaleStaticCorrections = purpose_ == ScenePurpose::TimeRun;
     withContext(t, "stations", [&] { d.validate(); });
     if (t.has("origin")) {
       const std::vector<double> o = t.getNumbers("origin");
-      if (o.size() != 3) throw t.makeError("origin", "must be [x, y, z] (got " + std::to_string(o.size()) + " numbers)");
+      if (o.size() != 3)
+        throw t.makeError("origin", "must be [x, y, z] (got " + std::to_string(o.size()) + " numbers)");
       for (const double x : o)
         if (std::abs(x) > kMaxLength)
           throw t.makeError("origin", "must lie within +-" + format(kMaxLength) + " m (got " + format(x) + " m)");
@@ -454,17 +462,18 @@ void SceneModel::buildShafts(const SceneTable& root) {
     const double theta = g.getNumber("centre_line_angle_deg", 0) * kDeg;
     const double distance = (g1.getPositive("base_radius") + g2.getPositive("base_radius")) / std::cos(phiP);
     const SimTK::Vec3 offset(0, distance * std::cos(theta), distance * std::sin(theta));
-    if (!shafts_[a].placed) throw g1.makeError("shaft", "shaft '" + shafts_[a].name + "' must be placed before its partner");
+    if (!shafts_[a].placed)
+      throw g1.makeError("shaft", "shaft '" + shafts_[a].name + "' must be placed before its partner");
     if (!shafts_[b].placed) {
       shafts_[b].origin = shafts_[a].origin + offset;
       shafts_[b].placed = true;
     } else {
       const SimTK::Vec3 actual = shafts_[b].origin - shafts_[a].origin;
       if ((actual - offset).norm() > 1e-6 * distance)
-        throw g.makeError("gear2", "the gears do not fit their centre distance: shaft '" + shafts_[b].name +
-                                       "' sits " + format(std::hypot(actual[1], actual[2])) + " m from '" +
-                                       shafts_[a].name + "' but the base radii and pressure angle need " +
-                                       format(distance) + " m along the centre line");
+        throw g.makeError("gear2", "the gears do not fit their centre distance: shaft '" + shafts_[b].name + "' sits " +
+                                       format(std::hypot(actual[1], actual[2])) + " m from '" + shafts_[a].name +
+                                       "' but the base radii and pressure angle need " + format(distance) +
+                                       " m along the centre line");
     }
   }
   markModalInterfaces(root, descriptions);
@@ -520,7 +529,8 @@ void SceneModel::markModalInterfaces(const SceneTable& root, std::vector<ShaftDe
   // (polar m l_c^2/3 about the axis; diametral m l_c^2/6, the mean of its 0 and
   // m l_c^2/3 about the two transverse axes: the crank's small departure from
   // axisymmetry is neglected) plus its unbalance (buildMechanism).
-  if (const auto m = root.findTable("mechanism"); m && m->has("crank") && m->getValue().as_table().at("crank").is_table()) {
+  if (const auto m = root.findTable("mechanism");
+      m && m->has("crank") && m->getValue().as_table().at("crank").is_table()) {
     const SceneTable crank = m->getTable("crank");
     if (locate(crank, shaft, node) && shaft->representation == BeamRepresentation::Modal) {
       shaft->modalInterfaceNodes.push_back(node);
@@ -571,16 +581,13 @@ void SceneModel::buildBearings(const SceneTable& root) {
     Eigen::Matrix2d K, C;
     K << kyy, kyz, kzy, kzz;
     C << cyy, cyz, czy, czz;
-    bearings_.push_back(withContext(t, "station", [&] {
-      return Bearing(forces_, *shafts_[shaft].shaft, node, K, C);
-    }));
+    bearings_.push_back(withContext(t, "station", [&] { return Bearing(forces_, *shafts_[shaft].shaft, node, K, C); }));
   }
 }
 
 void SceneModel::buildGearPairs(const SceneTable& root) {
   const auto pairs = root.getTableArray("gear_pairs");
-  for (const SceneTable& g : pairs)
-    g.requireOnly(keysOf("gear_pairs[]"));
+  for (const SceneTable& g : pairs) g.requireOnly(keysOf("gear_pairs[]"));
   // Speed ratios: the drive's shaft turns at the nominal speed; each mesh maps
   // Omega2 = -(r1/r2) Omega1. Shafts not geared to the drive's start at rest.
   for (auto& s : shafts_) s.speedRatio = 0;
@@ -594,9 +601,16 @@ void SceneModel::buildGearPairs(const SceneTable& root) {
     for (const SceneTable& g : pairs) {
       const int a = findShaft(g.getTable("gear1"), "shaft"), b = findShaft(g.getTable("gear2"), "shaft");
       // The ratio the mesh's kinematics hold (r1/r2; N1/N2 within kGearRatioTolerance, GearMesh checks it).
-      const double r1 = getLength(g.getTable("gear1"), "base_radius"), r2 = getLength(g.getTable("gear2"), "base_radius");
-      if (done[a] && !done[b]) { shafts_[b].speedRatio = -shafts_[a].speedRatio * r1 / r2; done[b] = true; }
-      if (done[b] && !done[a]) { shafts_[a].speedRatio = -shafts_[b].speedRatio * r2 / r1; done[a] = true; }
+      const double r1 = getLength(g.getTable("gear1"), "base_radius"),
+                   r2 = getLength(g.getTable("gear2"), "base_radius");
+      if (done[a] && !done[b]) {
+        shafts_[b].speedRatio = -shafts_[a].speedRatio * r1 / r2;
+        done[b] = true;
+      }
+      if (done[b] && !done[a]) {
+        shafts_[a].speedRatio = -shafts_[b].speedRatio * r2 / r1;
+        done[a] = true;
+      }
     }
   speed_ = 0;
   if (const auto drive = root.findTable("drive")) speed_ = getSpeed(*drive, "speed", 0);
@@ -627,9 +641,8 @@ void SceneModel::buildGearPairs(const SceneTable& root) {
       p.transmissionError.push_back({order, h.getNonNegative("amplitude"), h.getNumber("phase_deg", 0) * kDeg});
     }
     const int n1 = findNode(g1, a, "station"), n2 = findNode(g2, b, "station");
-    meshes_.push_back(withContext(g, "gear2", [&] {
-      return GearMesh(forces_, *shafts_[a].shaft, n1, *shafts_[b].shaft, n2, p);
-    }));
+    meshes_.push_back(
+        withContext(g, "gear2", [&] { return GearMesh(forces_, *shafts_[a].shaft, n1, *shafts_[b].shaft, n2, p); }));
   }
 }
 
@@ -686,14 +699,18 @@ void SceneModel::buildMechanism(const SceneTable& root) {
   o.crankLength = getLength(crank, "length");
   o.crankMass = crank.getPositive("mass");
   if (!(o.crankLength < o.pivotDistance))
-    throw crank.makeError("length", "the crank (" + format(o.crankLength) + " m) must be shorter than the pivot "
-                                    "distance l_g (" + format(o.pivotDistance) + " m)");
+    throw crank.makeError("length", "the crank (" + format(o.crankLength) +
+                                        " m) must be shorter than the pivot "
+                                        "distance l_g (" +
+                                        format(o.pivotDistance) + " m)");
   const SceneTable rod = m->getTable("rod");
   rod.requireOnly(keysOf("mechanism.rod"));
   const double L = getLength(rod, "length");
   if (!(L > o.pivotDistance + o.crankLength))
-    throw rod.makeError("length", "the rod (" + format(L) + " m) must reach past the joint's farthest station "
-                                  "l_g + l_c = " + format(o.pivotDistance + o.crankLength) + " m");
+    throw rod.makeError("length", "the rod (" + format(L) +
+                                      " m) must reach past the joint's farthest station "
+                                      "l_g + l_c = " +
+                                      format(o.pivotDistance + o.crankLength) + " m");
   const std::map<std::string, Material> materials = readMaterials(root);
   const std::string materialName = rod.getString("material");
   if (!materials.count(materialName))
@@ -719,7 +736,8 @@ void SceneModel::buildMechanism(const SceneTable& root) {
                                              : std::vector<NodeInertia>{};
   for (size_t i = 0; i < nodes.size(); ++i)
     if (const std::string why = describeNonRigidInertia(nodes[i]); !why.empty())
-      throw rod.makeError("mass", "rod node " + std::to_string(i) + " with mass '" + toString(o.rod.mass) + "': " + why +
+      throw rod.makeError("mass", "rod node " + std::to_string(i) + " with mass '" + toString(o.rod.mass) +
+                                      "': " + why +
                                       "; use 'rigid-half-elements' (always a rigid body's inertia) or fewer elements");
   if (coupled) {
     const int shaft = findShaft(crank, "shaft");
@@ -749,7 +767,8 @@ void SceneModel::buildMechanism(const SceneTable& root) {
     SimTK::Vec3 origin(0);
     if (crank.has("origin")) {
       const std::vector<double> v = crank.getNumbers("origin");
-      if (v.size() != 3) throw crank.makeError("origin", "must be [x, y, z] (got " + std::to_string(v.size()) + " numbers)");
+      if (v.size() != 3)
+        throw crank.makeError("origin", "must be [x, y, z] (got " + std::to_string(v.size()) + " numbers)");
       for (const double x : v)
         if (std::abs(x) > kMaxLength)
           throw crank.makeError("origin", "must lie within +-" + format(kMaxLength) + " m (got " + format(x) + " m)");
@@ -781,9 +800,12 @@ void SceneModel::buildUnbalances(const SceneTable& root) {
       if (!s.carries(node, dof))
         throw t.makeError("station", "node " + std::to_string(node) + " of shaft '" + shafts_[shaft].name +
                                          "' does not carry " +
-                                         (dof == Uy ? "V (uy)" : dof == Uz ? "W (uz)" : "the spin (rx)") +
+                                         (dof == Uy   ? "V (uy)"
+                                          : dof == Uz ? "W (uz)"
+                                                      : "the spin (rx)") +
                                          " (an unbalance needs V, W and the spin: coordinates 'paper5' or 'full6')");
-    unbalances_.push_back(withContext(t, "station", [&] { return Unbalance(forces_, s, node, mass, eccentricity, phase); }));
+    unbalances_.push_back(
+        withContext(t, "station", [&] { return Unbalance(forces_, s, node, mass, eccentricity, phase); }));
     unbalanceLoads_.push_back({shaft, node, mass * eccentricity, phase});
   }
 }
@@ -798,13 +820,15 @@ void SceneModel::buildGravity(const SceneTable& root) {
   if (!t) return;
   t->requireOnly(keysOf("gravity"));
   const std::vector<double> g = t->getNumbers("g");
-  if (g.size() != 3) throw t->makeError("g", "must be [gx, gy, gz] in m/s^2 (got " + std::to_string(g.size()) + " numbers)");
+  if (g.size() != 3)
+    throw t->makeError("g", "must be [gx, gy, gz] in m/s^2 (got " + std::to_string(g.size()) + " numbers)");
   for (const double x : g)
     if (!std::isfinite(x)) throw t->makeError("g", "must be finite numbers");
   auto refuseModal = [&](const std::string& body) {
-    throw t->makeError("g", body + " is modal: its carrier bodies are unit-mass stand-ins (ModalCarriers.h), so "
-                                   "Simbody's gravity would not load it by its mass distribution; gravity needs "
-                                   "representation = \"nodes\" on every shaft and the rod");
+    throw t->makeError("g", body +
+                                " is modal: its carrier bodies are unit-mass stand-ins (ModalCarriers.h), so "
+                                "Simbody's gravity would not load it by its mass distribution; gravity needs "
+                                "representation = \"nodes\" on every shaft and the rod");
   };
   for (const ShaftEntry& e : shafts_)
     if (e.shaft->isModal()) refuseModal("shaft '" + e.name + "'");
@@ -847,8 +871,9 @@ std::vector<VtkSeriesWriter::Polyline> SceneModel::getPolylines() const {
     lines.push_back(std::move(line));
     const Crank& crank = mechanism_->getCrank();
     if (crank.hasBody())
-      lines.push_back({"crank", {{crank.getBody(), SimTK::Vec3(0)},
-                                 {crank.getBody(), SimTK::Vec3(mechanism_->getOptions().crankLength, 0, 0)}},
+      lines.push_back({"crank",
+                       {{crank.getBody(), SimTK::Vec3(0)},
+                        {crank.getBody(), SimTK::Vec3(mechanism_->getOptions().crankLength, 0, 0)}},
                        /*deformable=*/false});
   }
   return lines;
@@ -868,8 +893,13 @@ void SceneModel::buildProbes(const SceneTable& root) {
       const std::string dof = t.getChoice("dof", choicesOf("probes[]", kind, "dof"));
       const bool rate = t.getBool("rate", false);
       const FlexibleShaft* s = shafts_[shaft].shaft.get();
-      const int d = dof == "alpha" ? Rx : (dof == "ux" ? Ux : dof == "uy" ? Uy : dof == "uz" ? Uz
-                                                                : dof == "rx" ? Rx : dof == "ry" ? Ry : Rz);
+      const int d = dof == "alpha" ? Rx
+                                   : (dof == "ux"   ? Ux
+                                      : dof == "uy" ? Uy
+                                      : dof == "uz" ? Uz
+                                      : dof == "rx" ? Rx
+                                      : dof == "ry" ? Ry
+                                                    : Rz);
       if (!s->carries(node, d)) throw t.makeError("dof", "the node does not carry '" + dof + "'");
       const double spin = speed_ * shafts_[shaft].speedRatio;
       const double phase0 = s->getNodeDisplacement(initial_, node, Rx);
@@ -877,22 +907,21 @@ void SceneModel::buildProbes(const SceneTable& root) {
       probe.name = shafts_[shaft].name + "_n" + std::to_string(node) + "_" + dof + (rate ? "_rate" : "") +
                    (translation ? (rate ? "_m_per_s" : "_m") : (rate ? "_rad_per_s" : "_rad"));
       if (dof == "alpha")  // torsion on top of the nominal spin
-        probe.evaluate = rate ? Eval(
-                                    [s, node, spin](const SimTK::State& st) { return s->getNodeVelocity(st, node, Rx) - spin; })
-                              : [s, node, spin, phase0](const SimTK::State& st) {
-                                  return s->getNodeDisplacement(st, node, Rx) - phase0 - spin * st.getTime();
-                                };
+        probe.evaluate =
+            rate ? Eval([s, node, spin](const SimTK::State& st) { return s->getNodeVelocity(st, node, Rx) - spin; })
+                 : [s, node, spin, phase0](const SimTK::State& st) {
+                     return s->getNodeDisplacement(st, node, Rx) - phase0 - spin * st.getTime();
+                   };
       else
-        probe.evaluate = rate ? Eval(
-                                    [s, node, d](const SimTK::State& st) { return s->getNodeVelocity(st, node, d); })
-                              : Eval([s, node, d](const SimTK::State& st) { return s->getNodeDisplacement(st, node, d); });
+        probe.evaluate =
+            rate ? Eval([s, node, d](const SimTK::State& st) { return s->getNodeVelocity(st, node, d); })
+                 : Eval([s, node, d](const SimTK::State& st) { return s->getNodeDisplacement(st, node, d); });
     } else if (kind == "energy") {
       t.requireOnly(keysOf("probes[]", kind));
       const std::string q = t.getChoice("quantity", choicesOf("probes[]", kind, "quantity"), "total");
       probe.name = q + "_energy_J";
       const SimTK::MultibodySystem* sys = &system_;
-      probe.evaluate = q == "total"     ? Eval(
-                                              [sys](const SimTK::State& st) { return sys->calcEnergy(st); })
+      probe.evaluate = q == "total"     ? Eval([sys](const SimTK::State& st) { return sys->calcEnergy(st); })
                        : q == "kinetic" ? Eval([sys](const SimTK::State& st) { return sys->calcKineticEnergy(st); })
                                         : Eval([sys](const SimTK::State& st) { return sys->calcPotentialEnergy(st); });
     } else if (kind == "drive") {
@@ -901,8 +930,7 @@ void SceneModel::buildProbes(const SceneTable& root) {
       const std::string q = t.getChoice("quantity", choicesOf("probes[]", kind, "quantity"));
       probe.name = "drive_" + q + (q == "torque" ? "_N_m" : "_W");
       const Drive* d = &drive_;
-      probe.evaluate = q == "torque" ? Eval(
-                                           [d](const SimTK::State& st) { return d->calcTorque(st); })
+      probe.evaluate = q == "torque" ? Eval([d](const SimTK::State& st) { return d->calcTorque(st); })
                                      : Eval([d](const SimTK::State& st) { return d->calcPower(st); });
     } else if (kind == "tip") {
       t.requireOnly(keysOf("probes[]", kind));
@@ -921,19 +949,19 @@ void SceneModel::buildProbes(const SceneTable& root) {
       const std::string q = t.getChoice("quantity", choicesOf("probes[]", kind, "quantity"));
       probe.name = "joint_" + q + "_m";
       const QuickReturnMechanism* mech = mechanism_.get();
-      probe.evaluate = q == "station" ? Eval([mech](const SimTK::State& st) { return mech->calcJointState(st).station; })
-                                      : Eval([mech](const SimTK::State& st) { return mech->calcResidual(st); });
+      probe.evaluate = q == "station"
+                           ? Eval([mech](const SimTK::State& st) { return mech->calcJointState(st).station; })
+                           : Eval([mech](const SimTK::State& st) { return mech->calcResidual(st); });
     } else {
       t.requireOnly(keysOf("probes[]", kind));
       const int pair = t.getInteger("pair", 0);
       if (pair >= static_cast<int>(meshes_.size()))
-        throw t.makeError("pair", "no gear pair " + std::to_string(pair) + " (the scene has " +
-                                      std::to_string(meshes_.size()) + ")");
+        throw t.makeError(
+            "pair", "no gear pair " + std::to_string(pair) + " (the scene has " + std::to_string(meshes_.size()) + ")");
       const std::string q = t.getChoice("quantity", choicesOf("probes[]", kind, "quantity"));
       probe.name = "mesh" + std::to_string(pair) + "_" + q + (q == "force" ? "_N" : "_m");
       const GearMesh* m = &meshes_[pair];
-      probe.evaluate = q == "force" ? Eval(
-                                          [m](const SimTK::State& st) { return m->calcMeshForce(st); })
+      probe.evaluate = q == "force" ? Eval([m](const SimTK::State& st) { return m->calcMeshForce(st); })
                                     : Eval([m](const SimTK::State& st) { return m->calcDeflection(st); });
     }
     if (t.has("name")) probe.name = t.getString("name");

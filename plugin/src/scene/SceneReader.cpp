@@ -70,8 +70,9 @@ void checkNesting(const std::string& text, const std::string& name) {
   int depth = 0, line = 1;
   std::vector<long> entries;  // commas seen in each open array or inline table
   auto tooDeep = [&](const std::string& what) {
-    return SceneError(name, line, "", what + " nest deeper than " + std::to_string(kMaxNesting) +
-                                          " levels (the limit; a scene needs at most 4)");
+    return SceneError(
+        name, line, "",
+        what + " nest deeper than " + std::to_string(kMaxNesting) + " levels (the limit; a scene needs at most 4)");
   };
   size_t i = 0;
   // Skips a string starting at i (i at its first quote); counts its newlines.
@@ -84,7 +85,11 @@ void checkNesting(const std::string& text, const std::string& name) {
         ++line;
         if (!multi) return;  // unterminated: toml11 reports it
       }
-      if (q == '"' && text[i] == '\\') { ++i; if (i < text.size() && text[i] == '\n') ++line; continue; }
+      if (q == '"' && text[i] == '\\') {
+        ++i;
+        if (i < text.size() && text[i] == '\n') ++line;
+        continue;
+      }
       if (text[i] == q && (!multi || text.compare(i, 3, std::string(3, q)) == 0)) {
         i += multi ? 2 : 0;
         return;
@@ -109,8 +114,9 @@ void checkNesting(const std::string& text, const std::string& name) {
       depth = std::max(0, depth - 1);
       if (!entries.empty()) entries.pop_back();
     } else if (c == ',' && !entries.empty() && ++entries.back() >= kMaxArrayEntries) {
-      throw SceneError(name, line, "", "an array or inline table with more than " + std::to_string(kMaxArrayEntries) +
-                                           " entries (the limit; a shaft has at most 1001 stations)");
+      throw SceneError(name, line, "",
+                       "an array or inline table with more than " + std::to_string(kMaxArrayEntries) +
+                           " entries (the limit; a shaft has at most 1001 stations)");
     } else if (c == '.' && ++dots > kMaxNesting) {
       throw tooDeep("dotted keys");
     }
@@ -160,10 +166,12 @@ void checkValues(const toml::value& v, const std::string& path, const std::strin
   };
   if (depth > kMaxNesting) fail("nested deeper than " + std::to_string(kMaxNesting) + " levels (the limit)");
   if (v.is_table()) {
-    for (const auto& [key, value] : v.as_table()) checkValues(value, path.empty() ? key : path + "." + key, file, depth + 1);
+    for (const auto& [key, value] : v.as_table())
+      checkValues(value, path.empty() ? key : path + "." + key, file, depth + 1);
   } else if (v.is_array()) {
     const auto& array = v.as_array();
-    for (size_t i = 0; i < array.size(); ++i) checkValues(array[i], path + "[" + std::to_string(i) + "]", file, depth + 1);
+    for (size_t i = 0; i < array.size(); ++i)
+      checkValues(array[i], path + "[" + std::to_string(i) + "]", file, depth + 1);
   } else if (const std::string problem = numberProblem(v); !problem.empty()) {
     fail(problem);
   }
@@ -172,11 +180,16 @@ void checkValues(const toml::value& v, const std::string& path, const std::strin
 }  // namespace
 
 SceneError::SceneError(std::string file, int line, std::string key, const std::string& problem, std::string source)
-    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
-                         (key.empty() ? std::string() : "key '" + key + "'") +
-                         (source.empty() ? std::string() : (key.empty() ? "" : " ") + std::string("(from ") + source + ")") +
-                         (key.empty() && source.empty() ? "" : ": ") + problem),
-      file_(std::move(file)), line_(line), key_(std::move(key)), source_(std::move(source)), problem_(problem) {}
+    : std::runtime_error(
+          file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
+          (key.empty() ? std::string() : "key '" + key + "'") +
+          (source.empty() ? std::string() : (key.empty() ? "" : " ") + std::string("(from ") + source + ")") +
+          (key.empty() && source.empty() ? "" : ": ") + problem),
+      file_(std::move(file)),
+      line_(line),
+      key_(std::move(key)),
+      source_(std::move(source)),
+      problem_(problem) {}
 
 SceneTable::SceneTable(std::shared_ptr<const toml::value> owner, const toml::value& table, std::string path,
                        std::string file)
@@ -195,9 +208,7 @@ std::string SceneTable::sourceOf(const toml::value& v) const {
 
 int SceneTable::getLine() const { return lineOf(*table_); }
 
-std::string SceneTable::keyPath(const std::string& key) const {
-  return path_.empty() ? key : path_ + "." + key;
-}
+std::string SceneTable::keyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
 SceneError SceneTable::makeError(const std::string& key, const std::string& problem) const {
   if (!has(key)) return SceneError(file_, getLine(), keyPath(key), problem);
@@ -205,9 +216,7 @@ SceneError SceneTable::makeError(const std::string& key, const std::string& prob
   return SceneError(file_, lineOf(v), keyPath(key), problem, sourceOf(v));
 }
 
-bool SceneTable::has(const std::string& key) const {
-  return table_->is_table() && table_->as_table().count(key) > 0;
-}
+bool SceneTable::has(const std::string& key) const { return table_->is_table() && table_->as_table().count(key) > 0; }
 
 const toml::value& SceneTable::require(const std::string& key) const {
   if (!has(key))
@@ -258,8 +267,8 @@ int SceneTable::getInteger(const std::string& key, int minimum) const {
   if (!v.is_integer()) throw makeError(key, "must be a whole number (got " + typeName(v) + ")");
   const auto x = v.as_integer();
   if (x < minimum || x > 1000000000)
-    throw makeError(key, "must be a whole number of at least " + std::to_string(minimum) + " (got " +
-                             std::to_string(x) + ")");
+    throw makeError(
+        key, "must be a whole number of at least " + std::to_string(minimum) + " (got " + std::to_string(x) + ")");
   return static_cast<int>(x);
 }
 
@@ -364,8 +373,9 @@ SceneDocument SceneDocument::load(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   if (text.str().size() > kMaxSceneBytes)
-    throw SceneError(path, 0, "", "is " + std::to_string(text.str().size()) + " bytes; a scene may have at most " +
-                                      std::to_string(kMaxSceneBytes) + " (the shipped ones have about 4000)");
+    throw SceneError(path, 0, "",
+                     "is " + std::to_string(text.str().size()) + " bytes; a scene may have at most " +
+                         std::to_string(kMaxSceneBytes) + " (the shipped ones have about 4000)");
   return parse(text.str(), path);
 }
 
@@ -408,8 +418,10 @@ void SceneDocument::applyOverride(const std::string& assignment, const std::stri
   } catch (const SceneError& e) {
     throw SceneError("command line", 0, path, where + ": " + e.getProblem());
   } catch (const std::exception&) {
-    throw SceneError("command line", 0, path, where + ": the value is not a TOML value (number, \"string\", "
-                                                      "true/false or [array])");
+    throw SceneError("command line", 0, path,
+                     where +
+                         ": the value is not a TOML value (number, \"string\", "
+                         "true/false or [array])");
   }
   std::vector<std::string> parts;
   try {
@@ -434,13 +446,12 @@ void SceneDocument::applyOverride(const std::string& assignment, const std::stri
       node = &node->as_array()[index];
       walked += part;
     } else {
-      if (!node->is_table())
-        throw SceneError("command line", 0, path, where + ": '" + walked + "' is not a table");
+      if (!node->is_table()) throw SceneError("command line", 0, path, where + ": '" + walked + "' is not a table");
       auto& table = node->as_table();
       if (!table.count(part)) {
         if (!last)
-          throw SceneError("command line", 0, path, where + ": the scene has no table '" +
-                                                        (walked.empty() ? part : walked + "." + part) + "'");
+          throw SceneError("command line", 0, path,
+                           where + ": the scene has no table '" + (walked.empty() ? part : walked + "." + part) + "'");
         table[part] = value;  // a new key in an existing table; its requireOnly checks it
         overrides_.push_back(assignment);
         return;
@@ -450,9 +461,9 @@ void SceneDocument::applyOverride(const std::string& assignment, const std::stri
     }
     if (last) {
       if (node->is_table() || (node->is_array() && !value.is_array()))
-        throw SceneError("command line", 0, path, where + ": '" + walked + "' is a " +
-                                                      (node->is_table() ? "table" : "array") +
-                                                      ", not a single value");
+        throw SceneError(
+            "command line", 0, path,
+            where + ": '" + walked + "' is a " + (node->is_table() ? "table" : "array") + ", not a single value");
       *node = value;
     }
   }

@@ -6,7 +6,6 @@
 #include <sstream>
 #include <stdexcept>
 
-
 namespace flexmech::scene {
 namespace {
 
@@ -22,30 +21,36 @@ Range magnitude(double max) { return {-max, max, false, false}; }
 
 KeySpec number(std::string name, std::string unit, Range range, std::string fallback, std::string meaning,
                std::string example) {
-  return {std::move(name), KeyType::Number, std::move(unit), range, {}, std::move(fallback), std::move(meaning),
-          std::move(example)};
+  return {std::move(name),     KeyType::Number,    std::move(unit),   range, {},
+          std::move(fallback), std::move(meaning), std::move(example)};
 }
 KeySpec integer(std::string name, Range range, std::string fallback, std::string meaning, std::string example) {
-  return {std::move(name), KeyType::Integer, "", range, {}, std::move(fallback), std::move(meaning), std::move(example)};
+  return {std::move(name),    KeyType::Integer,  "", range, {}, std::move(fallback),
+          std::move(meaning), std::move(example)};
 }
 KeySpec boolean(std::string name, std::string fallback, std::string meaning, std::string example) {
-  return {std::move(name), KeyType::Boolean, "", any(), {}, std::move(fallback), std::move(meaning), std::move(example)};
+  return {std::move(name),    KeyType::Boolean,  "", any(), {}, std::move(fallback),
+          std::move(meaning), std::move(example)};
 }
 KeySpec text(std::string name, std::string fallback, std::string meaning, std::string example) {
   return {std::move(name), KeyType::String, "", any(), {}, std::move(fallback), std::move(meaning), std::move(example)};
 }
 KeySpec choice(std::string name, std::vector<std::string> choices, std::string fallback, std::string meaning) {
-  const std::string example = "\"" + (fallback.size() > 2 && fallback.front() == '"' ? fallback.substr(1, fallback.size() - 2)
-                                                                                      : choices.front()) + "\"";
-  return {std::move(name), KeyType::Choice, "", any(), std::move(choices), std::move(fallback), std::move(meaning), example};
+  const std::string example =
+      "\"" +
+      (fallback.size() > 2 && fallback.front() == '"' ? fallback.substr(1, fallback.size() - 2) : choices.front()) +
+      "\"";
+  return {std::move(name),     KeyType::Choice,    "",     any(), std::move(choices),
+          std::move(fallback), std::move(meaning), example};
 }
 KeySpec numbers(std::string name, std::string unit, Range range, std::string fallback, std::string meaning,
                 std::string example) {
-  return {std::move(name), KeyType::Numbers, std::move(unit), range, {}, std::move(fallback), std::move(meaning),
-          std::move(example)};
+  return {std::move(name),     KeyType::Numbers,   std::move(unit),   range, {},
+          std::move(fallback), std::move(meaning), std::move(example)};
 }
 KeySpec strings(std::string name, std::string fallback, std::string meaning, std::string example) {
-  return {std::move(name), KeyType::Strings, "", any(), {}, std::move(fallback), std::move(meaning), std::move(example)};
+  return {std::move(name),    KeyType::Strings,  "", any(), {}, std::move(fallback),
+          std::move(meaning), std::move(example)};
 }
 KeySpec sub(std::string name, KeyType type, std::string fallback, std::string meaning) {
   return {std::move(name), type, "", any(), {}, std::move(fallback), std::move(meaning), ""};
@@ -57,7 +62,9 @@ TableSpec table(std::string path, std::string meaning, std::vector<KeySpec> keys
 TableSpec variant(std::string path, Selector selector, std::string meaning, std::vector<KeySpec> keys) {
   return {std::move(path), std::move(selector), std::move(meaning), std::move(keys)};
 }
-Selector equals(std::string key, std::string value) { return {Selector::Kind::KeyEquals, std::move(key), std::move(value)}; }
+Selector equals(std::string key, std::string value) {
+  return {Selector::Kind::KeyEquals, std::move(key), std::move(value)};
+}
 
 const std::vector<std::string> kNodeMass{"rigid-half-elements", "row-sum", "hrz"};
 
@@ -68,15 +75,18 @@ std::vector<KeySpec> modalKeys(const std::string& body) {
              "nodes: one Simbody body per node; modal: the body's lowest normal modes (BeamRepresentation.h)"),
       integer("modes", atLeast(0), "see meaning",
               "modal: how many of the lowest elastic modes to carry; 0: rigid modes and static corrections only "
-              "(exactly one of modes and cutoff_hz)", "6"),
+              "(exactly one of modes and cutoff_hz)",
+              "6"),
       number("cutoff_hz", "Hz", positive(), "see meaning",
              "modal: carry every mode up to this frequency (exactly one of modes and cutoff_hz)", "3000"),
-      integer("basis_elements", closed(1, 400), "40", "modal: elements of the consistent-mass model the modes come from", "40"),
-      boolean("static_corrections", "true",
-              "modal: residual static shapes where forces act on the " + body + " (" +
-                  (body == "rod" ? "at l_g, where the joint holds w and beta" : "bearings, gears, the drive, the crank") +
-                  ")",
-              "true"),
+      integer("basis_elements", closed(1, 400), "40",
+              "modal: elements of the consistent-mass model the modes come from", "40"),
+      boolean(
+          "static_corrections", "true",
+          "modal: residual static shapes where forces act on the " + body + " (" +
+              (body == "rod" ? "at l_g, where the joint holds w and beta" : "bearings, gears, the drive, the crank") +
+              ")",
+          "true"),
       number("static_correction_hz", "Hz", positive(), "the highest kept mode",
              "modal: the highest frequency a static-correction coordinate may keep in a time run (modes and "
              "campbell keep their true mass); default: the highest kept mode, or the first dropped one for modes = 0",
@@ -86,8 +96,10 @@ std::vector<KeySpec> modalKeys(const std::string& body) {
 
 std::vector<KeySpec> coefficientKeys() {
   return {
-      number("k", "N/m", nonNegative(), "see meaning", "isotropic stiffness: kyy = kzz = k (required unless both are given)", "1e6"),
-      number("c", "N s/m", nonNegative(), "see meaning", "isotropic damping: cyy = czz = c (required unless both are given)", "3000"),
+      number("k", "N/m", nonNegative(), "see meaning",
+             "isotropic stiffness: kyy = kzz = k (required unless both are given)", "1e6"),
+      number("c", "N s/m", nonNegative(), "see meaning",
+             "isotropic damping: cyy = czz = c (required unless both are given)", "3000"),
       number("kyy", "N/m", any(), "k", "stiffness along y", "1e6"),
       number("kzz", "N/m", any(), "k", "stiffness along z", "1e6"),
       number("kyz", "N/m", any(), "0", "cross-coupled stiffness (force along y per deflection along z)", "0"),
@@ -115,7 +127,8 @@ std::vector<KeySpec> crankCommon() {
   };
 }
 
-const std::string kProbeName = "the CSV column's name (default: from the probe; no commas, quotes or control characters)";
+const std::string kProbeName =
+    "the CSV column's name (default: from the probe; no commas, quotes or control characters)";
 
 std::vector<TableSpec> makeTables() {
   const Range length = positive(1e3);
@@ -125,7 +138,8 @@ std::vector<TableSpec> makeTables() {
       {sub("scene", KeyType::Table, "optional", "the scene's name and description"),
        sub("materials", KeyType::NamedTables, "required", "materials by name"),
        sub("sections", KeyType::NamedTables, "required", "cross-sections by name"),
-       sub("shafts", KeyType::TableArray, "required unless the mechanism is uncoupled", "the shafts (rotating Timoshenko beams along x)"),
+       sub("shafts", KeyType::TableArray, "required unless the mechanism is uncoupled",
+           "the shafts (rotating Timoshenko beams along x)"),
        sub("disks", KeyType::TableArray, "none", "rigid disks (gears) on shaft nodes"),
        sub("bearing", KeyType::Table, "none", "defaults for every bearing"),
        sub("bearings", KeyType::TableArray, "none", "bearings at shaft nodes"),
@@ -154,15 +168,17 @@ std::vector<TableSpec> makeTables() {
     k.example = "\"" + s + "\"";
     return k;
   };
-  t.push_back(variant("sections.NAME", equals("shape", "solid-circle"), "A solid circular section.",
-                      {shape("solid-circle"), number("radius", "m", positive(), "required", "radius", "0.0185"), shearFactor}));
-  t.push_back(variant("sections.NAME", equals("shape", "hollow-circle"), "A tube.",
-                      {shape("hollow-circle"), number("outer_radius", "m", positive(), "required", "outer radius", "0.02"),
-                       number("inner_radius", "m", positive(), "required", "inner radius (below outer_radius)", "0.01"),
-                       shearFactor}));
-  t.push_back(variant("sections.NAME", equals("shape", "rectangle"), "A solid rectangle.",
-                      {shape("rectangle"), number("width", "m", positive(), "required", "along the section's y", "0.05"),
-                       number("height", "m", positive(), "required", "along the section's z", "0.05"), shearFactor}));
+  t.push_back(
+      variant("sections.NAME", equals("shape", "solid-circle"), "A solid circular section.",
+              {shape("solid-circle"), number("radius", "m", positive(), "required", "radius", "0.0185"), shearFactor}));
+  t.push_back(variant(
+      "sections.NAME", equals("shape", "hollow-circle"), "A tube.",
+      {shape("hollow-circle"), number("outer_radius", "m", positive(), "required", "outer radius", "0.02"),
+       number("inner_radius", "m", positive(), "required", "inner radius (below outer_radius)", "0.01"), shearFactor}));
+  t.push_back(
+      variant("sections.NAME", equals("shape", "rectangle"), "A solid rectangle.",
+              {shape("rectangle"), number("width", "m", positive(), "required", "along the section's y", "0.05"),
+               number("height", "m", positive(), "required", "along the section's z", "0.05"), shearFactor}));
   KeySpec generalShear = shearFactor;
   generalShear.defaultValue = "required";
   t.push_back(variant("sections.NAME", equals("shape", "general"), "Any section by its constants.",
@@ -173,7 +189,8 @@ std::vector<TableSpec> makeTables() {
   std::vector<KeySpec> shaft{
       text("name", "required", "the shaft's name (unique)", "\"driving\""),
       numbers("stations", "m", magnitude(1e3), "required",
-              "node positions along the shaft's axis, increasing (2 to 1001 of them)", "[0.0, 0.0635, 0.127, 0.1905, 0.254]"),
+              "node positions along the shaft's axis, increasing (2 to 1001 of them)",
+              "[0.0, 0.0635, 0.127, 0.1905, 0.254]"),
       text("material", "required", "a material of [materials]", "\"shaft_steel\""),
       text("section", "required unless sections is given", "a section of [sections] for every element", "\"shaft\""),
       strings("sections", "see section", "one section name per element (instead of section)",
@@ -199,29 +216,32 @@ std::vector<TableSpec> makeTables() {
   std::vector<KeySpec> bearing = coefficientKeys();
   bearing.push_back(text("shaft", "required", "the shaft's name", "\"driving\""));
   bearing.push_back(number("station", "m", any(), "required", "a node of the shaft", "0.0"));
-  t.push_back(table("bearings[]", "A linear bearing to ground; any coefficient overrides [bearing]'s.", std::move(bearing)));
-  t.push_back(table(
-      "gear_pairs[]", "A spur gear mesh along the line of action (GearMesh.h).",
-      {sub("gear1", KeyType::Table, "required", "the driving gear"),
-       sub("gear2", KeyType::Table, "required", "the driven gear"),
-       number("mesh_stiffness", "N/m", positive(), "required", "mesh stiffness", "1e8"),
-       number("mesh_damping", "N s/m", nonNegative(), "0", "mesh damping", "191.8"),
-       number("pressure_angle_deg", "deg", {0, 90, false, true}, "0", "pressure angle", "0.0"),
-       number("centre_line_angle_deg", "deg", any(), "0", "direction of the centre line from ground y towards z", "0.0"),
-       sub("transmission_error", KeyType::TableArray, "none", "harmonics of the static transmission error")}));
+  t.push_back(
+      table("bearings[]", "A linear bearing to ground; any coefficient overrides [bearing]'s.", std::move(bearing)));
+  t.push_back(
+      table("gear_pairs[]", "A spur gear mesh along the line of action (GearMesh.h).",
+            {sub("gear1", KeyType::Table, "required", "the driving gear"),
+             sub("gear2", KeyType::Table, "required", "the driven gear"),
+             number("mesh_stiffness", "N/m", positive(), "required", "mesh stiffness", "1e8"),
+             number("mesh_damping", "N s/m", nonNegative(), "0", "mesh damping", "191.8"),
+             number("pressure_angle_deg", "deg", {0, 90, false, true}, "0", "pressure angle", "0.0"),
+             number("centre_line_angle_deg", "deg", any(), "0", "direction of the centre line from ground y towards z",
+                    "0.0"),
+             sub("transmission_error", KeyType::TableArray, "none", "harmonics of the static transmission error")}));
   t.push_back(table("gear_pairs[].gear1", "One gear of a pair.", gearKeys()));
   t.push_back(table("gear_pairs[].gear2", "One gear of a pair.", gearKeys()));
   t.push_back(table("gear_pairs[].transmission_error[]", "One harmonic e sin(order N1 Omega t + phase).",
                     {number("amplitude", "m", nonNegative(), "required", "amplitude e", "0.0"),
                      number("order", "", positive(1000), "1", "multiple of the tooth-mesh frequency", "1"),
                      number("phase_deg", "deg", any(), "0", "phase", "0")}));
-  t.push_back(table("drive", "What turns the rotor (Drive.h).",
-                    {choice("type", {"prescribed-speed", "constant-torque", "free"}, "required",
-                            "prescribed speed at a node, a constant torque there, or none"),
-                     text("shaft", "required unless free", "the shaft's name", "\"driving\""),
-                     number("station", "m", any(), "required unless free", "a node of the shaft (carrying the spin)", "0.0"),
-                     number("speed", "rad/s", magnitude(1e6), "0", "the nominal speed (every type: the initial spin)", "100.0"),
-                     number("torque", "N m", any(), "required for constant-torque", "the constant torque", "1.0")}));
+  t.push_back(
+      table("drive", "What turns the rotor (Drive.h).",
+            {choice("type", {"prescribed-speed", "constant-torque", "free"}, "required",
+                    "prescribed speed at a node, a constant torque there, or none"),
+             text("shaft", "required unless free", "the shaft's name", "\"driving\""),
+             number("station", "m", any(), "required unless free", "a node of the shaft (carrying the spin)", "0.0"),
+             number("speed", "rad/s", magnitude(1e6), "0", "the nominal speed (every type: the initial spin)", "100.0"),
+             number("torque", "N m", any(), "required for constant-torque", "the constant torque", "1.0")}));
   // Issue 17: unbalance and gravity (SceneModel::buildUnbalances, buildGravity).
   t.push_back(table(
       "unbalances[]",
@@ -232,24 +252,27 @@ std::vector<TableSpec> makeTables() {
        number("station", "m", any(), "required", "a node of the shaft that carries V, W and the spin (paper5 or full6)",
               "0.127"),
        number("mass", "kg", nonNegative(), "required", "the unbalance mass m", "0.001"),
-       number("eccentricity", "m", nonNegative(), "required", "its distance e from the axis (m e: the unbalance [kg m])",
-              "0.01"),
+       number("eccentricity", "m", nonNegative(), "required",
+              "its distance e from the axis (m e: the unbalance [kg m])", "0.01"),
        number("phase_deg", "deg", any(), "0",
               "its angle from the node's y axis towards z at zero spin angle (V = e cos, W = e sin)", "0.0")}));
-  t.push_back(table(
-      "gravity", "Uniform gravity on the masses of every body (Simbody's Force::Gravity). Refused for scenes with a "
-                 "modal shaft or rod: their carrier bodies are unit-mass stand-ins, not the body's mass (ModalCarriers.h).",
-      {numbers("g", "m/s^2", any(), "required", "[gx, gy, gz] in Ground (the shafts' axis is Ground x)",
-               "[0.0, -9.81, 0.0]")}));
+  t.push_back(
+      table("gravity",
+            "Uniform gravity on the masses of every body (Simbody's Force::Gravity). Refused for scenes with a "
+            "modal shaft or rod: their carrier bodies are unit-mass stand-ins, not the body's mass (ModalCarriers.h).",
+            {numbers("g", "m/s^2", any(), "required", "[gx, gy, gz] in Ground (the shafts' axis is Ground x)",
+                     "[0.0, -9.81, 0.0]")}));
   t.push_back(table(
       "mechanism", "The quick-return mechanism (QuickReturnMechanism.h).",
-      {number("pivot_distance", "m", length, "required", "l_g: the pivot A at l_g along +Z from the crank centre O", "0.59997"),
+      {number("pivot_distance", "m", length, "required", "l_g: the pivot A at l_g along +Z from the crank centre O",
+              "0.59997"),
        choice("geometry", {"law-of-sines", "printed-eq28"}, "\"law-of-sines\"",
               "the rod angle: the exact triangle or the paper's printed Eq. (28)"),
        boolean("rotational_condition", "true", "Eq. (33): the rod slope follows the crank's tilt", "true"),
        number("smoothing", "", closed(0, 0.5), "0.25",
               "the sliding joint's centreline smoothing, a fraction of the shorter element next to a node", "0.25"),
-       sub("crank", KeyType::Table, "required", "the crank"), sub("rod", KeyType::Table, "required", "the flexible rod")}));
+       sub("crank", KeyType::Table, "required", "the crank"),
+       sub("rod", KeyType::Table, "required", "the flexible rod")}));
   std::vector<KeySpec> coupled = crankCommon();
   coupled.push_back(text("shaft", "required", "coupled: the shaft the crank is welded to", "\"driven\""));
   coupled.push_back(number("station", "m", any(), "required",
@@ -257,7 +280,8 @@ std::vector<TableSpec> makeTables() {
   t.push_back(variant("mechanism.crank", {Selector::Kind::KeyPresent, "shaft", ""},
                       "The crank of a mechanism coupled to a shaft.", std::move(coupled)));
   std::vector<KeySpec> uncoupled = crankCommon();
-  uncoupled.push_back(number("speed", "rad/s", magnitude(1e6), "required", "uncoupled: the constant crank speed", "10.0"));
+  uncoupled.push_back(
+      number("speed", "rad/s", magnitude(1e6), "required", "uncoupled: the constant crank speed", "10.0"));
   uncoupled.push_back(numbers("origin", "m", magnitude(1e3), "[0, 0, 0]", "uncoupled: [x, y, z] of the crank centre O",
                               "[0.0, 0.0, 0.0]"));
   uncoupled.push_back(number("angle_deg", "deg", any(), "0", "uncoupled: the initial crank angle", "0.0"));
@@ -275,8 +299,9 @@ std::vector<TableSpec> makeTables() {
   t.push_back(table("mechanism.rod", "The flexible rod through the sliding joint (FlexibleRod.h).", std::move(rod)));
   t.push_back(table(
       "integrator", "The time integrator (IntegratorSettings.h).",
-      {choice("type", {"rk-merson", "rk-feldberg", "rk3", "rk2", "cpodes", "verlet", "semi-explicit-euler2",
-                       "explicit-euler", "rk4-fixed", "generalized-alpha"},
+      {choice("type",
+              {"rk-merson", "rk-feldberg", "rk3", "rk2", "cpodes", "verlet", "semi-explicit-euler2", "explicit-euler",
+               "rk4-fixed", "generalized-alpha"},
               "\"rk-merson\"",
               "Simbody's integrators, the hand-rolled fixed-step RK4, or the implicit fixed-step "
               "generalized-alpha (GeneralizedAlphaStepper.h)"),
@@ -310,9 +335,9 @@ std::vector<TableSpec> makeTables() {
                        choice("dof", {"ux", "uy", "uz", "rx", "ry", "rz", "alpha"}, "required",
                               "the coordinate (alpha: torsion on top of the nominal spin)"),
                        boolean("rate", "false", "its rate instead", "false"), name}));
-  t.push_back(variant("probes[]", equals("kind", "energy"), "The system's energy.",
-                      {kind("energy"), choice("quantity", {"total", "kinetic", "potential"}, "\"total\"", "which energy"),
-                       name}));
+  t.push_back(variant(
+      "probes[]", equals("kind", "energy"), "The system's energy.",
+      {kind("energy"), choice("quantity", {"total", "kinetic", "potential"}, "\"total\"", "which energy"), name}));
   t.push_back(variant("probes[]", equals("kind", "drive"), "The drive's torque or power.",
                       {kind("drive"), choice("quantity", {"torque", "power"}, "required", "which"), name}));
   t.push_back(variant("probes[]", equals("kind", "mesh"), "A gear mesh's deflection or force.",
@@ -324,8 +349,9 @@ std::vector<TableSpec> makeTables() {
                               "paper: the rod frame of Eq. (29), from the crank angle; pin: through the displaced pin"),
                        name}));
   t.push_back(variant("probes[]", equals("kind", "joint"), "The sliding joint.",
-                      {kind("joint"), choice("quantity", {"station", "residual"}, "required",
-                                             "the joint's station on the rod, or its constraint residual"),
+                      {kind("joint"),
+                       choice("quantity", {"station", "residual"}, "required",
+                              "the joint's station on the rod, or its constraint residual"),
                        name}));
   return t;
 }
@@ -360,9 +386,7 @@ const char* toString(KeyType type) {
   return "?";
 }
 
-bool Range::contains(double x) const {
-  return (minOpen ? x > min : x >= min) && (maxOpen ? x < max : x <= max);
-}
+bool Range::contains(double x) const { return (minOpen ? x > min : x >= min) && (maxOpen ? x < max : x <= max); }
 
 std::string Range::describe() const {
   const bool lo = !std::isinf(min), hi = !std::isinf(max);

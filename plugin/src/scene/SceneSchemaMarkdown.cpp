@@ -13,8 +13,10 @@ std::string heading(const TableSpec& t) {
   // TOML names a table in the last entry of an array of tables without the "[]".
   std::string h;
   for (size_t i = 0; i < t.path.size(); ++i)
-    if (t.path.compare(i, 2, "[]") == 0) ++i;
-    else h += t.path[i];
+    if (t.path.compare(i, 2, "[]") == 0)
+      ++i;
+    else
+      h += t.path[i];
   h = array ? "[[" + h + "]]" : "[" + h + "]";
   const std::string v = t.selector.describe();
   return "`" + h + "`" + (v.empty() ? "" : " when " + v);
@@ -50,8 +52,8 @@ std::string SceneSchema::toMarkdown() const {
     out << "\n## " << heading(t) << "\n\n" << t.meaning << "\n\n";
     out << "| key | type | unit | allowed | default | meaning |\n|---|---|---|---|---|---|\n";
     for (const KeySpec& k : t.keys)
-      out << "| `" << k.name << "` | " << toString(k.type) << " | " << cell(k.unit) << " | " << cell(allowed(k)) << " | "
-          << cell(k.defaultValue) << " | " << cell(k.meaning) << " |\n";
+      out << "| `" << k.name << "` | " << toString(k.type) << " | " << cell(k.unit) << " | " << cell(allowed(k))
+          << " | " << cell(k.defaultValue) << " | " << cell(k.meaning) << " |\n";
   }
   return out.str();
 }

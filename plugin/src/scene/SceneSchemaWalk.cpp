@@ -65,12 +65,11 @@ void walk(const SceneSchema& schema, const SceneTable& table, const std::string&
 
 }  // namespace
 
-void forEachSceneTable(const SceneTable& root, const Visit& visit) {
-  walk(getSceneSchema(), root, "", visit);
-}
+void forEachSceneTable(const SceneTable& root, const Visit& visit) { walk(getSceneSchema(), root, "", visit); }
 
 void checkSceneKeys(const SceneTable& root) {
-  forEachSceneTable(root, [](const SceneTable& table, const TableSpec& spec) { table.requireOnly(spec.getKeyNames()); });
+  forEachSceneTable(root,
+                    [](const SceneTable& table, const TableSpec& spec) { table.requireOnly(spec.getKeyNames()); });
 }
 
 }  // namespace flexmech::scene

@@ -19,10 +19,8 @@ namespace flexmech_reference {
 namespace {
 
 // 4-point Gauss-Legendre on [0, 1] (the element layer's rule).
-constexpr double kGp[4] = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
-                           0.9305681557970263};
-constexpr double kGw[4] = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
-                           0.1739274225687269};
+constexpr double kGp[4] = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281, 0.9305681557970263};
+constexpr double kGw[4] = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731, 0.1739274225687269};
 
 // Lagrange terms of a part whose kinetic energy is T = 1/2 sum_c w_c vel_c(x, s)^2 with
 // vel_c linear in the generalized velocities s, plus a potential U(x) (optional):
@@ -32,8 +30,8 @@ constexpr double kGw[4] = {0.1739274225687269, 0.3260725774312731, 0.32607257743
 // passes: A (duals over x) gives d vel_c/dx and dU/dx; B (duals over s nested with a
 // scalar dual along D) gives a_c, D a_c, D vel_c.
 template <int n, int nc, class Part>
-void assemblePart(const Part& part, const std::array<int, n>& idx, const Vector& x, const Vector& s,
-                  Matrix& M, Vector& N, double* T, double* U) {
+void assemblePart(const Part& part, const std::array<int, n>& idx, const Vector& x, const Vector& s, Matrix& M,
+                  Vector& N, double* T, double* U) {
   using DA = Dual<double, n>;
   std::array<DA, n> xa;
   std::array<double, n> sa;  // the rates are constants in this pass
@@ -78,8 +76,7 @@ void assemblePart(const Part& part, const std::array<int, n>& idx, const Vector&
 flexmech::BeamProperties shaftProperties(const ReferenceParameters& p) {
   auto section = flexmech::CrossSection::solidCircle(p.shaftRadius, 0.3, "reference shaft");
   section.setShearFactor(p.shaftShearFactor);
-  const auto material =
-      flexmech::Material::fromModuli(p.shaftE, p.shaftG, p.shaftDensity, "reference shaft");
+  const auto material = flexmech::Material::fromModuli(p.shaftE, p.shaftG, p.shaftDensity, "reference shaft");
   return flexmech::BeamProperties::from(material, section);
 }
 
@@ -87,19 +84,24 @@ flexmech::BeamProperties shaftProperties(const ReferenceParameters& p) {
 
 flexmech::BeamProperties rodProperties(const ReferenceParameters& p) {
   const double A = p.rodSide * p.rodSide;
-  auto section = flexmech::CrossSection::general(A, p.rodI, p.rodI, 2 * p.rodI, p.rodShearFactor,
-                                                 "reference rod");
-  const auto material =
-      flexmech::Material::fromModuli(p.rodE, p.rodG, p.rodRhoA / A, "reference rod");
+  auto section = flexmech::CrossSection::general(A, p.rodI, p.rodI, 2 * p.rodI, p.rodShearFactor, "reference rod");
+  const auto material = flexmech::Material::fromModuli(p.rodE, p.rodG, p.rodRhoA / A, "reference rod");
   return flexmech::BeamProperties::from(material, section);
 }
 
 RodGeometry rodGeometry(const ReferenceParameters& p) {
   const auto bp = rodProperties(p);
   RodGeometry g;
-  g.L = p.rodLength; g.lg = p.lg; g.lc = p.lc;
-  g.n = p.regionA; g.m = p.regionB;
-  g.EA = bp.EA; g.EI = bp.EIz; g.kGA = bp.kGAy; g.rhoA = bp.rhoA; g.rhoI = bp.rhoIz;
+  g.L = p.rodLength;
+  g.lg = p.lg;
+  g.lc = p.lc;
+  g.n = p.regionA;
+  g.m = p.regionB;
+  g.EA = bp.EA;
+  g.EI = bp.EIz;
+  g.kGA = bp.kGAy;
+  g.rhoA = bp.rhoA;
+  g.rhoI = bp.rhoIz;
   g.exact = p.angleLaw == RodAngleLaw::ExactLawOfSines;
   g.keepRdot = p.keepRdot;
   g.rigidHalfMass = p.rodMass == RodMass::RigidHalfElements;
@@ -124,19 +126,20 @@ ReferenceModel::ReferenceModel(const ReferenceParameters& par) : par_(par) {
   isPresc_.assign(nQ_, 0);
   for (int d = 0; d < 4; ++d) isPresc_[rodIndex(0, d)] = 1;  // hinge at A: u v w beta
   if (!par_.coupled)
-    for (int k = 0; k < 55; ++k) isPresc_[k] = 1;           // rigid rotor, crank at constant speed
+    for (int k = 0; k < 55; ++k) isPresc_[k] = 1;  // rigid rotor, crank at constant speed
   else if (par_.drive == DriveModel::PrescribedSpeed)
-    isPresc_[shaftIndex(0, 4)] = 1;                          // alpha_1 = 0
+    isPresc_[shaftIndex(0, 4)] = 1;  // alpha_1 = 0
   dep_ = {rodIndex(jointNode(), 1), rodIndex(jointNode(), 2), rodIndex(jointNode(), 3)};
   for (int k = 0; k < nQ_; ++k) {
-    if (isPresc_[k]) presc_.push_back(k);
-    else if (k != dep_[0] && k != dep_[1] && k != dep_[2]) indep_.push_back(k);
+    if (isPresc_[k])
+      presc_.push_back(k);
+    else if (k != dep_[0] && k != dep_[1] && k != dep_[2])
+      indep_.push_back(k);
   }
   rotorActive_ = par_.coupled;
 
   omegaNominal_ = Vector::Zero(nQ_);
-  for (int node = 0; node < 11; ++node)
-    omegaNominal_[shaftIndex(node, 4)] = node < 5 ? par_.speed : getCrankSpeed();
+  for (int node = 0; node < 11; ++node) omegaNominal_[shaftIndex(node, 4)] = node < 5 ? par_.speed : getCrankSpeed();
 
   // Constant rotor matrices: shaft elements (element layer), disks, bearings, mesh.
   constM_ = Matrix::Zero(nQ_, nQ_);
@@ -173,8 +176,13 @@ ReferenceModel::ReferenceModel(const ReferenceParameters& par) : par_(par) {
   for (int e = 0; e < 5; ++e) addElement(5 + e, par_.drivenStations[e + 1] - par_.drivenStations[e]);
   const flexmech::RigidDisk gear{par_.gearMass, par_.gearIp, par_.gearId};
   const Matrix Md = flexmech::selectElementDofs(
-      [&] { flexmech::Matrix12 m = flexmech::Matrix12::Zero(); m.topLeftCorner<6, 6>() = gear.calcMass(); return m; }(),
-      flexmech::kPaperShaftOrder).topLeftCorner(5, 5);
+                        [&] {
+                          flexmech::Matrix12 m = flexmech::Matrix12::Zero();
+                          m.topLeftCorner<6, 6>() = gear.calcMass();
+                          return m;
+                        }(),
+                        flexmech::kPaperShaftOrder)
+                        .topLeftCorner(5, 5);
   for (int node : {2, 7}) {  // stations 3 and 8
     constM_.block(5 * node, 5 * node, 5, 5) += Md;
     gyro_.push_back({par_.gearIp, {{5 * node + 4, 1.0}}, {{5 * node + 2, 1.0}}, {{5 * node + 3, 1.0}}});
@@ -197,9 +205,7 @@ ReferenceModel::ReferenceModel(const ReferenceParameters& par) : par_(par) {
     }
 }
 
-double ReferenceModel::getDrivenSpeed() const {
-  return -static_cast<double>(par_.teeth1) / par_.teeth2 * par_.speed;
-}
+double ReferenceModel::getDrivenSpeed() const { return -static_cast<double>(par_.teeth1) / par_.teeth2 * par_.speed; }
 double ReferenceModel::getCrankSpeed() const {
   if (!par_.coupled && std::isfinite(par_.uncoupledCrankSpeed)) return par_.uncoupledCrankSpeed;
   return getDrivenSpeed();
@@ -216,10 +222,10 @@ double ReferenceModel::calcCrankAngle(double t, const Vector& Q) const {
   return thetaState(t, Q)[shaftIndex(crankNode(), 4)];
 }
 
-void ReferenceModel::calcRigidKinematics(double phi0, double& xr1, double& phi, double* dxr1,
-                                         double* dphi) const {
+void ReferenceModel::calcRigidKinematics(double phi0, double& xr1, double& phi, double* dxr1, double* dphi) const {
   const RodKinematics<double> k = calcRodKinematics(geo_->geo, phi0);
-  xr1 = k.xr1; phi = k.phi;
+  xr1 = k.xr1;
+  phi = k.phi;
   if (dxr1) *dxr1 = k.dxr1;
   if (dphi) *dphi = k.dphi;
 }
@@ -231,8 +237,8 @@ void ReferenceModel::calcElementLengths(double phi0, double& l2, double& l1) con
   l1 = (par_.rodLength - xr1) / par_.regionB;
 }
 
-void ReferenceModel::addRodAndCrank(const Vector& x, const Vector& s, Matrix& M, Vector& N,
-                                    double* T, double* U) const {
+void ReferenceModel::addRodAndCrank(const Vector& x, const Vector& s, Matrix& M, Vector& N, double* T,
+                                    double* U) const {
   const RodGeometry& geo = geo_->geo;
   const int th = shaftIndex(crankNode(), 4);
   for (int e = 0; e < par_.rodElements(); ++e) {
@@ -245,15 +251,13 @@ void ReferenceModel::addRodAndCrank(const Vector& x, const Vector& s, Matrix& M,
     assemblePart<11, RodElementTerms::kTerms>(RodElementTerms{geo, e}, idx, x, s, M, N, T, U);
   }
   if (rotorActive_) {
-    const std::array<int, 5> idx{shaftIndex(10, 0), shaftIndex(10, 1), shaftIndex(10, 2),
-                                 shaftIndex(10, 3), th};
+    const std::array<int, 5> idx{shaftIndex(10, 0), shaftIndex(10, 1), shaftIndex(10, 2), shaftIndex(10, 3), th};
     assemblePart<5, CrankTerms::kTerms>(CrankTerms{par_.lc, par_.crankMass}, idx, x, s, M, N, T, U);
   }
 }
 
-void ReferenceModel::addRotor(double t, const Vector& Q, const Vector& Qdot, const Vector& s,
-                              Matrix& M, Vector& N, double* T2, double* T3, double* U,
-                              double* Pnc) const {
+void ReferenceModel::addRotor(double t, const Vector& Q, const Vector& Qdot, const Vector& s, Matrix& M, Vector& N,
+                              double* T2, double* T3, double* U, double* Pnc) const {
   M += constM_;
   N += constK_ * Q + constC_ * Qdot;
   if (T2) *T2 += 0.5 * s.dot(constM_ * s);
@@ -274,10 +278,19 @@ void ReferenceModel::addRotor(double t, const Vector& Q, const Vector& Qdot, con
   for (const GyroPoint& gp : gyro_) {
     double a = 0, G = 0, B = 0, Bd = 0, Gd = 0;
     for (auto [i, r] : gp.rt) a += r * s[i];
-    for (auto [i, r] : gp.rb) { B += r * Q[i]; Bd += r * s[i]; }
-    for (auto [i, r] : gp.rg) { G += r * Q[i]; Gd += r * s[i]; }
+    for (auto [i, r] : gp.rb) {
+      B += r * Q[i];
+      Bd += r * s[i];
+    }
+    for (auto [i, r] : gp.rg) {
+      G += r * Q[i];
+      Gd += r * s[i];
+    }
     // m = G rb - B rg;  M += c/2 (rt m^T + m rt^T);  N += c a (Gd rb - Bd rg)
-    auto addM = [&](int i, int j, double v) { M(i, j) += v; M(j, i) += v; };
+    auto addM = [&](int i, int j, double v) {
+      M(i, j) += v;
+      M(j, i) += v;
+    };
     for (auto [it, rt] : gp.rt) {
       for (auto [ib, rb] : gp.rb) addM(it, ib, 0.5 * gp.c * rt * G * rb);
       for (auto [ig, rg] : gp.rg) addM(it, ig, -0.5 * gp.c * rt * B * rg);
@@ -288,13 +301,12 @@ void ReferenceModel::addRotor(double t, const Vector& Q, const Vector& Qdot, con
   }
 }
 
-void ReferenceModel::calcMN(double t, const Vector& Q, const Vector& Qdot, Matrix& M,
-                            Vector& N) const {
+void ReferenceModel::calcMN(double t, const Vector& Q, const Vector& Qdot, Matrix& M, Vector& N) const {
   calcMNE(t, Q, Qdot, M, N, nullptr, nullptr, nullptr, nullptr);
 }
 
-void ReferenceModel::calcMNE(double t, const Vector& Q, const Vector& Qdot, Matrix& M, Vector& N,
-                             double* T2, double* T3, double* U, double* Pnc) const {
+void ReferenceModel::calcMNE(double t, const Vector& Q, const Vector& Qdot, Matrix& M, Vector& N, double* T2,
+                             double* T3, double* U, double* Pnc) const {
   M.setZero(nQ_, nQ_);
   N.setZero(nQ_);
   const Vector x = thetaState(t, Q), s = spinRates(Qdot);
@@ -302,12 +314,12 @@ void ReferenceModel::calcMNE(double t, const Vector& Q, const Vector& Qdot, Matr
   addRodAndCrank(x, s, M, N, T2, U);
 }
 
-void ReferenceModel::calcConstraint(double t, const Vector& Q, const Vector& Qdot, Matrix& Phip,
-                                    Matrix& Phiq, Vector& eta, Vector* gOut) const {
+void ReferenceModel::calcConstraint(double t, const Vector& Q, const Vector& Qdot, Matrix& Phip, Matrix& Phiq,
+                                    Vector& eta, Vector* gOut) const {
   const Vector x = thetaState(t, Q), s = spinRates(Qdot);
   const RodGeometry& geo = geo_->geo;
-  const std::array<int, 5> idx{shaftIndex(10, 0), shaftIndex(10, 1), shaftIndex(10, 2),
-                               shaftIndex(10, 3), shaftIndex(10, 4)};
+  const std::array<int, 5> idx{shaftIndex(10, 0), shaftIndex(10, 1), shaftIndex(10, 2), shaftIndex(10, 3),
+                               shaftIndex(10, 4)};
   // g and dg/dx: duals over the five crank-node coordinates.
   using D5 = Dual<double, 5>;
   std::array<D5, 5> xd;
@@ -337,8 +349,7 @@ void ReferenceModel::calcConstraint(double t, const Vector& Q, const Vector& Qdo
   }
 }
 
-void ReferenceModel::calcReduced(double t, const Vector& Q, const Vector& Qdot, Matrix& Mhat,
-                                 Vector& Nhat) const {
+void ReferenceModel::calcReduced(double t, const Vector& Q, const Vector& Qdot, Matrix& Mhat, Vector& Nhat) const {
   Matrix M;
   Vector N;
   calcMN(t, Q, Qdot, M, N);
@@ -348,9 +359,8 @@ void ReferenceModel::calcReduced(double t, const Vector& Q, const Vector& Qdot, 
   reduce(M, N, Phip, Phiq, eta, Mhat, Nhat);
 }
 
-void ReferenceModel::reduce(const Matrix& M, const Vector& N, const Matrix& Phip,
-                            const Matrix& Phiq, const Vector& eta, Matrix& Mhat,
-                            Vector& Nhat) const {
+void ReferenceModel::reduce(const Matrix& M, const Vector& N, const Matrix& Phip, const Matrix& Phiq, const Vector& eta,
+                            Matrix& Mhat, Vector& Nhat) const {
   const int nq = static_cast<int>(indep_.size());
   Matrix Mqq(nq, nq), Mqp(nq, 3), Mpq(3, nq), Mpp(3, 3);
   Vector Nq(nq), Np(3);
@@ -368,14 +378,13 @@ void ReferenceModel::reduce(const Matrix& M, const Vector& N, const Matrix& Phip
   }
   // Eq. (48) (F is folded into N: N here stands for N - F).
   const Matrix PhipInv = Phip.inverse();
-  const Matrix X = PhipInv * Phiq;                       // Phi_p^-1 Phi_q
-  const Matrix Y = Phiq.transpose() * PhipInv.transpose(); // Phi_q^T Phi_p^-T
+  const Matrix X = PhipInv * Phiq;                          // Phi_p^-1 Phi_q
+  const Matrix Y = Phiq.transpose() * PhipInv.transpose();  // Phi_q^T Phi_p^-T
   Mhat = Mqq - Mqp * X - Y * (Mpq - Mpp * X);
   Nhat = (Nq - Y * Np) + (Mqp * PhipInv - Y * Mpp * PhipInv) * eta;
 }
 
-void ReferenceModel::expand(double t, const Vector& q, const Vector& qdot, Vector& Q,
-                            Vector& Qdot) const {
+void ReferenceModel::expand(double t, const Vector& q, const Vector& qdot, Vector& Q, Vector& Qdot) const {
   Q = Vector::Zero(nQ_);
   Qdot = Vector::Zero(nQ_);
   for (size_t i = 0; i < indep_.size(); ++i) {
@@ -398,8 +407,7 @@ void ReferenceModel::expand(double t, const Vector& q, const Vector& qdot, Vecto
   }
 }
 
-Vector ReferenceModel::calcAccelerations(double t, const Vector& q, const Vector& qdot,
-                                         Vector* Qddot) const {
+Vector ReferenceModel::calcAccelerations(double t, const Vector& q, const Vector& qdot, Vector* Qddot) const {
   if (!Qddot) return evaluate(t, q, qdot, nullptr);
   Vector Q, Qdot;
   expand(t, q, qdot, Q, Qdot);
@@ -414,22 +422,22 @@ Vector ReferenceModel::calcAccelerations(double t, const Vector& q, const Vector
   return qdd;
 }
 
-Vector ReferenceModel::evaluate(double t, const Vector& q, const Vector& qdot,
-                                EnergyReport* energy) const {
+Vector ReferenceModel::evaluate(double t, const Vector& q, const Vector& qdot, EnergyReport* energy) const {
   Vector Q, Qdot;
   expand(t, q, qdot, Q, Qdot);
   Matrix M;
   Vector N;
   double T2 = 0, T3 = 0, U = 0, Pnc = 0;
-  if (energy) calcMNE(t, Q, Qdot, M, N, &T2, &T3, &U, &Pnc);
-  else calcMNE(t, Q, Qdot, M, N, nullptr, nullptr, nullptr, nullptr);
+  if (energy)
+    calcMNE(t, Q, Qdot, M, N, &T2, &T3, &U, &Pnc);
+  else
+    calcMNE(t, Q, Qdot, M, N, nullptr, nullptr, nullptr, nullptr);
   Matrix Phip, Phiq, Mhat;
   Vector eta, Nhat;
   calcConstraint(t, Q, Qdot, Phip, Phiq, eta);
   reduce(M, N, Phip, Phiq, eta, Mhat, Nhat);
   const Eigen::LLT<Matrix> llt(Mhat);
-  if (llt.info() != Eigen::Success)
-    throw std::runtime_error("reference: Mhat is not positive definite");
+  if (llt.info() != Eigen::Success) throw std::runtime_error("reference: Mhat is not positive definite");
   const Vector qdd = -llt.solve(Nhat);
   if (energy) {
     // Full accelerations: p.. = Phi_p^-1 (eta - Phi_q q..), prescribed zero.
@@ -449,8 +457,7 @@ Vector ReferenceModel::evaluate(double t, const Vector& q, const Vector& qdot,
   return qdd;
 }
 
-Vector ReferenceModel::calcAccelerationsAugmented(double t, const Vector& Q,
-                                                  const Vector& Qdot) const {
+Vector ReferenceModel::calcAccelerationsAugmented(double t, const Vector& Q, const Vector& Qdot) const {
   // Eq. (42) on the free coordinates (prescribed removed), multipliers for Eq. (34).
   Matrix M;
   Vector N;
@@ -479,8 +486,7 @@ Vector ReferenceModel::calcAccelerationsAugmented(double t, const Vector& Q,
   return Qdd;
 }
 
-void ReferenceModel::calcEnergies(double t, const Vector& Q, const Vector& Qdot, double& T,
-                                  double& U) const {
+void ReferenceModel::calcEnergies(double t, const Vector& Q, const Vector& Qdot, double& T, double& U) const {
   Matrix M;
   Vector N;
   double T2 = 0, T3 = 0, Pnc = 0;
@@ -515,8 +521,7 @@ Rhs evalRhs(const ReferenceModel& model, double t, const Vector& q, const Vector
   return r;
 }
 
-Sample makeSample(const ReferenceModel& model, double t, const Vector& q, const Vector& qd,
-                  double wd, double wnc) {
+Sample makeSample(const ReferenceModel& model, double t, const Vector& q, const Vector& qd, double wd, double wnc) {
   Sample smp;
   smp.t = t;
   model.expand(t, q, qd, smp.Q, smp.Qdot);

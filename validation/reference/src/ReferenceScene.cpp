@@ -113,8 +113,8 @@ void readShaftsAndRotor(const SceneTable& root, const SceneTable& crank, Referen
   ReferenceParameters& p = out.parameters;
   const auto shafts = root.getTableArray("shafts");
   if (shafts.size() != 2)
-    throw root.makeError("shafts", "needs exactly two shafts (driving and driven; got " + std::to_string(shafts.size()) +
-                                       "): " + kWhy);
+    throw root.makeError(
+        "shafts", "needs exactly two shafts (driving and driven; got " + std::to_string(shafts.size()) + "): " + kWhy);
   const auto drive = root.findTable("drive");
   if (!drive) throw root.makeError("drive", "missing: the reference drives the driving shaft at its 1st station");
   std::vector<ShaftData> data;
@@ -157,7 +157,8 @@ void readShaftsAndRotor(const SceneTable& root, const SceneTable& crank, Referen
     std::string section = t.has("section") ? t.getString("section") : "";
     if (t.has("sections")) {
       const toml::value& list = t.getValue().as_table().at("sections");
-      if (!list.is_array() || list.as_array().empty()) throw t.makeError("sections", "must be an array of section names");
+      if (!list.is_array() || list.as_array().empty())
+        throw t.makeError("sections", "must be an array of section names");
       for (const auto& v : list.as_array())
         if (!v.is_string() || (!section.empty() && v.as_string().str != section))
           throw t.makeError("sections", "must name one section for every element (the reference's shafts are uniform)");
@@ -166,7 +167,8 @@ void readShaftsAndRotor(const SceneTable& root, const SceneTable& crank, Referen
     }
     beams.push_back(readBeam(root, t, "material", section));
     if (beams[k].section.shape != flexmech::SectionShape::SolidCircle)
-      throw t.makeError("section", "section '" + section + "' must be a solid circle (radius r of the paper's shaft): " + kWhy);
+      throw t.makeError("section",
+                        "section '" + section + "' must be a solid circle (radius r of the paper's shaft): " + kWhy);
     if (t.has("mass"))
       out.notes.push_back(t.getPath() + ".mass = " + t.getString("mass") +
                           ": Simbody node inertia; the reference uses the consistent shaft mass");
@@ -213,7 +215,8 @@ void readShaftsAndRotor(const SceneTable& root, const SceneTable& crank, Referen
     const double x = t.getNumber("station");
     const int i = stationIndex(data[s].stations, x);
     if (i != 0 && i != 4)
-      throw t.makeError("station", "bearings must sit at the 1st and 5th station of each shaft (got " + num(x) + " m): " + kWhy);
+      throw t.makeError("station",
+                        "bearings must sit at the 1st and 5th station of each shaft (got " + num(x) + " m): " + kWhy);
     ++where[s == driving ? 0 : 1][i == 0 ? 0 : 1];
     auto value = [&](const std::string& key, const std::string& iso) -> std::pair<double, std::string> {
       for (const SceneTable* tab : {&t, defaults ? &*defaults : nullptr}) {
@@ -233,7 +236,8 @@ void readShaftsAndRotor(const SceneTable& root, const SceneTable& crank, Referen
       k0 = kyy.first;
       c0 = cyy.first;
     } else if (!same(k0, kyy.first) || !same(c0, cyy.first)) {
-      throw t.makeError("k", "every bearing must have the same k and c (the reference has one bearing data set): " + kWhy);
+      throw t.makeError("k",
+                        "every bearing must have the same k and c (the reference has one bearing data set): " + kWhy);
     }
   }
   for (auto& row : where)
@@ -300,17 +304,20 @@ ReferenceScene readReferenceScene(const SceneDocument& document, const Reference
   if (!m->getBool("rotational_condition", true))
     throw m->makeError("rotational_condition", "must be true (Eq. (33) is part of the formulation): " + kWhy);
   if (m->has("smoothing"))
-    out.notes.push_back("mechanism.smoothing: the Simbody sliding joint's centreline smoothing; the reference's joint is a node");
+    out.notes.push_back(
+        "mechanism.smoothing: the Simbody sliding joint's centreline smoothing; the reference's joint is a node");
   p.lc = crank.getPositive("length");
   p.crankMass = crank.getPositive("mass");
 
   // Rod.
   p.rodLength = rod.getPositive("length");
   requireNodes(rod, "mechanism.rod");
-  if (rod.getBool("torsion", false)) throw rod.makeError("torsion", "must be false (the paper's rod has no torsion): " + kWhy);
+  if (rod.getBool("torsion", false))
+    throw rod.makeError("torsion", "must be false (the paper's rod has no torsion): " + kWhy);
   const Beam beam = readBeam(root, rod, "material", rod.getString("section"));
   const flexmech::CrossSection& cs = beam.section;
-  if (!same(cs.Iy, cs.Iz)) throw rod.makeError("section", "the rod section needs Iy = Iz (one I in Eqs. (22)-(23)): " + kWhy);
+  if (!same(cs.Iy, cs.Iz))
+    throw rod.makeError("section", "the rod section needs Iy = Iz (one I in Eqs. (22)-(23)): " + kWhy);
   if (!same(cs.shearFactorY, cs.shearFactorZ))
     throw rod.makeError("section", "the rod section needs one shear factor for both planes: " + kWhy);
   p.rodE = beam.material.youngsModulus;
@@ -320,7 +327,8 @@ ReferenceScene readReferenceScene(const SceneDocument& document, const Reference
   p.rodSide = std::sqrt(cs.area);  // the reference's A = side^2
   p.rodRhoA = beam.material.density * cs.area;
   if (rod.has("mass"))
-    out.notes.push_back("mechanism.rod.mass = " + rod.getString("mass") + ": Simbody node inertia; the reference uses " +
+    out.notes.push_back("mechanism.rod.mass = " + rod.getString("mass") +
+                        ": Simbody node inertia; the reference uses " +
                         (options.rodMass == RodMass::Consistent ? "the consistent mass" : "rigid half elements"));
   p.rodMass = options.rodMass;
   p.keepRdot = options.keepRdot;
@@ -335,8 +343,9 @@ ReferenceScene readReferenceScene(const SceneDocument& document, const Reference
   } else {
     for (const char* key : {"shafts", "disks", "bearings", "gear_pairs", "drive"})
       if (root.has(key))
-        throw root.makeError(key, "the uncoupled reference (Fig. 7) has no rotor: remove it or attach the crank to a "
-                                  "shaft (mechanism.crank.shaft)");
+        throw root.makeError(key,
+                             "the uncoupled reference (Fig. 7) has no rotor: remove it or attach the crank to a "
+                             "shaft (mechanism.crank.shaft)");
     p.coupled = false;
     p.uncoupledCrankSpeed = crank.getNumber("speed");
     p.initialCrankAngle = crank.getNumber("angle_deg", 0) * kDeg;
@@ -366,8 +375,8 @@ ReferenceScene readReferenceScene(const SceneDocument& document, const Reference
     out.step = integrator.getPositive("fixed_step");
   } else {
     out.step = options.step;
-    out.notes.push_back("integrator.type = " + type + ": Simbody's; the reference integrates by fixed-step RK4, h = " +
-                        num(out.step) + " s");
+    out.notes.push_back("integrator.type = " + type +
+                        ": Simbody's; the reference integrates by fixed-step RK4, h = " + num(out.step) + " s");
   }
   const double every = out.outputInterval / out.step;
   out.outputEvery = static_cast<int>(std::lround(every));
@@ -406,9 +415,9 @@ const std::vector<ReferenceKeyException>& getReferenceKeyExceptions() {
 }
 
 const std::vector<std::string>& getTipColumnNames() {
-  static const std::vector<std::string> names{"tip_u_m",         "tip_v_m",         "tip_w_m",
-                                              "tip_beta_rad",    "tip_gamma_rad",   "tip_v_pin_m",
-                                              "tip_w_pin_m",     "tip_beta_pin_rad", "tip_gamma_pin_rad"};
+  static const std::vector<std::string> names{"tip_u_m",      "tip_v_m",          "tip_w_m",
+                                              "tip_beta_rad", "tip_gamma_rad",    "tip_v_pin_m",
+                                              "tip_w_pin_m",  "tip_beta_pin_rad", "tip_gamma_pin_rad"};
   return names;
 }
 

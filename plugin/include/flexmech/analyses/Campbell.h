@@ -24,10 +24,10 @@ of curves with the line is found once.
 namespace flexmech {
 
 struct CampbellDiagram {
-  std::vector<double> speeds;                 ///< [rad/s]
-  Eigen::MatrixXd frequencies;                ///< speeds x modes, damped [rad/s]
-  Eigen::MatrixXd dampingRatios;              ///< speeds x modes
-  std::vector<std::vector<Whirl>> whirl;      ///< [speed][mode]
+  std::vector<double> speeds;             ///< [rad/s]
+  Eigen::MatrixXd frequencies;            ///< speeds x modes, damped [rad/s]
+  Eigen::MatrixXd dampingRatios;          ///< speeds x modes
+  std::vector<std::vector<Whirl>> whirl;  ///< [speed][mode]
   int getNumModes() const { return static_cast<int>(frequencies.cols()); }
 };
 
@@ -37,15 +37,14 @@ CampbellDiagram calcCampbellDiagram(const std::function<std::vector<ComplexMode>
                                     const std::vector<double>& speeds, int numModes);
 
 struct CriticalSpeed {
-  double order = 1;       ///< m
-  int mode = 0;           ///< sorted mode index
-  double speed = 0;       ///< [rad/s]
-  double frequency = 0;   ///< m |speed| [rad/s]
+  double order = 1;           ///< m
+  int mode = 0;               ///< sorted mode index
+  double speed = 0;           ///< [rad/s]
+  double frequency = 0;       ///< m |speed| [rad/s]
   Whirl whirl = Whirl::None;  ///< label at the nearer grid speed
 };
 
-std::vector<CriticalSpeed> findCriticalSpeeds(const CampbellDiagram& diagram,
-                                              const std::vector<double>& orders);
+std::vector<CriticalSpeed> findCriticalSpeeds(const CampbellDiagram& diagram, const std::vector<double>& orders);
 
 /// CSV: speed, then f_k [rad/s], zeta_k, whirl_k for each mode.
 void writeCampbellCsv(const CampbellDiagram& diagram, const std::string& path);

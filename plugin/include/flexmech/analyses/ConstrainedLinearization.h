@@ -48,17 +48,17 @@ Assumptions (frozen-time linearization):
 namespace flexmech {
 
 struct ConstrainedLinearizationOptions {
-  double qStep = 1e-7;          ///< central-difference step on q [m or rad]
-  double relativeUStep = 1e-7;  ///< step on u relative to max(1, max |u0|)
-  bool damping = true;          ///< compute C (nu more pairs of residuals)
-  bool operatingLoads = true;   ///< differentiate at (udot0, lambda0), else at (0, 0)
+  double qStep = 1e-7;               ///< central-difference step on q [m or rad]
+  double relativeUStep = 1e-7;       ///< step on u relative to max(1, max |u0|)
+  bool damping = true;               ///< compute C (nu more pairs of residuals)
+  bool operatingLoads = true;        ///< differentiate at (udot0, lambda0), else at (0, 0)
   bool symmetrizeStiffness = false;  ///< K <- (K + K^T)/2 (for undamped analyses)
 };
 
 struct ConstrainedLinearization {
-  Eigen::MatrixXd M, C, K;   ///< on all nu mobilities (C zero if not computed)
-  Eigen::MatrixXd G, N;      ///< constraint Jacobian (m x nu), null-space basis (nu x nr)
-  Eigen::MatrixXd Mr, Cr, Kr;  ///< projected, nr x nr (Mr symmetrized)
+  Eigen::MatrixXd M, C, K;         ///< on all nu mobilities (C zero if not computed)
+  Eigen::MatrixXd G, N;            ///< constraint Jacobian (m x nu), null-space basis (nu x nr)
+  Eigen::MatrixXd Mr, Cr, Kr;      ///< projected, nr x nr (Mr symmetrized)
   Eigen::VectorXd udot0, lambda0;  ///< the operating point's accelerations and multipliers
 };
 

@@ -89,14 +89,14 @@ enum class LinearizationMethod { FiniteDifference, ForceElements };
 struct RotorCoordinate {
   int shaft = -1;  ///< index in the model's shafts, -1 for a non-shaft coordinate
   int node = -1;
-  int dof = -1;    ///< Dofs.h, -1 for a non-shaft coordinate
+  int dof = -1;  ///< Dofs.h, -1 for a non-shaft coordinate
   MobilityRef mobility;
-  int uIndex = -1; ///< index in the system's u
+  int uIndex = -1;  ///< index in the system's u
 };
 
 struct LinearizedRotor {
   double speed = 0;  ///< reference speed Omega [rad/s]
-  MatrixXd M, K, C;    ///< C includes the gyroscopic terms at this speed
+  MatrixXd M, K, C;  ///< C includes the gyroscopic terms at this speed
   std::vector<RotorCoordinate> coordinates;
   LateralPairs whirlPairs;
   /// Modal shafts (FlexibleShaft.h): their coordinates are carriers, labelled
@@ -158,8 +158,7 @@ class RotorModel {
 
   /// The reference state at speed Omega (realized to Stage::Velocity).
   SimTK::State calcSteadySpinState(double speed) const;
-  LinearizedRotor linearize(double speed,
-                            LinearizationMethod method = LinearizationMethod::FiniteDifference) const;
+  LinearizedRotor linearize(double speed, LinearizationMethod method = LinearizationMethod::FiniteDifference) const;
   /// Damped modes of the linearization (ModalSolver.h), sorted by frequency.
   std::vector<ComplexMode> calcModes(double speed,
                                      LinearizationMethod method = LinearizationMethod::FiniteDifference) const;
@@ -168,8 +167,15 @@ class RotorModel {
   void setFiniteDifferenceSteps(double qStep, double relativeUStep);
 
  private:
-  struct ShaftEntry { FlexibleShaft shaft; double ratio; };
-  struct RotatingBody { SimTK::MobilizedBodyIndex body; int mobility; double ratio; };
+  struct ShaftEntry {
+    FlexibleShaft shaft;
+    double ratio;
+  };
+  struct RotatingBody {
+    SimTK::MobilizedBodyIndex body;
+    int mobility;
+    double ratio;
+  };
   using ForceKey = std::pair<int, int>;  ///< (force subsystem index, force index)
   static ForceKey keyOf(const SimTK::Force& force);
   const SimTK::MultibodySystem& system_;

@@ -29,16 +29,16 @@ of the matrices (they are the excitation).
 namespace flexmech {
 
 struct UnbalanceLoad {
-  int shaft = 0;      ///< index in the rotor model's shafts
+  int shaft = 0;  ///< index in the rotor model's shafts
   int node = 0;
   double massEccentricity = 0;  ///< m e [kg m]
-  double phase = 0;   ///< theta_0 [rad], from the node's y axis towards z
+  double phase = 0;             ///< theta_0 [rad], from the node's y axis towards z
 };
 
 struct UnbalanceResponsePoint {
-  double speed = 0;             ///< reference speed Omega [rad/s]
-  double frequency = 0;         ///< excitation Omega_s [rad/s]
-  std::complex<double> V, W;    ///< complex amplitudes at the station [m]
+  double speed = 0;           ///< reference speed Omega [rad/s]
+  double frequency = 0;       ///< excitation Omega_s [rad/s]
+  std::complex<double> V, W;  ///< complex amplitudes at the station [m]
 };
 
 /// Throws std::invalid_argument for no loads, loads on shafts of different

@@ -43,9 +43,9 @@ struct ModalOptions {
   /// The basis model is solved densely at set-up: O(n^3) in its coordinates.
   static constexpr int kMaxBasisElements = 400;
   static constexpr int kModesNotGiven = -1;
-  int modes = kModesNotGiven;  ///< normal modes carried (the lowest N; 0: none), or not given: use cutoff
-  double cutoff = 0;           ///< or every normal mode with omega <= cutoff [rad/s]
-  int basisElements = 40;      ///< elements of the consistent-mass basis model
+  int modes = kModesNotGiven;     ///< normal modes carried (the lowest N; 0: none), or not given: use cutoff
+  double cutoff = 0;              ///< or every normal mode with omega <= cutoff [rad/s]
+  int basisElements = 40;         ///< elements of the consistent-mass basis model
   bool staticCorrections = true;  ///< residual static shapes at the interface points
   /// Highest frequency of a static-correction coordinate [rad/s]; 0: the highest
   /// kept normal mode of the body (ModalCarriers.h: their modal mass is raised).
@@ -64,8 +64,9 @@ struct ModalOptions {
     if (!(staticCorrectionFrequency >= 0) || !std::isfinite(staticCorrectionFrequency))
       throw ModalOptionError("static_correction", where + ": the static-correction frequency must be finite and >= 0");
     if (basisElements < 1 || basisElements > kMaxBasisElements)
-      throw ModalOptionError("basis_elements", where + ": basis_elements must be 1 to " + std::to_string(kMaxBasisElements) +
-                                                   " (got " + std::to_string(basisElements) + ")");
+      throw ModalOptionError("basis_elements", where + ": basis_elements must be 1 to " +
+                                                   std::to_string(kMaxBasisElements) + " (got " +
+                                                   std::to_string(basisElements) + ")");
   }
 };
 

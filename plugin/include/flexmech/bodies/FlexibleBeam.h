@@ -53,8 +53,7 @@ class FlexibleBeam {
   void setNodeVelocity(SimTK::State& state, int node, int dof, double value) const;
   /// Adds a generalized force conjugate to the node's physical dof (through
   /// the map's transpose, NodeLink.h).
-  void addInNodeForce(const SimTK::State& state, int node, int dof, double force,
-                      SimTK::Vector& mobilityForces) const;
+  void addInNodeForce(const SimTK::State& state, int node, int dof, double force, SimTK::Vector& mobilityForces) const;
 
   /// A modal beam's blocks of modal coordinates (empty for node bodies).
   const std::vector<ModalCarriers>& getModalBlocks() const { return blocks_; }

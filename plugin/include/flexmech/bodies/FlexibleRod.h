@@ -105,11 +105,11 @@ struct RodDescription {
   std::vector<double> stations;          ///< node stations from A (0) to the tip (L) [m]
   std::vector<BeamProperties> elements;  ///< one per element
   MassRepresentation mass = kDefaultNodeMass;
-  double stiffnessDamping = 0;           ///< betaK [s]: f = -betaK K qdot
-  bool torsion = false;                  ///< carry the torsion angle (Bushing nodes)
+  double stiffnessDamping = 0;  ///< betaK [s]: f = -betaK K qdot
+  bool torsion = false;         ///< carry the torsion angle (Bushing nodes)
   BeamRepresentation representation = BeamRepresentation::Nodes;
-  ModalOptions modal;                    ///< Modal only
-  double modalSupportStation = 0;        ///< Modal: the in-plane basis support, l_g [m] (0: L/2)
+  ModalOptions modal;              ///< Modal only
+  double modalSupportStation = 0;  ///< Modal: the in-plane basis support, l_g [m] (0: L/2)
 
   static RodDescription uniform(double length, int numElements, const BeamProperties& properties,
                                 std::string name = "rod");
@@ -130,8 +130,8 @@ enum class RodRoot { Pin, Weld };
 class FlexibleRod : public FlexibleBeam, public EnergyAccount {
  public:
   FlexibleRod(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
-              const RodDescription& description, const SimTK::MobilizedBody& parent,
-              const SimTK::Transform& X_PA, RodRoot root = RodRoot::Pin);
+              const RodDescription& description, const SimTK::MobilizedBody& parent, const SimTK::Transform& X_PA,
+              RodRoot root = RodRoot::Pin);
 
   const RodDescription& getDescription() const { return description_; }
   /// Nodes: the description's nodes, or a modal rod's basis-model nodes.

@@ -150,20 +150,20 @@ struct ShaftDisk {
 
 /// Everything needed to build a shaft: data only, checked by validate().
 struct ShaftDescription {
-  std::string name = "shaft";             ///< used in error messages
-  std::vector<double> stations;           ///< node stations x_i along S_x [m], increasing
-  std::vector<BeamProperties> elements;   ///< one per element (stations.size() - 1)
-  std::vector<ShaftDisk> disks;           ///< disks and gears at nodes
-  NodeCoordinates coordinates = NodeCoordinates::Paper5;       ///< every node's default
+  std::string name = "shaft";                                    ///< used in error messages
+  std::vector<double> stations;                                  ///< node stations x_i along S_x [m], increasing
+  std::vector<BeamProperties> elements;                          ///< one per element (stations.size() - 1)
+  std::vector<ShaftDisk> disks;                                  ///< disks and gears at nodes
+  NodeCoordinates coordinates = NodeCoordinates::Paper5;         ///< every node's default
   std::vector<std::pair<int, NodeCoordinates>> nodeCoordinates;  ///< per-node overrides
   MassRepresentation mass = MassRepresentation::RigidHalfElements;
   Paper5Mobilizer paper5Mobilizer = Paper5Mobilizer::Custom;
   BeamRepresentation representation = BeamRepresentation::Nodes;
-  ModalOptions modal;                       ///< Modal only
-  std::vector<int> modalInterfaceNodes;     ///< Modal: nodes where forces act (static corrections)
-  std::vector<int> modalStationBodies;      ///< Modal: nodes that get a slaved node body
-  std::vector<int> modalMomentNodes;        ///< Modal: nodes where moments act too (tilt corrections)
-  int modalSpinNode = -1;                   ///< Modal: node of a prescribed-speed drive (-1: none)
+  ModalOptions modal;                    ///< Modal only
+  std::vector<int> modalInterfaceNodes;  ///< Modal: nodes where forces act (static corrections)
+  std::vector<int> modalStationBodies;   ///< Modal: nodes that get a slaved node body
+  std::vector<int> modalMomentNodes;     ///< Modal: nodes where moments act too (tilt corrections)
+  int modalSpinNode = -1;                ///< Modal: node of a prescribed-speed drive (-1: none)
 
   /// numElements equal elements over [0, length].
   static ShaftDescription uniform(double length, int numElements, const BeamProperties& properties,
@@ -188,8 +188,7 @@ class FlexibleShaft : public FlexibleBeam {
                 const SimTK::Transform& X_PS = SimTK::Transform());
   /// As above, child of Ground.
   FlexibleShaft(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
-                const ShaftDescription& description,
-                const SimTK::Transform& X_GS = SimTK::Transform());
+                const ShaftDescription& description, const SimTK::Transform& X_GS = SimTK::Transform());
 
   const ShaftDescription& getDescription() const { return description_; }
   const std::string& getName() const { return description_.name; }

@@ -120,7 +120,7 @@ class ModalCarriers {
 struct BasisMesh {
   std::vector<double> stations;
   std::vector<BeamProperties> elements;
-  std::vector<int> nodeOf;  ///< original node -> basis node
+  std::vector<int> nodeOf;       ///< original node -> basis node
   int findNode(double x) const;  ///< node at x (within 1e-9 m), -1 if none
   BeamModel toBeamModel() const { return BeamModel(stations, elements); }
 };
@@ -137,8 +137,8 @@ std::vector<int> selectModeCounts(const std::vector<Eigen::VectorXd>& elasticFre
 /// omega_s for a body's static corrections: the option, or else the highest
 /// kept elastic mode over all blocks (at least the cut-off); 0 (no scaling) when
 /// options.scaleStaticCorrections is false.
-double calcStaticCorrectionLimit(const std::vector<Eigen::VectorXd>& elasticFrequencies,
-                                 const std::vector<int>& counts, const ModalOptions& options);
+double calcStaticCorrectionLimit(const std::vector<Eigen::VectorXd>& elasticFrequencies, const std::vector<int>& counts,
+                                 const ModalOptions& options);
 
 /// K_r, C_r and G_r on one or more blocks of carriers (see the file comment).
 class ModalElasticForce : public SimTK::Force::Custom, public EnergyAccount {

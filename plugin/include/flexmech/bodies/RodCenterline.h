@@ -61,8 +61,7 @@ class RodCenterline {
   RodCenterline() = default;
   /// stations strictly increasing; one BeamProperties per element;
   /// smoothing in [0, 0.5]. Throws std::invalid_argument otherwise.
-  RodCenterline(std::vector<double> stations, std::vector<BeamProperties> elements,
-                double smoothing = 0);
+  RodCenterline(std::vector<double> stations, std::vector<BeamProperties> elements, double smoothing = 0);
 
   int getNumNodes() const { return static_cast<int>(stations_.size()); }
   double getLength() const { return stations_.back() - stations_.front(); }

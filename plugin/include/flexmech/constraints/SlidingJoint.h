@@ -95,10 +95,10 @@ QuickReturnMechanism.h puts its inertia on the shaft.
 namespace flexmech {
 
 struct SlidingJointState {
-  double station = 0;           ///< s [m]
-  double stationRate = 0;       ///< sdot [m/s] (needs Stage::Velocity)
-  SimTK::Vec3 pinInRod;         ///< X, Y, Z [m]
-  SimTK::Vec3 errors;           ///< e1, e2, e3 (e3 = 0 when not used)
+  double station = 0;      ///< s [m]
+  double stationRate = 0;  ///< sdot [m/s] (needs Stage::Velocity)
+  SimTK::Vec3 pinInRod;    ///< X, Y, Z [m]
+  SimTK::Vec3 errors;      ///< e1, e2, e3 (e3 = 0 when not used)
 };
 
 class SlidingJoint : public SimTK::Constraint::Custom {
@@ -107,9 +107,9 @@ class SlidingJoint : public SimTK::Constraint::Custom {
   /// pinStation: P in the pin body's frame; pinAxis: the crank axis in the pin body's
   /// frame (unit; used only by the rotational condition). Throws std::invalid_argument
   /// for a rod without a Pin/Weld root or a bad smoothing.
-  SlidingJoint(SimTK::SimbodyMatterSubsystem& matter, const FlexibleRod& rod,
-               const SimTK::MobilizedBody& pinBody, const SimTK::Vec3& pinStation,
-               const SimTK::Vec3& pinAxis, bool rotationalCondition = true, double smoothing = 0.25);
+  SlidingJoint(SimTK::SimbodyMatterSubsystem& matter, const FlexibleRod& rod, const SimTK::MobilizedBody& pinBody,
+               const SimTK::Vec3& pinStation, const SimTK::Vec3& pinAxis, bool rotationalCondition = true,
+               double smoothing = 0.25);
 
   /// The pin on node `node` of a modal shaft, C at R_BC in the node frame.
   SlidingJoint(SimTK::SimbodyMatterSubsystem& matter, const FlexibleRod& rod, const FlexibleShaft& shaft, int node,

@@ -34,7 +34,7 @@ struct NodeDof {
 };
 
 struct SystemMatrices {
-  MatrixXd M, K, C, G;              ///< reduced to the retained coordinates
+  MatrixXd M, K, C, G;  ///< reduced to the retained coordinates
   std::vector<NodeDof> coordinates;
   /// Index of (node, dof) among the retained coordinates, or -1.
   int indexOf(int node, int dof) const;
@@ -54,8 +54,7 @@ class BeamModel {
   /// required interior station (supports, disks): each span between required
   /// stations gets a share of the elements in proportion to its length (at least
   /// one), and its elements are equal.
-  static std::vector<double> calcMeshStations(double length, int numElements,
-                                              std::vector<double> requiredStations);
+  static std::vector<double> calcMeshStations(double length, int numElements, std::vector<double> requiredStations);
 
   int getNumNodes() const { return static_cast<int>(stations_.size()); }
   int getNumElements() const { return static_cast<int>(elements_.size()); }
@@ -80,7 +79,10 @@ class BeamModel {
   SystemMatrices assembleFull(MassRepresentation representation) const;
 
  private:
-  struct NodeSpring { int node; Eigen::Matrix<double, 6, 6> K, C; };
+  struct NodeSpring {
+    int node;
+    Eigen::Matrix<double, 6, 6> K, C;
+  };
   std::vector<double> stations_;
   std::vector<TimoshenkoElement> elements_;
   std::vector<std::pair<int, RigidDisk>> disks_;

@@ -35,25 +35,26 @@ struct CrossSection {
   double area = 0;
   double Iy = 0;
   double Iz = 0;
-  double polarMoment = 0;       ///< Ip = Iy + Iz
-  double torsionConstant = 0;   ///< J
-  double shearFactorY = 0;      ///< k for shear in the x-y plane (Uy with Rz)
-  double shearFactorZ = 0;      ///< k for shear in the x-z plane (Uz with Ry)
-  double outerRadius = 0;       ///< circles: for drawing and gear checks
+  double polarMoment = 0;      ///< Ip = Iy + Iz
+  double torsionConstant = 0;  ///< J
+  double shearFactorY = 0;     ///< k for shear in the x-y plane (Uy with Rz)
+  double shearFactorZ = 0;     ///< k for shear in the x-z plane (Uz with Ry)
+  double outerRadius = 0;      ///< circles: for drawing and gear checks
   std::string name;
 
-  static CrossSection solidCircle(double radius, double poissonRatio = 0.3,
-                                  std::string name = "section");
-  static CrossSection hollowCircle(double outerRadius, double innerRadius,
-                                   double poissonRatio = 0.3, std::string name = "section");
+  static CrossSection solidCircle(double radius, double poissonRatio = 0.3, std::string name = "section");
+  static CrossSection hollowCircle(double outerRadius, double innerRadius, double poissonRatio = 0.3,
+                                   std::string name = "section");
   /// Width b along y, height h along z.
-  static CrossSection rectangle(double width, double height, double poissonRatio = 0.3,
-                                std::string name = "section");
+  static CrossSection rectangle(double width, double height, double poissonRatio = 0.3, std::string name = "section");
   /// Any section from its properties (the paper's rod gives A and I only).
-  static CrossSection general(double area, double Iy, double Iz, double torsionConstant,
-                              double shearFactor, std::string name = "section");
+  static CrossSection general(double area, double Iy, double Iz, double torsionConstant, double shearFactor,
+                              std::string name = "section");
 
-  CrossSection& setShearFactor(double k) { shearFactorY = shearFactorZ = k; return *this; }
+  CrossSection& setShearFactor(double k) {
+    shearFactorY = shearFactorZ = k;
+    return *this;
+  }
 
   /// Throws std::invalid_argument naming the section and value if a property is
   /// not positive (shear factors may be +infinity: shear-rigid).

@@ -51,10 +51,9 @@ namespace detail {
 // introduces after the directive are still subject to the clash.
 template <class... T>
 constexpr bool allComplete = ((sizeof(T) > 0) && ...);
-static_assert(allComplete<Eigen::VectorXd, Eigen::MatrixXd, Eigen::RowVectorXd, Eigen::VectorXcd,
-                          Eigen::MatrixXcd, Eigen::Vector2d, Eigen::Matrix2d, Eigen::Vector3d,
-                          Eigen::Matrix3d, Eigen::Matrix<double, 6, 1>, Matrix6,
-                          Eigen::Matrix<double, 12, 1>, Matrix12>,
+static_assert(allComplete<Eigen::VectorXd, Eigen::MatrixXd, Eigen::RowVectorXd, Eigen::VectorXcd, Eigen::MatrixXcd,
+                          Eigen::Vector2d, Eigen::Matrix2d, Eigen::Vector3d, Eigen::Matrix3d,
+                          Eigen::Matrix<double, 6, 1>, Matrix6, Eigen::Matrix<double, 12, 1>, Matrix12>,
               "instantiates the Eigen types of flexmech's API before any using-directive");
 }  // namespace detail
 

@@ -48,8 +48,8 @@ printing when static corrections are added.
 namespace flexmech {
 
 struct ModalBasisOptions {
-  int numModes = -1;     ///< keep the lowest numModes elastic modes (-1: use cutoff)
-  double cutoff = 0;     ///< or keep every elastic mode with omega <= cutoff [rad/s]
+  int numModes = -1;           ///< keep the lowest numModes elastic modes (-1: use cutoff)
+  double cutoff = 0;           ///< or keep every elastic mode with omega <= cutoff [rad/s]
   bool keepRigidModes = true;  ///< rigid modes (omega ~ 0) join the basis
   /// Unit loads (node, dof) whose residual static shapes join the basis.
   std::vector<NodeDof> staticCorrections;

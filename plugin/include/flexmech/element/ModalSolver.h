@@ -40,8 +40,8 @@ otherwise None (torsional, axial or straight-line motion).
 namespace flexmech {
 
 struct UndampedModes {
-  Eigen::VectorXd omega;  ///< natural frequencies [rad/s], ascending
-  Eigen::MatrixXd shapes; ///< columns, M-orthonormal
+  Eigen::VectorXd omega;   ///< natural frequencies [rad/s], ascending
+  Eigen::MatrixXd shapes;  ///< columns, M-orthonormal
 };
 
 /// Throws std::runtime_error if the massive part of M is not positive definite,
@@ -57,7 +57,7 @@ struct ComplexMode {
   double naturalFrequency = 0;  ///< [rad/s]
   double dampingRatio = 0;
   Whirl whirl = Whirl::None;
-  Eigen::VectorXcd shape;       ///< q part of the eigenvector, largest entry 1
+  Eigen::VectorXcd shape;  ///< q part of the eigenvector, largest entry 1
 };
 
 /// Lateral coordinate pairs used to classify whirl: the (Uy, Uz) indices of each

@@ -56,8 +56,8 @@ MassRepresentation massRepresentationFromString(const std::string& name);
 
 /// Rigid-body inertia of a node body in its own frame (the beam frame at the node).
 struct NodeInertia {
-  double mass = 0;                                       ///< [kg]
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();    ///< p_NC [m]
+  double mass = 0;                                             ///< [kg]
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();          ///< p_NC [m]
   Eigen::Matrix3d inertiaAboutNode = Eigen::Matrix3d::Zero();  ///< [kg m^2]
 
   /// The 6x6 block in [Ux Uy Uz Rx Ry Rz] order (see the file comment).
@@ -74,13 +74,11 @@ Matrix12 calcElementMass(const TimoshenkoElement& element, MassRepresentation re
 /// Gyroscopic matrix (per unit spin) consistent with the representation: the
 /// consistent element matrix, or the lumped polar inertia of each node body
 /// (G(Ry,Rz) = +Ixx, G(Rz,Ry) = -Ixx of its block).
-Matrix12 calcElementGyroscopic(const TimoshenkoElement& element,
-                               MassRepresentation representation);
+Matrix12 calcElementGyroscopic(const TimoshenkoElement& element, MassRepresentation representation);
 
 /// Node-body inertia contributed by one element to its node 1 (end = 0) or
 /// node 2 (end = 1). Not defined for Consistent (throws).
-NodeInertia calcNodeInertia(const TimoshenkoElement& element, int end,
-                            MassRepresentation representation);
+NodeInertia calcNodeInertia(const TimoshenkoElement& element, int end, MassRepresentation representation);
 
 /// The node inertias of a beam (stations, one BeamProperties per element): the
 /// element halves next to each node, as FlexibleShaft and FlexibleRod build them.

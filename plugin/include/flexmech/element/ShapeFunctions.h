@@ -34,10 +34,10 @@ one element reproduces any end-loaded static deflection exactly.
 namespace flexmech {
 
 struct BendingShape {
-  std::array<double, 4> Nv{};    ///< displacement functions
-  std::array<double, 4> dNv{};   ///< their derivatives d/ds [1/m]
-  std::array<double, 4> NG{};    ///< rotation functions
-  std::array<double, 4> dNG{};   ///< their derivatives d/ds
+  std::array<double, 4> Nv{};   ///< displacement functions
+  std::array<double, 4> dNv{};  ///< their derivatives d/ds [1/m]
+  std::array<double, 4> NG{};   ///< rotation functions
+  std::array<double, 4> dNG{};  ///< their derivatives d/ds
 };
 
 /// Values at a = s/l of the bending shape functions for an element of length

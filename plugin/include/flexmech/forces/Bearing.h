@@ -43,15 +43,15 @@ class Bearing : public SimTK::Force::Custom, public EnergyAccount {
   /// Bearing to Ground at the node's undeformed position (H = the shaft frame
   /// S moved to the node's station). Throws std::invalid_argument if the
   /// shaft's parent is not Ground, or K, C are not finite.
-  Bearing(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node,
-          const Eigen::Matrix2d& stiffness, const Eigen::Matrix2d& damping);
+  Bearing(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node, const Eigen::Matrix2d& stiffness,
+          const Eigen::Matrix2d& damping);
   /// Bearing to a housing body with the bearing frame at X_HB in the housing.
   Bearing(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node,
-          const SimTK::MobilizedBody& housing, const SimTK::Transform& X_HB,
-          const Eigen::Matrix2d& stiffness, const Eigen::Matrix2d& damping);
+          const SimTK::MobilizedBody& housing, const SimTK::Transform& X_HB, const Eigen::Matrix2d& stiffness,
+          const Eigen::Matrix2d& damping);
   /// Isotropic bearing to Ground: K = k 1, C = c 1.
-  static Bearing isotropic(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft,
-                           int node, double k, double c);
+  static Bearing isotropic(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node, double k,
+                           double c);
 
   const Eigen::Matrix2d& getStiffness() const;
   const Eigen::Matrix2d& getDamping() const;

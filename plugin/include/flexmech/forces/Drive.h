@@ -38,10 +38,10 @@ class Drive : public EnergyAccount {
   /// The constraint joins the node body's matter subsystem (`matter`, named
   /// for symmetry with constantTorque's force subsystem). Throws
   /// std::invalid_argument if the node carries no spin or speed is not finite.
-  static Drive prescribedSpeed(SimTK::SimbodyMatterSubsystem& matter, const FlexibleShaft& shaft,
-                               int node, double speed);
-  static Drive constantTorque(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft,
-                              int node, double torque);
+  static Drive prescribedSpeed(SimTK::SimbodyMatterSubsystem& matter, const FlexibleShaft& shaft, int node,
+                               double speed);
+  static Drive constantTorque(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node,
+                              double torque);
 
   Kind getKind() const { return kind_; }
   /// Default speed (prescribed) [rad/s] or torque (constant torque) [N m].

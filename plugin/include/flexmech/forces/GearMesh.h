@@ -59,15 +59,15 @@ struct TransmissionErrorHarmonic {
 constexpr double kGearRatioTolerance = 1e-3;
 
 struct GearMeshParameters {
-  double meshStiffness = 0;     ///< k_h [N/m]
-  double meshDamping = 0;       ///< c_h [N s/m]
-  double pressureAngle = 0;     ///< phi_p [rad], in [0, pi/2)
-  double centreLineAngle = 0;   ///< theta_c [rad]
-  double baseRadius1 = 0;       ///< r1 [m]
-  double baseRadius2 = 0;       ///< r2 [m]
-  int teeth1 = 0;               ///< N1
-  int teeth2 = 0;               ///< N2
-  double nominalSpeed1 = 0;     ///< Omega1 [rad/s] for the tooth-passing frequency
+  double meshStiffness = 0;    ///< k_h [N/m]
+  double meshDamping = 0;      ///< c_h [N s/m]
+  double pressureAngle = 0;    ///< phi_p [rad], in [0, pi/2)
+  double centreLineAngle = 0;  ///< theta_c [rad]
+  double baseRadius1 = 0;      ///< r1 [m]
+  double baseRadius2 = 0;      ///< r2 [m]
+  int teeth1 = 0;              ///< N1
+  int teeth2 = 0;              ///< N2
+  double nominalSpeed1 = 0;    ///< Omega1 [rad/s] for the tooth-passing frequency
   std::vector<TransmissionErrorHarmonic> transmissionError;
 
   /// Throws std::invalid_argument naming the parameter and its value.
@@ -75,9 +75,9 @@ struct GearMeshParameters {
   /// -r1/r2: driven speed over driving speed, the ratio the mesh's kinematics hold
   /// (-N1/N2 within kGearRatioTolerance).
   double calcSpeedRatio() const { return -baseRadius1 / baseRadius2; }
-  double calcToothPassingFrequency() const;  ///< Omega_t = N1 |Omega1| [rad/s]
-  Eigen::Vector2d calcLineOfAction() const;  ///< n
-  Eigen::Matrix<double, 6, 1> calcH() const; ///< h
+  double calcToothPassingFrequency() const;   ///< Omega_t = N1 |Omega1| [rad/s]
+  Eigen::Vector2d calcLineOfAction() const;   ///< n
+  Eigen::Matrix<double, 6, 1> calcH() const;  ///< h
   double calcTransmissionError(double t) const;
   double calcTransmissionErrorRate(double t) const;
 };
@@ -87,8 +87,8 @@ class GearMesh : public SimTK::Force::Custom, public EnergyAccount {
   GearMesh() = default;
   /// Throws std::invalid_argument for bad parameters, non-parallel shafts, or
   /// gear nodes that carry none of V, W, phi.
-  GearMesh(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft1, int node1,
-           const FlexibleShaft& shaft2, int node2, const GearMeshParameters& parameters);
+  GearMesh(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft1, int node1, const FlexibleShaft& shaft2,
+           int node2, const GearMeshParameters& parameters);
 
   const GearMeshParameters& getParameters() const;
   /// q = [V1 W1 phi1 V2 W2 phi2] and its rate.

@@ -41,8 +41,8 @@ class ShaftElasticForce : public SimTK::Force::Custom, public EnergyAccount {
   /// Element e joins nodes[e] and nodes[e+1]; stiffness.size() == nodes.size() - 1.
   /// Throws std::invalid_argument if the sizes disagree or a K_e couples
   /// torsion to another dof.
-  ShaftElasticForce(SimTK::GeneralForceSubsystem& forces, std::vector<NodeLink> nodes,
-                    std::vector<Matrix12> stiffness, std::string name);
+  ShaftElasticForce(SimTK::GeneralForceSubsystem& forces, std::vector<NodeLink> nodes, std::vector<Matrix12> stiffness,
+                    std::string name);
 
   /// Element vector q_e of element e in the state (see the file comment).
   Eigen::Matrix<double, 12, 1> calcElementVector(const SimTK::State& state, int element) const;

@@ -27,20 +27,19 @@ enum class RodAngleFormula { LawOfSines, PrintedEq28 };
 const char* toString(RodAngleFormula formula);
 
 struct QuickReturnKinematics {
-  double station = 0;     ///< x_r1 [m]
-  double dStation = 0;    ///< d x_r1 / d phi0 [m/rad]
-  double ddStation = 0;   ///< d^2 x_r1 / d phi0^2
-  double angle = 0;       ///< phi [rad]
-  double dAngle = 0;      ///< d phi / d phi0
-  double ddAngle = 0;     ///< d^2 phi / d phi0^2
+  double station = 0;    ///< x_r1 [m]
+  double dStation = 0;   ///< d x_r1 / d phi0 [m/rad]
+  double ddStation = 0;  ///< d^2 x_r1 / d phi0^2
+  double angle = 0;      ///< phi [rad]
+  double dAngle = 0;     ///< d phi / d phi0
+  double ddAngle = 0;    ///< d^2 phi / d phi0^2
 };
 
 class QuickReturnGeometry {
  public:
   /// Throws std::invalid_argument unless 0 < l_c < l_g (finite): with l_c >= l_g the
   /// pivot A lies on or inside the crank circle and the mechanism is not a quick return.
-  QuickReturnGeometry(double pivotDistance, double crankLength,
-                      RodAngleFormula formula = RodAngleFormula::LawOfSines);
+  QuickReturnGeometry(double pivotDistance, double crankLength, RodAngleFormula formula = RodAngleFormula::LawOfSines);
 
   double getPivotDistance() const { return lg_; }
   double getCrankLength() const { return lc_; }

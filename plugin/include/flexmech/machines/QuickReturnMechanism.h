@@ -46,15 +46,15 @@ Probes
 namespace flexmech {
 
 struct QuickReturnOptions {
-  double pivotDistance = 0.59997;         ///< l_g [m]
-  double crankLength = 0.01 * 0.59997;    ///< l_c [m] (0.01 l_g; Fig. 10 also 0.1 l_g)
-  double crankMass = 0.0429;              ///< m_c [kg]
+  double pivotDistance = 0.59997;                         ///< l_g [m]
+  double crankLength = 0.01 * 0.59997;                    ///< l_c [m] (0.01 l_g; Fig. 10 also 0.1 l_g)
+  double crankMass = 0.0429;                              ///< m_c [kg]
   RodAngleFormula formula = RodAngleFormula::LawOfSines;  ///< for the paper frame and the start
   RodDescription rod = RodDescription::paper(6);
-  bool rotationalCondition = true;        ///< Eq. (33)
-  double smoothing = 0.25;                ///< SlidingJoint.h
-  double crankSpeed = 100;                ///< [rad/s]: driven speed (uncoupled), start rate
-  double initialCrankAngle = 0;           ///< [rad] (uncoupled start)
+  bool rotationalCondition = true;  ///< Eq. (33)
+  double smoothing = 0.25;          ///< SlidingJoint.h
+  double crankSpeed = 100;          ///< [rad/s]: driven speed (uncoupled), start rate
+  double initialCrankAngle = 0;     ///< [rad] (uncoupled start)
 };
 
 struct TipDeflection {

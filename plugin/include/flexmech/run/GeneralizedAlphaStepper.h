@@ -94,11 +94,11 @@ fixed by the caller (no error estimate). The stepper holds the method's history
 namespace flexmech {
 
 struct GeneralizedAlphaOptions {
-  double rhoInf = 0.9;               ///< spectral radius at infinite step, [0, 1]
-  double accuracy = 1e-6;            ///< Newton tolerance on ||dy|| (relative to each state's scale)
-  double constraintTolerance = 1e-8; ///< every constraint error after every step
-  int newtonIterationLimit = 10;     ///< per attempt
-  int jacobianRefreshSteps = 50;     ///< J is refreshed at least this often [steps]
+  double rhoInf = 0.9;                ///< spectral radius at infinite step, [0, 1]
+  double accuracy = 1e-6;             ///< Newton tolerance on ||dy|| (relative to each state's scale)
+  double constraintTolerance = 1e-8;  ///< every constraint error after every step
+  int newtonIterationLimit = 10;      ///< per attempt
+  int jacobianRefreshSteps = 50;      ///< J is refreshed at least this often [steps]
   /// Throws std::invalid_argument naming the option and its value.
   void validate() const;
 };
@@ -148,8 +148,8 @@ class GeneralizedAlphaStepper {
   GeneralizedAlphaOptions options_;
   double alphaM_, alphaF_, gamma_;
   // The method's history for the State it steps (not a cache of any State).
-  SimTK::Vector v_;       // v_n [units of y per s]
-  SimTK::Vector scale_;   // largest |y_i| so far, >= kScaleFloor
+  SimTK::Vector v_;      // v_n [units of y per s]
+  SimTK::Vector scale_;  // largest |y_i| so far, >= kScaleFloor
   SimTK::Matrix jacobian_;
   SimTK::FactorLU lu_;
   double factoredStep_ = 0;  // h of lu_ (0: none)

@@ -47,9 +47,9 @@ struct IntegratorSettings {
   std::string type = "rk-merson";
   double accuracy = 1e-6;
   double constraintTolerance = 1e-8;
-  double fixedStep = 0;   ///< [s]; 0 = variable step
-  double maxStep = 0;     ///< [s]; 0 = no bound
-  int orderLimit = 0;     ///< cpodes only; 0 = the integrator's default (5)
+  double fixedStep = 0;  ///< [s]; 0 = variable step
+  double maxStep = 0;    ///< [s]; 0 = no bound
+  int orderLimit = 0;    ///< cpodes only; 0 = the integrator's default (5)
   /// generalized-alpha only: spectral radius at infinite step (scene key rho_inf). 0.9
   /// by default: damps modes far above 1/h (the rod's shear and rotary-inertia modes,
   /// resolved by no practical step) by 10 % per step while a mode at h*omega = 0.1

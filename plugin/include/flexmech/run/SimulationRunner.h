@@ -46,8 +46,8 @@ struct RunSettings {
   double duration = 0;        ///< [s], > 0
   double outputInterval = 0;  ///< [s], > 0
   IntegratorSettings integrator;
-  bool showProgress = true;   ///< the bar still draws only on a terminal
-  double cpuLimit = 0;        ///< [s] of thread CPU; 0 = no limit (scene key run.cpu_limit)
+  bool showProgress = true;  ///< the bar still draws only on a terminal
+  double cpuLimit = 0;       ///< [s] of thread CPU; 0 = no limit (scene key run.cpu_limit)
   /// Non-zero ends the run between output intervals (set by SIGINT/SIGTERM handlers
   /// to the signal's number, or by a caller to kInterruptedByCaller).
   const volatile std::sig_atomic_t* interrupt = nullptr;
@@ -74,11 +74,11 @@ struct IntegratorStatistics {
 struct RunResult {
   bool completed = false;
   bool interrupted = false;  ///< ended by RunSettings::interrupt (failure says when)
-  std::string failure;     ///< empty when completed
-  double endTime = 0;      ///< simulated time reached [s]
+  std::string failure;       ///< empty when completed
+  double endTime = 0;        ///< simulated time reached [s]
   int rowsWritten = 0;
   IntegratorStatistics statistics;
-  double cpuSeconds = 0;   ///< CPU time of the thread that ran it [s]
+  double cpuSeconds = 0;  ///< CPU time of the thread that ran it [s]
   double wallSeconds = 0;
 };
 

@@ -44,16 +44,16 @@ namespace flexmech::scene {
 // Limits on sizes (stated in every message that refuses one): beyond them a
 // scene would take hours to build or run, overflow a count, or lose the digits
 // its results need.
-constexpr int kMaxElements = 1000;              ///< per shaft ([[shafts]] stations - 1) and rod (elements)
-constexpr int kMaxTeeth = 10000;                ///< per gear
-constexpr double kMaxHarmonicOrder = 1000;      ///< transmission_error order
-constexpr double kMaxSpeed = 1e6;               ///< [rad/s] drive.speed, crank speed, modes/campbell speeds
-constexpr double kMaxLength = 1e3;              ///< [m] stations, origins, radii, mechanism lengths
-constexpr double kMinAccuracy = 1e-14;          ///< integrator.accuracy
+constexpr int kMaxElements = 1000;          ///< per shaft ([[shafts]] stations - 1) and rod (elements)
+constexpr int kMaxTeeth = 10000;            ///< per gear
+constexpr double kMaxHarmonicOrder = 1000;  ///< transmission_error order
+constexpr double kMaxSpeed = 1e6;           ///< [rad/s] drive.speed, crank speed, modes/campbell speeds
+constexpr double kMaxLength = 1e3;          ///< [m] stations, origins, radii, mechanism lengths
+constexpr double kMinAccuracy = 1e-14;      ///< integrator.accuracy
 constexpr double kMinConstraintTolerance = 1e-15;
-constexpr double kMaxDuration = 1e5;            ///< [s] run.duration
-constexpr double kMaxRows = 1e7;                ///< run.duration / run.output_interval
-constexpr double kMaxSteps = 1e9;               ///< run.duration / fixed_step (or max_step)
+constexpr double kMaxDuration = 1e5;  ///< [s] run.duration
+constexpr double kMaxRows = 1e7;      ///< run.duration / run.output_interval
+constexpr double kMaxSteps = 1e9;     ///< run.duration / fixed_step (or max_step)
 
 /// What a scene is built for. A time run raises the modal mass of stiff static
 /// corrections so that none holds the explicit step (selective mass scaling,

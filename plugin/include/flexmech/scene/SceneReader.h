@@ -47,8 +47,7 @@ constexpr size_t kMaxSceneBytes = 4u << 20;
 class SceneError : public std::runtime_error {
  public:
   /// `source`: where the value came from when not the file ("--set bearing.k=-1").
-  SceneError(std::string file, int line, std::string key, const std::string& problem,
-             std::string source = "");
+  SceneError(std::string file, int line, std::string key, const std::string& problem, std::string source = "");
   const std::string& getFile() const { return file_; }
   int getLine() const { return line_; }  ///< 0 when not known (command line)
   const std::string& getKey() const { return key_; }
@@ -68,8 +67,7 @@ class SceneError : public std::runtime_error {
 class SceneTable {
  public:
   /// `owner` keeps the document's tree alive as long as any table of it.
-  SceneTable(std::shared_ptr<const toml::value> owner, const toml::value& table, std::string path,
-             std::string file);
+  SceneTable(std::shared_ptr<const toml::value> owner, const toml::value& table, std::string path, std::string file);
 
   const std::string& getPath() const { return path_; }
   const std::string& getFile() const { return file_; }

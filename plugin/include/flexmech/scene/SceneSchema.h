@@ -31,8 +31,8 @@ namespace flexmech::scene {
 class SceneTable;
 
 enum class KeyType {
-  Number,       ///< a float or an integer
-  Integer,      ///< a whole number
+  Number,   ///< a float or an integer
+  Integer,  ///< a whole number
   Boolean,
   String,       ///< free text or a name defined elsewhere in the scene
   Choice,       ///< one of KeySpec::choices

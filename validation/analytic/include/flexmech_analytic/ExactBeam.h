@@ -94,23 +94,23 @@ namespace analytic {
 
 /// Uniform beam properties, SI units.
 struct UniformBeam {
-    double length;  ///< L [m]
-    double EI;      ///< bending rigidity [N m^2]
-    double kGA;     ///< shear rigidity [N]; std::numeric_limits<double>::infinity() = no shear deformation
-    double rhoA;    ///< mass per length [kg/m]
-    double rhoI;    ///< rotary inertia per length [kg m]; 0 = no rotary inertia
+  double length;  ///< L [m]
+  double EI;      ///< bending rigidity [N m^2]
+  double kGA;     ///< shear rigidity [N]; std::numeric_limits<double>::infinity() = no shear deformation
+  double rhoA;    ///< mass per length [kg/m]
+  double rhoI;    ///< rotary inertia per length [kg m]; 0 = no rotary inertia
 };
 
 enum class EndCondition { Pinned, Clamped, Free };
 
 /// Beam with end conditions and optional interior simple supports.
 struct SupportedBeam {
-    UniformBeam beam;
-    EndCondition left;   ///< at x = 0
-    EndCondition right;  ///< at x = L
-    /// Interior stations 0 < x < L with zero lateral displacement (rotation free, the
-    /// shear force jumps by the reaction). Any order; must be distinct.
-    std::vector<double> simpleSupports;
+  UniformBeam beam;
+  EndCondition left;   ///< at x = 0
+  EndCondition right;  ///< at x = L
+  /// Interior stations 0 < x < L with zero lateral displacement (rotation free, the
+  /// shear force jumps by the reaction). Any order; must be distinct.
+  std::vector<double> simpleSupports;
 };
 
 /// Exact natural frequencies [rad/s] of the planar bending problem (Timoshenko in
@@ -143,8 +143,8 @@ std::vector<double> calcEulerBernoulliFrequencies(EndCondition left, EndConditio
 
 /// Backward and forward whirl frequencies [rad/s], both positive.
 struct WhirlPair {
-    double backward;  ///< whirl counter-rotating to the spin; falls as |spin| grows
-    double forward;   ///< whirl co-rotating with the spin; rises as |spin| grows
+  double backward;  ///< whirl counter-rotating to the spin; falls as |spin| grows
+  double forward;   ///< whirl co-rotating with the spin; rises as |spin| grows
 };
 
 /// Spinning, simply supported Rayleigh shaft (rotary and gyroscopic inertia, no shear),

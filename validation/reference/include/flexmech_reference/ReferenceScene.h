@@ -57,14 +57,14 @@ section 6). The output interval must be a whole number of steps.
 namespace flexmech_reference {
 
 struct ReferenceSceneOptions {
-  double step = 4e-6;     ///< RK4 step [s] when the scene does not fix one
-  int regionA = 0;        ///< elements from A to the joint; 0: from the mesh as above
+  double step = 4e-6;  ///< RK4 step [s] when the scene does not fix one
+  int regionA = 0;     ///< elements from A to the joint; 0: from the mesh as above
   RodMass rodMass = RodMass::Consistent;
-  bool keepRdot = true;   ///< the paper's rdot_i terms of Eq. (21)
+  bool keepRdot = true;  ///< the paper's rdot_i terms of Eq. (21)
 };
 
 struct ReferenceScene {
-  std::string name;                ///< [scene] name
+  std::string name;  ///< [scene] name
   ReferenceParameters parameters;
   double duration = 0;             ///< run.duration [s]
   double outputInterval = 0;       ///< run.output_interval [s]

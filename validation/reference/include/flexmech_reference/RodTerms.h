@@ -30,10 +30,10 @@ namespace flexmech_reference {
 
 struct RodGeometry {
   double L = 1, lg = 0.6, lc = 0.006;
-  int n = 4, m = 2;           ///< elements A..joint (region 2), joint..B (region 1)
+  int n = 4, m = 2;  ///< elements A..joint (region 2), joint..B (region 1)
   double EA = 0, EI = 0, kGA = 0, rhoA = 0, rhoI = 0;
-  bool exact = true;          ///< law of sines (true) or printed Eq. (28)
-  bool keepRdot = true;       ///< keep rdot_i of Eq. (21)
+  bool exact = true;     ///< law of sines (true) or printed Eq. (28)
+  bool keepRdot = true;  ///< keep rdot_i of Eq. (21)
   /// Kinetic energy of the rod elements from the rigid halves of each element
   /// (RodMass::RigidHalfElements) instead of the consistent interpolation.
   bool rigidHalfMass = false;
@@ -42,10 +42,8 @@ struct RodGeometry {
 flexmech::BeamProperties rodProperties(const ReferenceParameters& p);
 RodGeometry rodGeometry(const ReferenceParameters& p);
 
-constexpr double kRodGp[4] = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
-                              0.9305681557970263};
-constexpr double kRodGw[4] = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
-                              0.1739274225687269};
+constexpr double kRodGp[4] = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281, 0.9305681557970263};
+constexpr double kRodGw[4] = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731, 0.1739274225687269};
 /// Two-point Gauss-Legendre on each half [0, 1/2], [1/2, 1] of an element (points 0, 1 on
 /// the half next to node 1, points 2, 3 next to node 2; weight 1/4 each): exact for the
 /// rigid-half-element kinetic energy, whose integrand is quadratic on each half.
@@ -112,8 +110,7 @@ BendingShapeT<S> calcBendingShapeT(double a, const S& l, const S& phi) {
 /// from A): elements 0..n-1 form region 2 (l2 = x_r1 / n), n..n+m-1 region 1
 /// (l1 = (L - x_r1) / m), Eq. (16).
 template <class S>
-void calcRodElementFrame(const RodGeometry& g, int e, const RodKinematics<S>& k, S& l, S& dl, S& r,
-                         S& dr) {
+void calcRodElementFrame(const RodGeometry& g, int e, const RodKinematics<S>& k, S& l, S& dl, S& r, S& dr) {
   if (e < g.n) {
     l = k.xr1 / g.n;
     dl = k.dxr1 / g.n;
@@ -231,8 +228,7 @@ struct RodElementTerms {
       if constexpr (std::is_same_v<SX, S>) {
         if (U) {
           const SX sy = f.dv - f.gamma, sz = f.dw + f.beta;
-          energy += (kRodGw[g] * l) * (geo.EA * f.du * f.du +
-                                       geo.EI * (f.dbeta * f.dbeta + f.dgamma * f.dgamma) +
+          energy += (kRodGw[g] * l) * (geo.EA * f.du * f.du + geo.EI * (f.dbeta * f.dbeta + f.dgamma * f.dgamma) +
                                        geo.kGA * (sy * sy + sz * sz));
         }
       }
@@ -244,8 +240,8 @@ struct RodElementTerms {
 
   /// The 7 velocity components at a point at distance rx from A (fields f, rates fd).
   template <class S, class SF, class FX, class FS>
-  static void setVelocityTerms(S* v, const SF& sl, const S& rdot, const S& phidot, const SF& rx,
-                               const FX& f, const FS& fd) {
+  static void setVelocityTerms(S* v, const SF& sl, const S& rdot, const S& phidot, const SF& rx, const FX& f,
+                               const FS& fd) {
     v[0] = sl * (rdot + fd.u - f.v * phidot);
     v[1] = sl * (fd.v + phidot * (rx + f.u));
     v[2] = sl * fd.w;
@@ -276,7 +272,7 @@ struct CrankTerms {
     vel[0] = wy * rz - wz * ry;
     vel[1] = s[0] + wz * rx - wx * rz;
     vel[2] = s[1] + wx * ry - wy * rx;
-    vel[3] = s[4] + G * s[2] - B * s[3];                      // omega_x
+    vel[3] = s[4] + G * s[2] - B * s[3];                        // omega_x
     vel[4] = (G * sn + B * cs) * s[4] - sn * s[2] + cs * s[3];  // omega_z
     if (U) *U = S(0.0);
   }
@@ -294,8 +290,7 @@ template <class S>
 std::array<S, 3> calcJointConstraint(const RodGeometry& g, const S* x) {
   const RodKinematics<S> k = calcRodKinematics(g, x[4]);
   const S cp = cos(k.phi), sp = sin(k.phi);
-  return {x[0] * cp + x[1] * sp, g.lc * (x[2] * sin(x[4]) - x[3] * cos(x[4])),
-          x[2] * cp + x[3] * sp};
+  return {x[0] * cp + x[1] * sp, g.lc * (x[2] * sin(x[4]) - x[3] * cos(x[4])), x[2] * cp + x[3] * sp};
 }
 
 }  // namespace flexmech_reference

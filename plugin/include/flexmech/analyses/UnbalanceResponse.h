@@ -1,6 +1,6 @@
 #pragma once
 /** @file
-Steady-state unbalance response from the linearized rotor (RotorModel.h), issue 17.
+Steady-state unbalance response from the linearized rotor (RotorModel.h).
 
 At each reference speed Omega the rotor is linearized about steady spin,
 M x.. + C(Omega) x. + K x = f(t), with C holding the gyroscopic terms. An

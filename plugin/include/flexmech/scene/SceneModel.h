@@ -16,7 +16,7 @@ undeformed, every shaft spinning at its nominal speed, the rod on the rigid
 kinematics of its crank (the paper does not give an initial state). A scene
 with an uncoupled mechanism needs no shafts.
 
-Loads (issue 17): [[unbalances]] are flexmech::Unbalance forces at shaft nodes
+Loads: [[unbalances]] are flexmech::Unbalance forces at shaft nodes
 (m e phi.^2, steady speed assumed); [gravity] is Simbody's Force::Gravity on
 every body's mass, refused when a shaft or the rod is modal (unit-mass carrier
 bodies). A scene with gravity still starts undeformed: it sags from there.

@@ -49,6 +49,18 @@ ConstrainedLinearization linearizeConstrained(const SimTK::MultibodySystem& syst
   matter.calcG(s, Gs);
   L.M = toEigen(Ms);
   L.G = Gs.nrow() > 0 ? toEigen(Gs) : Eigen::MatrixXd(0, nu);
+  // A Motion that prescribes a mobilizer's speeds (a drive on a modal shaft's
+  // spin, Drive.h) holds them like a ConstantSpeed constraint: du = 0 there,
+  // one row e_j of G per prescribed mobility.
+  for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
+    const SimTK::MobilizedBody& body = matter.getMobilizedBody(b);
+    if (!body.hasMotion() || body.getUMotionMethod(s) == SimTK::Motion::Free) continue;
+    for (int k = 0; k < body.getNumU(s); ++k) {
+      L.G.conservativeResize(L.G.rows() + 1, nu);
+      L.G.row(L.G.rows() - 1).setZero();
+      L.G(L.G.rows() - 1, body.getFirstUIndex(s) + k) = 1;
+    }
+  }
 
   auto residual = [&](SimTK::State& st) {
     system.realize(st, SimTK::Stage::Dynamics);

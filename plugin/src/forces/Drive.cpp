@@ -30,8 +30,11 @@ Drive Drive::prescribedSpeed(SimTK::SimbodyMatterSubsystem&, const FlexibleShaft
   d.spin_ = shaft.getMobility(node, Rx);  // throws if the node does not spin
   d.node_ = shaft.getNodeLink(node);
   SimTK::MobilizedBody body = d.node_.body;
-  d.constraint_ =
-      SimTK::Constraint::ConstantSpeed(body, SimTK::MobilizerUIndex(d.spin_.mobility), d.spin_.sign * speed);
+  if (shaft.isModal())  // the spin body is the reference Pin: its only mobility is the spin
+    d.motion_ = SimTK::Motion::Steady(body, d.spin_.sign * speed);
+  else
+    d.constraint_ =
+        SimTK::Constraint::ConstantSpeed(body, SimTK::MobilizerUIndex(d.spin_.mobility), d.spin_.sign * speed);
   return d;
 }
 
@@ -51,7 +54,10 @@ void Drive::setSpeed(SimTK::State& s, double speed) const {
   if (kind_ != Kind::PrescribedSpeed) throw std::logic_error("Drive::setSpeed: the drive does not prescribe a speed");
   if (!std::isfinite(speed))
     throw std::invalid_argument("Drive::setSpeed: speed must be finite (got " + std::to_string(speed) + ")");
-  constraint_.setSpeed(s, spin_.sign * speed);
+  if (!motion_.isEmptyHandle())
+    motion_.setRate(s, spin_.sign * speed);
+  else
+    constraint_.setSpeed(s, spin_.sign * speed);
 }
 
 double Drive::calcTorque(const SimTK::State& s) const {
@@ -59,6 +65,11 @@ double Drive::calcTorque(const SimTK::State& s) const {
     case Kind::Free: return 0;
     case Kind::ConstantTorque: return value_;
     case Kind::PrescribedSpeed: {
+      // Simbody's tau of a Motion enters the equations as M u. + tau = f
+      // (a residual, SimbodyMatterSubsystem::calcResidualForce), so the
+      // torque the motor applies is -tau.
+      if (!motion_.isEmptyHandle())
+        return -spin_.sign * node_.body.getOneTau(s, SimTK::MobilizerUIndex(spin_.mobility));
       // Simbody applies -G^T lambda; for a speed constraint u = const, G = 1
       // on the constrained mobility, so the generalized force is -lambda.
       return -spin_.sign * constraint_.getMultiplier(s);

@@ -38,7 +38,8 @@ Assumptions (frozen-time linearization):
    constrained parts times dq);
  - every mobilizer has qdot = u (throws otherwise: quaternions);
  - constraints are holonomic or of the ConstantSpeed kind (rows of G on u), so
-   the same N serves dq and du.
+   the same N serves dq and du; a Motion that prescribes a mobilizer's speeds
+   counts as such a constraint (a row e_j of G for each of its mobilities).
 */
 #include <Eigen/Core>
 

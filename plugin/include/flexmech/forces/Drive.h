@@ -3,14 +3,20 @@
 What holds a shaft's speed (the paper does not say).
 
     PrescribedSpeed  phi. = Omega at one node (the paper's scenes use station 1,
-                     i.e. node 0 of the driving shaft, by default). Realised as a
-                     Constraint::ConstantSpeed on that node's spin mobility only:
-                     a Simbody Motion would prescribe all of the node's
-                     mobilities at once (Simbody's Motion has no per-coordinate
-                     lock) and so would also
-                     freeze its lateral V, W, B, Gamma, which the paper leaves
-                     free at station 1 (bearing there). The constraint's torque
-                     is the motor torque; its power is the motor power.
+                     i.e. node 0 of the driving shaft, by default). On a node
+                     shaft it is realised as a Constraint::ConstantSpeed on that
+                     node's spin mobility only: a Simbody Motion would prescribe
+                     all of the node's mobilities at once (Simbody's Motion has
+                     no per-coordinate lock) and so would also freeze its
+                     lateral V, W, B, Gamma, which the paper leaves free at
+                     station 1 (bearing there). On a modal shaft the spin is the
+                     one mobility of the reference Pin (FlexibleShaft.h), so a
+                     Motion::Steady prescribes exactly it: the same equations,
+                     one constraint equation fewer for Simbody's constrained
+                     dynamics to solve (each costs a pass over the tree per
+                     evaluation; measured in bench_step, SceneModalEval). The
+                     constraint's torque (or the Motion's tau) is the motor
+                     torque; its power is the motor power.
     ConstantTorque   a constant generalized force T on the spin (Force::
                      MobilityConstantForce); power T phi..
     Free             nothing: the drive train keeps a rigid torsional mode.
@@ -68,7 +74,8 @@ class Drive : public EnergyAccount {
   double value_ = 0;
   MobilityRef spin_;
   NodeLink node_;
-  SimTK::Constraint::ConstantSpeed constraint_;
+  SimTK::Constraint::ConstantSpeed constraint_;  // node shafts
+  SimTK::Motion::Steady motion_;                 // modal shafts: the reference Pin's spin
 };
 
 }  // namespace flexmech

@@ -47,6 +47,8 @@ add_library(flexmech
   src/forces/Bearing.cpp
   src/forces/GearMesh.cpp
   src/forces/Drive.cpp
+  src/forces/SpeedProfile.cpp
+  src/forces/RotaryLoad.cpp
   src/forces/ShaftElasticForce.cpp
   src/forces/Unbalance.cpp
   src/forces/PowerMeter.cpp

@@ -24,6 +24,7 @@ flexmech_add_test(test_ModalSolver flexmech_analytic flexmech_validation_support
 flexmech_add_test(test_ModalBasis flexmech_validation_support)
 flexmech_add_test(test_BeamModel flexmech_validation_support)
 flexmech_add_test(test_ExactBeam flexmech_analytic)
+flexmech_add_test(test_SpeedProfile)
 
 # The installed CMake package works for a separate project.
 add_test(NAME InstallConsumer.FindPackageBuildAndRun
@@ -78,6 +79,9 @@ flexmech_add_test(test_SceneModel flexmech_scene flexmech_paper)
 target_compile_definitions(test_SceneModel PRIVATE
   FLEXMECH_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
   FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+# Several drives and loads, speed profiles, run-up and the work probes (issue 17).
+flexmech_add_test(test_SceneLoads flexmech_scene)
+target_compile_definitions(test_SceneLoads PRIVATE FLEXMECH_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 
 # The flexmech command end to end (exit codes, records, reruns from a record).
 add_test(NAME FlexmechCli.ExitCodesRecordsAndReruns

@@ -104,6 +104,22 @@ toml::value baseFor(const TableSpec& spec, bool reference) {
     else
       root.as_table()["unbalances"] = toml::value(toml::array{table});
   }
+  // [[drives]] and [[loads]] (SceneLoads.cpp): one entry of the variant's required
+  // keys; a prescribed speed with a profile (its `speed` replaces both arrays).
+  if (spec.path == "drives[]" || spec.path == "loads[]") {
+    toml::value table(toml::table{});
+    for (const KeySpec& k : spec.keys)
+      if (k.defaultValue == "required" || k.name == "times" || k.name == "speeds")
+        table.as_table()[k.name] = parseValue(k.example);
+    root.as_table()[spec.path.substr(0, spec.path.size() - 2)] = toml::value(toml::array{table});
+  }
+  // A work probe (the base scenes have none).
+  if (spec.path == "probes[]" && spec.selector.value == "work") {
+    toml::value probe(toml::table{});
+    probe.as_table()["kind"] = toml::value("work");
+    probe.as_table()["quantity"] = toml::value("drives");
+    root.as_table().at("probes").as_array().push_back(probe);
+  }
   if (spec.path == "sections.NAME" && (spec.selector.value == "hollow-circle" || spec.selector.value == "rectangle")) {
     toml::value section(toml::table{});
     for (const KeySpec& k : spec.keys)
@@ -121,9 +137,14 @@ SceneDocument documentOf(const toml::value& root, const std::string& name) {
 
 // Keys that exclude or need others: inserting one takes its partner out.
 void makeRoomFor(toml::value& table, const std::string& key) {
-  static const std::vector<std::pair<std::string, std::string>> exclusive{
-      {"G", "nu"},           {"nu", "G"}, {"sections", "section"}, {"section", "sections"}, {"modes", "cutoff_hz"},
-      {"cutoff_hz", "modes"}};
+  static const std::vector<std::pair<std::string, std::string>> exclusive{{"G", "nu"},
+                                                                          {"nu", "G"},
+                                                                          {"sections", "section"},
+                                                                          {"section", "sections"},
+                                                                          {"modes", "cutoff_hz"},
+                                                                          {"cutoff_hz", "modes"},
+                                                                          {"speed", "times"},
+                                                                          {"speed", "speeds"}};
   for (const auto& [inserted, removed] : exclusive)
     if (key == inserted) table.as_table().erase(removed);
 }
@@ -269,11 +290,11 @@ TEST(SceneSchema, EveryDocumentedKeyIsAcceptedByTheReferenceOrRefusedAsNotSuppor
   }
   // Exactly the keys the reference documents as unsupported (ReferenceScene.h).
   EXPECT_EQ(refused, referenceUnsupported());
-  EXPECT_EQ(refused, (std::set<std::string>{"shafts[].modes", "shafts[].cutoff_hz", "shafts[].basis_elements",
-                                            "shafts[].static_corrections", "shafts[].static_correction_hz",
-                                            "mechanism.rod.modes", "mechanism.rod.cutoff_hz",
-                                            "mechanism.rod.basis_elements", "mechanism.rod.static_corrections",
-                                            "mechanism.rod.static_correction_hz", ".unbalances", ".gravity"}));
+  EXPECT_EQ(refused, (std::set<std::string>{
+                         "shafts[].modes", "shafts[].cutoff_hz", "shafts[].basis_elements",
+                         "shafts[].static_corrections", "shafts[].static_correction_hz", "mechanism.rod.modes",
+                         "mechanism.rod.cutoff_hz", "mechanism.rod.basis_elements", "mechanism.rod.static_corrections",
+                         "mechanism.rod.static_correction_hz", ".unbalances", ".gravity", ".drives", ".loads"}));
 }
 
 TEST(SceneSchema, ReferenceExceptionsNameSchemaKeys) {

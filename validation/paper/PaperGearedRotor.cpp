@@ -65,6 +65,11 @@ PaperGearedRotor::PaperGearedRotor(const GearedRotorParameters& p)
     case Drive::Kind::PrescribedSpeed: drive_ = Drive::prescribedSpeed(matter_, *driving_, 0, p.speed); break;
     case Drive::Kind::ConstantTorque: drive_ = Drive::constantTorque(forces_, *driving_, 0, p.driveTorque); break;
     case Drive::Kind::Free: break;
+    case Drive::Kind::SpeedProfile:
+    case Drive::Kind::TorqueSpeed:
+      throw std::invalid_argument(
+          "PaperGearedRotor: the paper's rotor takes a prescribed speed, a constant torque or "
+          "no drive (speed profiles and torque-speed curves: a scene's [[drives]])");
   }
 }
 

@@ -86,6 +86,13 @@ void RotorModel::setDrive(const Drive& drive, double ratio) {
   driveRatio_ = ratio;
 }
 
+void RotorModel::addDrive(const Drive& drive, double ratio) {
+  if (!std::isfinite(ratio))
+    throw std::invalid_argument("RotorModel::addDrive: speed ratio must be finite (got " + std::to_string(ratio) + ")");
+  moreDrives_.push_back({drive, ratio});
+  if (!drive.getForce().isEmptyHandle()) addDifferencedForce(drive.getForce());
+}
+
 void RotorModel::setFiniteDifferenceSteps(double q, double u) {
   if (!(q > 0) || !(u > 0) || !std::isfinite(q) || !std::isfinite(u))
     throw std::invalid_argument("RotorModel::setFiniteDifferenceSteps: steps must be positive (got " +
@@ -104,6 +111,8 @@ SimTK::State RotorModel::calcSteadySpinState(double speed) const {
   s.setTime(0);
   for (const ShaftEntry& e : shafts_) e.shaft.setSpinRate(s, e.ratio * speed);
   if (drive_.getKind() == Drive::Kind::PrescribedSpeed) drive_.setSpeed(s, driveRatio_ * speed);
+  for (const auto& [drive, ratio] : moreDrives_)
+    if (drive.getKind() == Drive::Kind::PrescribedSpeed) drive.setSpeed(s, ratio * speed);
   const SimTK::SimbodyMatterSubsystem& matter = system_.getMatterSubsystem();
   for (const RotatingBody& r : rotating_) {
     const SimTK::MobilizedBody& mb = matter.getMobilizedBody(r.body);
@@ -183,6 +192,11 @@ LinearizedRotor RotorModel::linearize(double speed, LinearizationMethod method) 
     held[{int(m.body), m.mobility}] = true;
     ++known;
   }
+  for (const auto& entry : moreDrives_)
+    for (const MobilityRef& m : entry.first.getPrescribedMobilities()) {
+      held[{int(m.body), m.mobility}] = true;
+      ++known;
+    }
   // Physical labels of shaft coordinates, keyed by (body, mobility).
   std::map<std::pair<int, int>, RotorCoordinate> label;
   for (int si = 0; si < getNumShafts(); ++si) {

@@ -20,7 +20,90 @@ void requireFinite(double v, const char* what, const std::string& w) {
   }
 }
 
+// phi. = sign * u = Omega(t) on one mobility: verr = u - sign Omega(t), and its
+// exact time derivative udot - sign dOmega/dt (the profile's slope, right-sided
+// at its rows, so the acceleration-level error is that of the segment the step is in).
+class SpeedProfileImpl : public SimTK::Constraint::Custom::Implementation {
+ public:
+  SpeedProfileImpl(SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody& body, int mobility, double sign,
+                   PiecewiseLinear profile)
+      : Implementation(matter, 0, 1, 0), mobility_(mobility), sign_(sign), profile_(std::move(profile)) {
+    addConstrainedMobilizer(body);
+  }
+  Implementation* clone() const override { return new SpeedProfileImpl(*this); }
+  void calcVelocityErrors(const SimTK::State& s, const SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>&,
+                          const SimTK::Array_<SimTK::Real, SimTK::ConstrainedUIndex>& constrainedU,
+                          SimTK::Array_<SimTK::Real>& verr) const override {
+    verr[0] = getOneU(s, constrainedU, SimTK::ConstrainedMobilizerIndex(0), SimTK::MobilizerUIndex(mobility_)) -
+              sign_ * profile_.calcValue(s.getTime());
+  }
+  void calcVelocityDotErrors(const SimTK::State& s,
+                             const SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>&,
+                             const SimTK::Array_<SimTK::Real, SimTK::ConstrainedUIndex>& constrainedUDot,
+                             SimTK::Array_<SimTK::Real>& vaerr) const override {
+    vaerr[0] = getOneUDot(s, constrainedUDot, SimTK::ConstrainedMobilizerIndex(0), SimTK::MobilizerUIndex(mobility_)) -
+               sign_ * profile_.calcSlope(s.getTime());
+  }
+  // G = d verr / du = 1 on the mobility: Simbody applies -G^T lambda (as for its ConstantSpeed).
+  void addInVelocityConstraintForces(
+      const SimTK::State& s, const SimTK::Array_<SimTK::Real>& multipliers,
+      SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>&,
+      SimTK::Array_<SimTK::Real, SimTK::ConstrainedUIndex>& mobilityForces) const override {
+    addInOneMobilityForce(s, SimTK::ConstrainedMobilizerIndex(0), SimTK::MobilizerUIndex(mobility_), multipliers[0],
+                          mobilityForces);
+  }
+
+ private:
+  int mobility_;
+  double sign_;
+  PiecewiseLinear profile_;
+};
+
+// T(phi.) on a node's spin (NodeLink: also a modal shaft's node, whose spin
+// includes its torsional modes).
+class TorqueSpeedImpl : public SimTK::Force::Custom::Implementation {
+ public:
+  TorqueSpeedImpl(NodeLink node, PiecewiseLinear curve) : node_(std::move(node)), curve_(std::move(curve)) {}
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector& mobilityForces) const override {
+    node_.addForce(s, Rx, curve_.calcValue(node_.getU(s, Rx)), mobilityForces);
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+  bool dependsOnlyOnPositions() const override { return false; }
+
+ private:
+  NodeLink node_;
+  PiecewiseLinear curve_;
+};
+
 }  // namespace
+
+Drive Drive::speedProfile(SimTK::SimbodyMatterSubsystem& matter, const FlexibleShaft& shaft, int node,
+                          const PiecewiseLinear& profile) {
+  if (profile.getNumRows() < 2) throw std::invalid_argument(where(shaft, node) + ": the speed profile is empty");
+  Drive d;
+  d.kind_ = Kind::SpeedProfile;
+  d.value_ = profile.calcValue(0);
+  d.table_ = profile;
+  d.spin_ = shaft.getMobility(node, Rx);  // throws if the node does not spin
+  d.node_ = shaft.getNodeLink(node);
+  d.profileConstraint_ =
+      SimTK::Constraint::Custom(new SpeedProfileImpl(matter, d.node_.body, d.spin_.mobility, d.spin_.sign, profile));
+  return d;
+}
+
+Drive Drive::torqueSpeed(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node,
+                         const PiecewiseLinear& curve) {
+  if (curve.getNumRows() < 2) throw std::invalid_argument(where(shaft, node) + ": the torque-speed curve is empty");
+  Drive d;
+  d.kind_ = Kind::TorqueSpeed;
+  d.value_ = curve.calcValue(0);
+  d.table_ = curve;
+  d.spin_ = shaft.getMobility(node, Rx);
+  d.node_ = shaft.getNodeLink(node);
+  d.force_ = SimTK::Force::Custom(forces, new TorqueSpeedImpl(d.node_, curve));
+  return d;
+}
 
 Drive Drive::prescribedSpeed(SimTK::SimbodyMatterSubsystem&, const FlexibleShaft& shaft, int node, double speed) {
   requireFinite(speed, "speed [rad/s]", where(shaft, node));
@@ -42,8 +125,8 @@ Drive Drive::constantTorque(SimTK::GeneralForceSubsystem& forces, const Flexible
   d.value_ = torque;
   d.spin_ = shaft.getMobility(node, Rx);
   d.node_ = shaft.getNodeLink(node);
-  SimTK::Force::MobilityConstantForce(forces, d.node_.body, SimTK::MobilizerUIndex(d.spin_.mobility),
-                                      d.spin_.sign * torque);
+  d.force_ = SimTK::Force::MobilityConstantForce(forces, d.node_.body, SimTK::MobilizerUIndex(d.spin_.mobility),
+                                                 d.spin_.sign * torque);
   return d;
 }
 
@@ -58,6 +141,10 @@ double Drive::calcTorque(const SimTK::State& s) const {
   switch (kind_) {
     case Kind::Free: return 0;
     case Kind::ConstantTorque: return value_;
+    case Kind::TorqueSpeed: {
+      return table_.calcValue(node_.getU(s, Rx));
+    }
+    case Kind::SpeedProfile: return -spin_.sign * profileConstraint_.getMultipliersAsVector(s)[0];
     case Kind::PrescribedSpeed: {
       // Simbody applies -G^T lambda; for a speed constraint u = const, G = 1
       // on the constrained mobility, so the generalized force is -lambda.
@@ -73,7 +160,7 @@ double Drive::calcPower(const SimTK::State& s) const {
 }
 
 std::vector<MobilityRef> Drive::getPrescribedMobilities() const {
-  if (kind_ == Kind::PrescribedSpeed) return {spin_};
+  if (prescribesSpeed()) return {spin_};
   return {};
 }
 

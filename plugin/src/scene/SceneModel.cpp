@@ -61,9 +61,6 @@ double getSpeed(const SceneTable& t, const std::string& key) {
     throw t.makeError(key, "must lie within +-" + format(kMaxSpeed) + " rad/s (got " + format(w) + " rad/s)");
   return w;
 }
-double getSpeed(const SceneTable& t, const std::string& key, double fallback) {
-  return t.has(key) ? getSpeed(t, key) : fallback;
-}
 
 // A length [m] within kMaxLength: beyond it the geometry loses every digit that
 // the deflections (micrometres) need.
@@ -237,10 +234,13 @@ SceneModel::SceneModel(const SceneDocument& document, ScenePurpose purpose)
   buildBearings(root);
   buildGearPairs(root);
   buildDrive(root);
+  buildDrives(root);  // [[drives]] and [[loads]]: SceneLoads.cpp
+  buildLoads(root);
   checkLateralShaftsDoNotSpin(root);  // after the drive's own check of its node
   buildMechanism(root);
   buildUnbalances(root);
   buildGravity(root);
+  buildWorkMeters(root);  // z states: before the initial state is made
 
   const SceneTable integrator = root.getTable("integrator");
   integrator.requireOnly(keysOf("integrator"));
@@ -294,6 +294,9 @@ SceneModel::SceneModel(const SceneDocument& document, ScenePurpose purpose)
     for (const Bearing& b : bearings_) rotor_->addBearing(b);
     for (const GearMesh& m : meshes_) rotor_->addGearMesh(m);
     if (driveShaft_ >= 0) rotor_->setDrive(drive_, shafts_[driveShaft_].speedRatio);
+    for (size_t i = driveShaft_ >= 0 ? 1 : 0; i < drives_.size(); ++i)
+      rotor_->addDrive(drives_[i].drive, shafts_[drives_[i].shaft].speedRatio);
+    for (const RotaryLoad& l : loads_) rotor_->addDifferencedForce(l.getForce());
     // A modal crank's unbalance is an excitation about the steady spin, not a stiffness.
     for (const Unbalance& u : unbalances_) rotor_->addExcitation(u);
   }
@@ -521,6 +524,14 @@ void SceneModel::markModalInterfaces(const SceneTable& root, std::vector<ShaftDe
     shaft->modalInterfaceNodes.push_back(node);
     if (drive->getString("type", "") == "prescribed-speed") shaft->modalSpinNode = node;
   }
+  // [[drives]] and [[loads]] act on their nodes; a prescribed speed holds its node's spin.
+  for (const char* array : {"drives", "loads"})
+    for (const SceneTable& d : root.getTableArray(array))
+      if (locate(d, shaft, node)) {
+        shaft->modalInterfaceNodes.push_back(node);
+        if (std::string(array) == "drives" && d.getString("type", "") == "prescribed-speed" && shaft->modalSpinNode < 0)
+          shaft->modalSpinNode = node;
+      }
   // An unbalance is a force on its node: a static correction there.
   for (const SceneTable& u : root.getTableArray("unbalances"))
     if (locate(u, shaft, node)) shaft->modalInterfaceNodes.push_back(node);
@@ -592,8 +603,7 @@ void SceneModel::buildGearPairs(const SceneTable& root) {
   // Omega2 = -(r1/r2) Omega1. Shafts not geared to the drive's start at rest.
   for (auto& s : shafts_) s.speedRatio = 0;
   if (shafts_.empty()) return;
-  int first = 0;
-  if (const auto drive = root.findTable("drive"); drive && drive->has("shaft")) first = findShaft(*drive, "shaft");
+  const int first = findReferenceShaft(root);  // [drive]'s shaft, else the first of [[drives]]
   shafts_[first].speedRatio = 1;
   std::vector<bool> done(shafts_.size(), false);
   done[first] = true;
@@ -612,8 +622,7 @@ void SceneModel::buildGearPairs(const SceneTable& root) {
         done[a] = true;
       }
     }
-  speed_ = 0;
-  if (const auto drive = root.findTable("drive")) speed_ = getSpeed(*drive, "speed", 0);
+  speed_ = readNominalSpeed(root);
   if (shafts_.empty()) return;
 
   for (const SceneTable& g : pairs) {
@@ -926,12 +935,15 @@ void SceneModel::buildProbes(const SceneTable& root) {
                                         : Eval([sys](const SimTK::State& st) { return sys->calcPotentialEnergy(st); });
     } else if (kind == "drive") {
       t.requireOnly(keysOf("probes[]", kind));
-      if (driveShaft_ < 0) throw t.makeError("kind", "the scene has no drive (or a free one)");
+      // The first drive: [drive], else the first of [[drives]] (work probes give each one's work).
+      if (drives_.empty()) throw t.makeError("kind", "the scene has no drive (or a free one)");
       const std::string q = t.getChoice("quantity", choicesOf("probes[]", kind, "quantity"));
       probe.name = "drive_" + q + (q == "torque" ? "_N_m" : "_W");
-      const Drive* d = &drive_;
-      probe.evaluate = q == "torque" ? Eval([d](const SimTK::State& st) { return d->calcTorque(st); })
-                                     : Eval([d](const SimTK::State& st) { return d->calcPower(st); });
+      const Drive d = drives_.front().drive;
+      probe.evaluate = q == "torque" ? Eval([d](const SimTK::State& st) { return d.calcTorque(st); })
+                                     : Eval([d](const SimTK::State& st) { return d.calcPower(st); });
+    } else if (kind == "work") {
+      probe = makeWorkProbe(t, static_cast<int>(&t - tables.data()));
     } else if (kind == "tip") {
       t.requireOnly(keysOf("probes[]", kind));
       const std::string q = t.getChoice("quantity", choicesOf("probes[]", kind, "quantity"));

@@ -145,6 +145,10 @@ std::vector<TableSpec> makeTables() {
        sub("bearings", KeyType::TableArray, "none", "bearings at shaft nodes"),
        sub("gear_pairs", KeyType::TableArray, "none", "gear meshes between two shafts"),
        sub("drive", KeyType::Table, "none", "what turns the rotor"),
+       sub("drives", KeyType::TableArray, "none",
+           "more drives on shaft stations: prescribed speeds or profiles, torques, torque-speed curves (after "
+           "[drive], if any)"),
+       sub("loads", KeyType::TableArray, "none", "load torques and rotary dampers on shaft stations"),
        sub("unbalances", KeyType::TableArray, "none", "static unbalances (point masses off the axis) at shaft nodes"),
        sub("gravity", KeyType::Table, "none (no gravity)", "uniform gravity on every body (node scenes only)"),
        sub("mechanism", KeyType::Table, "none", "the quick-return mechanism (QuickReturnMechanism.h)"),
@@ -242,6 +246,62 @@ std::vector<TableSpec> makeTables() {
              number("station", "m", any(), "required unless free", "a node of the shaft (carrying the spin)", "0.0"),
              number("speed", "rad/s", magnitude(1e6), "0", "the nominal speed (every type: the initial spin)", "100.0"),
              number("torque", "N m", any(), "required for constant-torque", "the constant torque", "1.0")}));
+  // Issue 17: several drives and loads (SceneLoads.cpp), one variant per type.
+  auto driveType = [](const std::string& type) {
+    KeySpec s = choice("type", {"prescribed-speed", "constant-torque", "torque-speed"}, "required",
+                       "what holds or drives the spin (selects the other keys)");
+    s.example = "\"" + type + "\"";
+    return s;
+  };
+  const KeySpec driveShaft = text("shaft", "required", "the shaft's name", "\"driving\"");
+  const KeySpec driveStation =
+      number("station", "m", any(), "required", "a node of the shaft that carries the spin", "0.254");
+  const KeySpec initialSpeed = number("speed", "rad/s", magnitude(1e6), "the nominal speed",
+                                      "the initial spin; on the first entry without a [drive], the nominal speed "
+                                      "(every other must agree with it times the gear ratio)",
+                                      "100.0");
+  t.push_back(variant(
+      "drives[]", equals("type", "prescribed-speed"),
+      "A prescribed spin rate at a node (Drive.h): constant (speed) or a profile through (times, speeds), "
+      "interpolated linearly and held beyond its ends (a run-up or coast-down: two rows make a ramp). Its work is "
+      "the constraint torque's. In modes, Campbell diagrams and responses the spin is held (removed), as for "
+      "[drive]. At most one prescribed speed per spin (one per modal shaft).",
+      {driveType("prescribed-speed"), driveShaft, driveStation,
+       number("speed", "rad/s", magnitude(1e6), "see meaning",
+              "a constant prescribed speed (give speed, or times and speeds)", "100.0"),
+       numbers("times", "s", any(), "see meaning", "the profile's times, strictly increasing, at least two",
+               "[0.0, 1.0]"),
+       numbers("speeds", "rad/s", magnitude(1e6), "see meaning",
+               "the profile's speeds, one per time; speeds at t = 0 is the initial spin", "[100.0, 100.0]")}));
+  t.push_back(variant(
+      "drives[]", equals("type", "constant-torque"),
+      "A constant torque on a node's spin (Drive.h); in modal analyses it adds nothing.",
+      {driveType("constant-torque"), driveShaft, driveStation,
+       number("torque", "N m", any(), "required", "the torque (positive: along the spin axis)", "1.0"), initialSpeed}));
+  t.push_back(variant(
+      "drives[]", equals("type", "torque-speed"),
+      "A motor's torque-speed curve T(phi.) on a node's spin (Drive.h), interpolated linearly and held beyond its "
+      "ends. In modal analyses its slope -dT/dOmega at the reference speed is a damping on the spin (negative where "
+      "the torque rises with speed; a central difference across a row of the curve).",
+      {driveType("torque-speed"), driveShaft, driveStation,
+       numbers("curve_speeds", "rad/s", magnitude(1e6), "required",
+               "the curve's speeds, strictly increasing, at least two", "[0.0, 200.0]"),
+       numbers("curve_torques", "N m", any(), "required", "the torque at each speed", "[1.0, 0.0]"), initialSpeed}));
+  auto loadType = [](const std::string& type) {
+    KeySpec s = choice("type", {"torque", "damper"}, "required", "a load torque or a rotary damper");
+    s.example = "\"" + type + "\"";
+    return s;
+  };
+  t.push_back(variant("loads[]", equals("type", "torque"),
+                      "A constant load torque T_L on a node's spin (RotaryLoad.h): -T_L on the spin, resisting a "
+                      "positive spin, not reversing with it; its work leaves the model (the \"loads\" work probe).",
+                      {loadType("torque"), driveShaft, driveStation,
+                       number("torque", "N m", any(), "required", "the load torque T_L", "1.0")}));
+  t.push_back(variant("loads[]", equals("type", "damper"),
+                      "A rotary damper to ground on a node's spin (RotaryLoad.h): -c phi.; it dissipates c phi.^2 "
+                      "and adds c to the spin's damping in modal analyses.",
+                      {loadType("damper"), driveShaft, driveStation,
+                       number("c", "N m s/rad", nonNegative(), "required", "the damping coefficient c", "0.01")}));
   // Issue 17: unbalance and gravity (SceneModel::buildUnbalances, buildGravity).
   t.push_back(table(
       "unbalances[]",
@@ -323,7 +383,7 @@ std::vector<TableSpec> makeTables() {
                      number("cpu_limit", "s", nonNegative(), "0",
                             "CPU seconds after which the run fails with a message naming the limit (0: none)", "0")}));
   auto kind = [](const std::string& k) {
-    KeySpec s = choice("kind", {"node", "energy", "drive", "mesh", "tip", "joint"}, "required",
+    KeySpec s = choice("kind", {"node", "energy", "drive", "mesh", "tip", "joint", "work"}, "required",
                        "what the probe measures (selects the other keys)");
     s.example = "\"" + k + "\"";
     return s;
@@ -338,8 +398,21 @@ std::vector<TableSpec> makeTables() {
   t.push_back(variant(
       "probes[]", equals("kind", "energy"), "The system's energy.",
       {kind("energy"), choice("quantity", {"total", "kinetic", "potential"}, "\"total\"", "which energy"), name}));
-  t.push_back(variant("probes[]", equals("kind", "drive"), "The drive's torque or power.",
+  t.push_back(variant("probes[]", equals("kind", "drive"),
+                      "The first drive's torque or power ([drive], else the first of [[drives]]).",
                       {kind("drive"), choice("quantity", {"torque", "power"}, "required", "which"), name}));
+  t.push_back(variant(
+      "probes[]", equals("kind", "work"),
+      "Integrated work [J] (a PowerMeter's z state, SceneLoads.cpp): drives = Int P of the drives; loads = Int T_L "
+      "phi. of the load torques; excitation = Int P of the unbalances and transmission errors; dissipation = Int "
+      "P_d of bearings, meshes, dampers and the rod (node shafts only). Balance: drives + excitation = "
+      "(E(t) - E(0)) + dissipation + loads, E the total energy probe.",
+      {kind("work"), choice("quantity", {"drives", "loads", "excitation", "dissipation"}, "required", "which work"),
+       integer("index", atLeast(0), "all",
+               "drives: one drive ([drive] first, then [[drives]]); loads: one entry of [[loads]] (a damper's: "
+               "what it dissipates)",
+               "0"),
+       name}));
   t.push_back(variant("probes[]", equals("kind", "mesh"), "A gear mesh's deflection or force.",
                       {kind("mesh"), integer("pair", atLeast(0), "required", "the gear pair's index (from 0)", "0"),
                        choice("quantity", {"deflection", "force"}, "required", "which"), name}));

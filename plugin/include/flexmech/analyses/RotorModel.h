@@ -150,6 +150,10 @@ class RotorModel {
   void addRotatingBody(const SimTK::MobilizedBody& body, int mobility = 0, double speedRatio = 1.0);
   /// The drive acts on a shaft spinning at speedRatio * Omega.
   void setDrive(const Drive& drive, double speedRatio = 1.0);
+  /// One more drive (a scene's [[drives]]): a prescribed speed or profile
+  /// removes its spin coordinate like setDrive's; a torque drive's force is
+  /// known as a differenced force (its slope -dT/dOmega: damping on the spin).
+  void addDrive(const Drive& drive, double speedRatio = 1.0);
   int getNumShafts() const { return static_cast<int>(shafts_.size()); }
   const FlexibleShaft& getShaft(int i) const { return shafts_.at(i).shaft; }
   /// Omega_s / Omega of shaft i.
@@ -186,6 +190,7 @@ class RotorModel {
   std::vector<RotatingBody> rotating_;
   Drive drive_;
   double driveRatio_ = 1;
+  std::vector<std::pair<Drive, double>> moreDrives_;  ///< addDrive, with their speed ratios
   double qStep_ = 1e-7, uStep_ = 1e-7;
 };
 

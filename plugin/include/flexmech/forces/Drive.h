@@ -13,9 +13,22 @@ What holds a shaft's speed (the paper does not say).
                      is the motor torque; its power is the motor power.
     ConstantTorque   a constant generalized force T on the spin (Force::
                      MobilityConstantForce); power T phi..
+    SpeedProfile     phi. = Omega(t) at one node, Omega a PiecewiseLinear table
+                     of (t, speed) (SpeedProfile.h): a run-up or a coast-down
+                     through critical speeds. A Constraint::Custom with one
+                     nonholonomic equation on the spin mobility only (the same
+                     reason as PrescribedSpeed): velocity error u - Omega(t),
+                     its time derivative udot - dOmega/dt (exact, so Simbody
+                     need not project). Its torque is the constraint torque.
+    TorqueSpeed      a motor torque T(phi.) from a PiecewiseLinear torque-speed
+                     curve (held beyond its ends) on the spin, a Force::Custom;
+                     power T(phi.) phi.. Linearized (RotorModel) by
+                     differencing: its slope -dT/dOmega is a damping on the
+                     spin (negative damping where T rises with speed).
     Free             nothing: the drive train keeps a rigid torsional mode.
 
-In modal analysis the prescribed spin's coordinate is not free: its
+In modal analysis the prescribed spin's coordinate (PrescribedSpeed and
+SpeedProfile alike: the reference is a steady spin) is not free: its
 perturbation is zero, so its row and column are removed (RotorModel.h).
 
 Units: rad/s, N m, W.
@@ -26,12 +39,13 @@ Units: rad/s, N m, W.
 #include "flexmech/bodies/FlexibleShaft.h"
 #include "flexmech/forces/EnergyAccount.h"
 #include "flexmech/forces/LinearForce.h"
+#include "flexmech/forces/SpeedProfile.h"
 
 namespace flexmech {
 
 class Drive : public EnergyAccount {
  public:
-  enum class Kind { PrescribedSpeed, ConstantTorque, Free };
+  enum class Kind { PrescribedSpeed, ConstantTorque, SpeedProfile, TorqueSpeed, Free };
 
   /// Free spin (no drive).
   Drive() = default;
@@ -42,14 +56,30 @@ class Drive : public EnergyAccount {
                                double speed);
   static Drive constantTorque(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node,
                               double torque);
+  /// phi. = profile(t) (t the State's time) at the node. Throws
+  /// std::invalid_argument if the node carries no spin.
+  static Drive speedProfile(SimTK::SimbodyMatterSubsystem& matter, const FlexibleShaft& shaft, int node,
+                            const PiecewiseLinear& profile);
+  /// T = curve(phi.) on the node's spin [N m].
+  static Drive torqueSpeed(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node,
+                           const PiecewiseLinear& curve);
 
   Kind getKind() const { return kind_; }
-  /// Default speed (prescribed) [rad/s] or torque (constant torque) [N m].
+  /// Default speed (prescribed) [rad/s] or torque (constant torque) [N m]; for
+  /// SpeedProfile the speed at t = 0, for TorqueSpeed the torque at rest.
   double getValue() const { return value_; }
+  /// The profile Omega(t) (SpeedProfile) or the curve T(Omega) (TorqueSpeed).
+  const PiecewiseLinear& getTable() const { return table_; }
+  /// PrescribedSpeed or SpeedProfile.
+  bool prescribesSpeed() const { return kind_ == Kind::PrescribedSpeed || kind_ == Kind::SpeedProfile; }
+  /// The Simbody force of a ConstantTorque or TorqueSpeed drive (for RotorModel's
+  /// ForceElements method); an empty handle otherwise.
+  const SimTK::Force& getForce() const { return force_; }
   /// Changes the prescribed speed in a state (PrescribedSpeed only; throws otherwise).
   void setSpeed(SimTK::State& state, double speed) const;
   /// Drive torque on the spin [N m]: the constraint torque (needs
-  /// Stage::Acceleration) or the constant torque; 0 when free.
+  /// Stage::Acceleration), the constant torque or T(phi.) (Stage::Velocity); 0
+  /// when free.
   double calcTorque(const SimTK::State& state) const;
   /// Power delivered to the rotor [W] = torque * spin rate.
   double calcPower(const SimTK::State& state) const;
@@ -69,6 +99,9 @@ class Drive : public EnergyAccount {
   MobilityRef spin_;
   NodeLink node_;
   SimTK::Constraint::ConstantSpeed constraint_;
+  SimTK::Constraint profileConstraint_;  ///< SpeedProfile
+  SimTK::Force force_;                   ///< ConstantTorque, TorqueSpeed
+  PiecewiseLinear table_;
 };
 
 }  // namespace flexmech

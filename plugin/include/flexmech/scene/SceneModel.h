@@ -20,7 +20,17 @@ Loads: [[unbalances]] are flexmech::Unbalance forces at shaft nodes
 (m e phi.^2, steady speed assumed); [gravity] is Simbody's Force::Gravity on
 every body's mass, refused when a shaft or the rod is modal (unit-mass carrier
 bodies). A scene with gravity still starts undeformed: it sags from there.
+
+Drives and loads (SceneLoads.cpp): [drive] (one, back-compatible) and any number
+of [[drives]] (prescribed speed, constant or a profile of (t, speed); constant
+torque; torque-speed curve) and [[loads]] (load torque, rotary damper) on shaft
+nodes that carry the spin. The nominal speed is [drive].speed, else the first
+[[drives]] entry's initial speed; every other drive must start at its shaft's
+share of it. Probes of kind "work" integrate the drives' and loads' work, the
+excitation and the dissipation (PowerMeter z states), so that the energy balance
+drives + excitation = (E(t) - E(0)) + dissipation + loads is read off the CSV.
 */
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,6 +41,8 @@ bodies). A scene with gravity still starts undeformed: it sags from there.
 #include "flexmech/scene/SceneReader.h"
 #include "flexmech/forces/Bearing.h"
 #include "flexmech/forces/Drive.h"
+#include "flexmech/forces/PowerMeter.h"
+#include "flexmech/forces/RotaryLoad.h"
 #include "flexmech/bodies/FlexibleShaft.h"
 #include "flexmech/forces/GearMesh.h"
 #include "flexmech/analyses/RotorModel.h"
@@ -113,6 +125,14 @@ class SceneModel {
   /// The [[unbalances]] as read (shaft indices as in getShaft), for
   /// calcUnbalanceResponse (UnbalanceResponse.h).
   const std::vector<UnbalanceLoad>& getUnbalanceLoads() const { return unbalanceLoads_; }
+  /// Every drive: [drive] first when it is not free, then [[drives]] in order
+  /// (SceneLoads.cpp); getDriveShaft(i) is the index of its shaft.
+  int getNumDrives() const { return static_cast<int>(drives_.size()); }
+  const Drive& getDrive(int i) const { return drives_.at(i).drive; }
+  int getDriveShaft(int i) const { return drives_.at(i).shaft; }
+  /// The [[loads]] in order (RotaryLoad.h).
+  int getNumLoads() const { return static_cast<int>(loads_.size()); }
+  const RotaryLoad& getLoad(int i) const { return loads_.at(i); }
 
   int getNumShafts() const { return static_cast<int>(shafts_.size()); }
   /// One polyline per shaft through its node bodies, for VTK output.
@@ -132,6 +152,18 @@ class SceneModel {
   void buildBearings(const SceneTable& root);
   void buildGearPairs(const SceneTable& root);
   void buildDrive(const SceneTable& root);
+  // SceneLoads.cpp (issue 17): [[drives]], [[loads]] and the work probes.
+  struct SpinTarget {
+    int shaft = -1;
+    int node = -1;
+  };
+  SpinTarget resolveSpinTarget(const SceneTable& table) const;
+  int findReferenceShaft(const SceneTable& root) const;
+  double readNominalSpeed(const SceneTable& root) const;
+  void buildDrives(const SceneTable& root);
+  void buildLoads(const SceneTable& root);
+  void buildWorkMeters(const SceneTable& root);
+  Probe makeWorkProbe(const SceneTable& table, int probeIndex) const;
   void checkLateralShaftsDoNotSpin(const SceneTable& root) const;
   void buildMechanism(const SceneTable& root);
   void buildUnbalances(const SceneTable& root);
@@ -153,6 +185,14 @@ class SceneModel {
   std::vector<UnbalanceLoad> unbalanceLoads_;  ///< [[unbalances]] only (not a modal crank's)
   Drive drive_;
   int driveShaft_ = -1;
+  struct DriveEntry {
+    Drive drive;
+    int shaft = -1;
+    int node = -1;
+  };
+  std::vector<DriveEntry> drives_;  ///< [drive] (when not free), then [[drives]]
+  std::vector<RotaryLoad> loads_;
+  std::map<int, PowerMeter> workMeters_;  ///< by index in [[probes]] (kind = "work")
   double speed_ = 0;
   RunSettings run_;
   std::vector<Probe> probes_;

@@ -1,0 +1,121 @@
+#!/usr/bin/python3
+"""Passage through the first critical speed (issue 17): the Jeffcott rotor of
+tests/scenes/jeffcott_unbalance.toml, run up from 60 to 400 rad/s at constant
+rates by a [[drives]] speed profile at the disk, against its steady-state
+unbalance response (`flexmech response`). The classic analyses of passage through
+resonance (Lewis 1932; e.g. Genta, Dynamics of Rotating Systems, section 4.9)
+predict a peak below the steady one, reached later (at a higher speed), both
+more so the faster the run-up. Also the energy balance of each run from its work
+probes: drives + excitation - dissipation - (E - E0).
+
+The same reductions as tests/test_SceneLoads.cpp (damper 300 N s/m: damping ratio
+about 0.05; four elements; disk polar inertia 1e-3 kg m^2, which leaves the
+cylindrical first mode unchanged), and the integrator's constraint tolerance
+1e-12. The test runs three rates; this study runs more, and a slower one.
+
+usage: run_up.py FLEXMECH OUT [--rates 250,500,...]
+Writes OUT/runs/alpha_*/ (records), OUT/run_up.csv and OUT/run_up.md."""
+import argparse
+import csv
+import math
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+BASE = os.path.join(HERE, "..", "..", "tests", "scenes", "jeffcott_unbalance.toml")
+DRIVE = '[drive]\ntype = "prescribed-speed"\nshaft = "rotor"\nstation = 0.0\nspeed = 120.0\n'
+SETS = ["bearings[2].c=300", "shafts[0].stations=[0.0, 0.125, 0.25, 0.375, 0.5]", "disks[0].polar_inertia=1e-3",
+        "integrator.constraint_tolerance=1e-12"]
+PROBES = """
+[[probes]]
+kind = "node"
+shaft = "rotor"
+station = 0.25
+dof = "uz"
+[[probes]]
+kind = "energy"
+[[probes]]
+kind = "work"
+quantity = "drives"
+[[probes]]
+kind = "work"
+quantity = "excitation"
+[[probes]]
+kind = "work"
+quantity = "dissipation"
+"""
+
+
+def scene(alpha):
+    text = open(BASE).read()
+    if DRIVE not in text:
+        sys.exit(f"{BASE}: no [drive] block as expected")
+    duration = 340.0 / alpha
+    drives = (f'[[drives]]\ntype = "prescribed-speed"\nshaft = "rotor"\nstation = 0.25\n'
+              f"times = [0.0, {duration!r}]\nspeeds = [60.0, 400.0]\n")
+    text = text.replace(DRIVE, drives).replace("duration = 0.45", f"duration = {duration!r}")
+    return text + PROBES, duration
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("flexmech")
+    ap.add_argument("out")
+    ap.add_argument("--rates", default="250,500,1000,2000,4000,8000")
+    a = ap.parse_args()
+    os.makedirs(os.path.join(a.out, "runs"), exist_ok=True)
+    sets = sum((["--set", s] for s in SETS), [])
+    # Steady state of the same rotor.
+    text, _ = scene(1000.0)
+    path = os.path.join(a.out, "runs", "steady.toml")
+    open(path, "w").write(text)
+    steady_dir = os.path.join(a.out, "runs", "steady")
+    subprocess.run([a.flexmech, "response", path, "--speeds", "120:240:481", "--shaft", "rotor", "--station", "0.25",
+                    "-o", steady_dir] + sets, check=True, stdout=subprocess.DEVNULL)
+    rows = list(csv.DictReader(open(os.path.join(steady_dir, "response.csv"))))
+    peak = max(rows, key=lambda r: float(r["v_amplitude_m"]))
+    steady = (float(peak["v_amplitude_m"]), float(peak["speed_rad_s"]))
+    results = []
+    for alpha in [float(x) for x in a.rates.split(",")]:
+        text, duration = scene(alpha)
+        path = os.path.join(a.out, "runs", f"alpha_{alpha:g}.toml")
+        open(path, "w").write(text)
+        out = os.path.join(a.out, "runs", f"alpha_{alpha:g}")
+        subprocess.run([a.flexmech, "run", path, "-o", out] + sets, check=True, stdout=subprocess.DEVNULL)
+        data = list(csv.DictReader(open(os.path.join(out, "run.csv"))))
+        uy = [k for k in data[0] if k.endswith("_uy_m")][0]
+        uz = [k for k in data[0] if k.endswith("_uz_m")][0]
+        best = max(data, key=lambda r: math.hypot(float(r[uy]), float(r[uz])))
+        r_peak = math.hypot(float(best[uy]), float(best[uz]))
+        w_peak = 60 + alpha * float(best["time_s"])
+        first, last = data[0], data[-1]
+        work = float(last["work_drives_J"])
+        lateral = float(last["work_excitation_J"]) + float(last["work_dissipation_J"])
+        residual = (work + float(last["work_excitation_J"]) - float(last["work_dissipation_J"]) -
+                    (float(last["total_energy_J"]) - float(first["total_energy_J"])))
+        results.append((alpha, alpha / 173.5 ** 2, r_peak, r_peak / steady[0], w_peak, residual / work,
+                        residual / lateral))
+        print(f"alpha {alpha:g}: peak {r_peak:.4e} m at {w_peak:.1f} rad/s", flush=True)
+    with open(os.path.join(a.out, "run_up.csv"), "w") as f:
+        f.write("alpha_rad_s2,eta,peak_m,peak_over_steady,speed_at_peak_rad_s,residual_over_drive_work,"
+                "residual_over_lateral_flows\n")
+        for r in results:
+            f.write(",".join(f"{x:.6g}" for x in r) + "\n")
+    with open(os.path.join(a.out, "run_up.md"), "w") as f:
+        f.write("# Run-up through the first critical speed\n\nGenerated by `validation/run_up/run_up.py`. "
+                f"Steady-state peak {steady[0]:.4e} m at {steady[1]:.1f} rad/s (`flexmech response`).\n"
+                "eta = alpha / w_n^2 with w_n = 173.5 rad/s.\n\n"
+                "| alpha [rad/s^2] | eta | peak [m] | peak / steady | speed at peak [rad/s] | balance / drive work | "
+                "balance / (excitation + dissipation) |\n|---|---|---|---|---|---|---|\n")
+        for r in results:
+            f.write("| {:g} | {:.4f} | {:.4e} | {:.3f} | {:.1f} | {:.1e} | {:.1e} |\n".format(*r))
+    ok = all(r[3] < 1 and r[4] > steady[1] for r in results)
+    ok = ok and all(results[i][2] < results[i - 1][2] and results[i][4] > results[i - 1][4]
+                    for i in range(1, len(results)))
+    print("passage through resonance as predicted" if ok else "NOT as predicted")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -99,7 +99,10 @@ Drive Drive::torqueSpeed(SimTK::GeneralForceSubsystem& forces, const FlexibleSha
   d.kind_ = Kind::TorqueSpeed;
   d.value_ = curve.calcValue(0);
   d.table_ = curve;
-  d.spin_ = shaft.getMobility(node, Rx);
+  if (!shaft.carries(node, Rx)) throw std::invalid_argument(where(shaft, node) + ": the node does not carry the spin");
+  // The force acts through the node's link (on a modal shaft also a node whose spin
+  // is a combination of modal coordinates); spin_ names a single coordinate only.
+  if (shaft.getNodeLink(node).isSingleCoordinate(Rx)) d.spin_ = shaft.getMobility(node, Rx);
   d.node_ = shaft.getNodeLink(node);
   d.force_ = SimTK::Force::Custom(forces, new TorqueSpeedImpl(d.node_, curve));
   return d;

@@ -90,7 +90,8 @@ class Drive : public EnergyAccount {
   double calcInputPower(const SimTK::State& state) const override { return calcPower(state); }
   /// Coordinates the drive removes from the free ones (the prescribed spin).
   std::vector<MobilityRef> getPrescribedMobilities() const;
-  /// The driven node's spin coordinate.
+  /// The driven node's spin coordinate (a TorqueSpeed drive on a modal shaft's node
+  /// whose spin is a combination of modal coordinates: an empty MobilityRef).
   const MobilityRef& getSpinMobility() const { return spin_; }
 
  private:

@@ -296,6 +296,44 @@ quantity = "torque"
   EXPECT_NEAR(probe(scene, end, "work_drives_J"), gained, 1e-7 * gained);
 }
 
+TEST(SceneLoads, OnAModalShaftTheCurveAndTheDamperActThroughTheNodesModalSpin) {
+  // The Jeffcott shaft of tests/scenes/jeffcott_unbalance.toml made modal (four
+  // modes), started at rest with no prescribed speed, the torque-speed curve and the
+  // damper at station 0.5, whose spin is a combination of modal coordinates
+  // (NodeLink). The disk's polar inertia 1e-3 kg m^2 makes the approach fast
+  // (J / (c + k) about 4 ms); the steady speed is T0 / (c + k) whatever J.
+  std::ifstream in(std::string(FLEXMECH_TEST_SCENES_DIR) + "/jeffcott_unbalance.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string scene = text.str();
+  const std::string drive = "[drive]\ntype = \"prescribed-speed\"\nshaft = \"rotor\"\nstation = 0.0\nspeed = 120.0\n";
+  ASSERT_NE(scene.find(drive), std::string::npos);
+  scene.replace(scene.find(drive), drive.size(), "[drive]\ntype = \"free\"\n");
+  scene += R"(
+[[drives]]
+type = "torque-speed"
+shaft = "rotor"
+station = 0.5
+curve_speeds = [0.0, 200.0]
+curve_torques = [20.0, 0.0]
+[[loads]]
+type = "damper"
+shaft = "rotor"
+station = 0.5
+c = 0.2
+)";
+  SceneDocument doc = SceneDocument::parse(scene, "modal_curve.toml");
+  doc.applyOverride("shafts[0].representation=\"modal\"");
+  doc.applyOverride("shafts[0].modes=4");
+  doc.applyOverride("disks[0].polar_inertia=1e-3");
+  const SceneModel model(doc);
+  ASSERT_TRUE(model.getShaft(0).isModal());
+  const SimTK::State s = runTo(model, 0.08, 1e-8);
+  const double wss = 20 / (0.2 + 0.1);
+  EXPECT_NEAR(model.getShaft(0).getNodeVelocity(s, 8, flexmech::Rx), wss, 1e-4 * wss);
+  EXPECT_NEAR(model.getDrive(0).calcTorque(s), -model.getLoad(0).calcTorque(s), 1e-4 * 20);
+}
+
 // The Jeffcott rotor of tests/scenes/jeffcott_unbalance.toml (20 kg disk at
 // mid-span, w_n about 173.5 rad/s), run up from 60 to 400 rad/s at a constant rate
 // alpha by a prescribed speed profile at the disk's node, with three changes that

@@ -79,6 +79,7 @@ flexmech_add_test(test_SceneModel flexmech_scene flexmech_paper)
 target_compile_definitions(test_SceneModel PRIVATE
   FLEXMECH_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
   FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+flexmech_add_simbody_test(test_RotaryLoad)
 # Several drives and loads, speed profiles, run-up and the work probes (issue 17).
 flexmech_add_test(test_SceneLoads flexmech_scene)
 target_compile_definitions(test_SceneLoads PRIVATE FLEXMECH_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")

@@ -132,4 +132,40 @@ with tempfile.TemporaryDirectory() as d:
                     os.path.join(d, "y"))
     check(code == 2 and "no [[unbalances]]" in out, "a scene without unbalances exits 2")
 
+# [[drives]], [[loads]] and work probes (issue 17) through the command: the columns,
+# the energy balance read off the CSV, a bit-for-bit rerun from the record (the work
+# meters are z states of the record's scene), and the modal analyses of such a scene.
+with tempfile.TemporaryDirectory() as d:
+    DRIVE = '[drive]\ntype = "prescribed-speed"\nshaft = "rotor"\nstation = 0.0\nspeed = 120.0\n'
+    scene_text = open(JEFFCOTT).read()
+    check(DRIVE in scene_text, "jeffcott_unbalance.toml has its [drive] block")
+    scene_text = scene_text.replace(DRIVE, '[[drives]]\ntype = "prescribed-speed"\nshaft = "rotor"\nstation = 0.25\n'
+                                    'times = [0.0, 0.02]\nspeeds = [120.0, 160.0]\n')
+    scene_text += ('\n[[loads]]\ntype = "torque"\nshaft = "rotor"\nstation = 0.5\ntorque = 2.0\n'
+                   '[[loads]]\ntype = "damper"\nshaft = "rotor"\nstation = 0.0\nc = 0.01\n'
+                   '[[probes]]\nkind = "energy"\n' +
+                   "".join(f'[[probes]]\nkind = "work"\nquantity = "{q}"\n'
+                           for q in ["drives", "loads", "excitation", "dissipation"]))
+    path = os.path.join(d, "loads.toml")
+    open(path, "w").write(scene_text)
+    a, b = os.path.join(d, "a"), os.path.join(d, "b")
+    code, out = run("run", path, "-o", a, "--set", "run.duration=0.03", "--set", "integrator.constraint_tolerance=1e-12")
+    check(code == 0, f"a scene with [[drives]] and [[loads]] runs ({out.strip()[-200:]})")
+    table = rows(os.path.join(a, "run.csv"))
+    col = {name: i for i, name in enumerate(table[0])}
+    check(all(c in col for c in ["work_drives_J", "work_loads_J", "work_excitation_J", "work_dissipation_J"]),
+          f"run.csv has the work columns ({table[0]})")
+    first, last = table[1], table[-1]
+    W = float(last[col["work_drives_J"]])
+    balance = (W + float(last[col["work_excitation_J"]]) - float(last[col["work_dissipation_J"]]) -
+               float(last[col["work_loads_J"]]) -
+               (float(last[col["total_energy_J"]]) - float(first[col["total_energy_J"]])))
+    check(W > 0 and abs(balance) < 1e-7 * W,
+          f"drives + excitation = E(t) - E(0) + dissipation + loads from the CSV (residual {balance:.3e} J of {W:.4g} J)")
+    code, _ = run("run", os.path.join(a, "record.json"), "-o", b)
+    check(code == 0 and text(os.path.join(a, "run.csv")) == text(os.path.join(b, "run.csv")),
+          "the record of a run with work probes reproduces it bit for bit")
+    code, out = run("modes", path, "--speed", "150", "--count", "4", "-o", os.path.join(d, "m"))
+    check(code == 0, f"modes of a scene with a speed profile and loads exits 0 ({out.strip()[-200:]})")
+
 sys.exit(checks.finish())

@@ -60,6 +60,9 @@ add_library(flexmech
   src/analyses/ConstrainedLinearization.cpp
   src/analyses/CoupledModes.cpp
   src/analyses/UnbalanceResponse.cpp
+  src/analyses/StaticAnalysis.cpp
+  src/analyses/FrequencyResponse.cpp
+  src/analyses/StabilityMap.cpp
   # machines: the quick-return mechanism assembled from the parts (the paper's geared
   # rotor, paper data only, is validation/paper/, library flexmech_paper)
   src/machines/QuickReturnGeometry.cpp

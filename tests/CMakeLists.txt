@@ -75,6 +75,10 @@ flexmech_add_simbody_test(test_FlexibleRod)
 flexmech_add_simbody_test(test_SlidingJoint flexmech_validation_support)
 flexmech_add_test(test_ReferenceFormulation flexmech_reference)
 flexmech_add_test(test_SceneModel flexmech_scene flexmech_paper)
+# Issue 17 analyses: statics, frequency response, log decrement and stability.
+flexmech_add_simbody_test(test_StaticAnalysis flexmech_scene)
+flexmech_add_simbody_test(test_FrequencyResponse flexmech_scene)
+flexmech_add_simbody_test(test_StabilityMap flexmech_scene)
 target_compile_definitions(test_SceneModel PRIVATE
   FLEXMECH_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
   FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
@@ -99,6 +103,12 @@ add_test(NAME FlexmechModal.ModalScenesAgreeWithTheNodeModelAndConverge
                  $<TARGET_FILE:flexmech_cli> ${PROJECT_SOURCE_DIR}/examples/scenes)
 set_tests_properties(FlexmechModal.ModalScenesAgreeWithTheNodeModelAndConverge PROPERTIES
                      LABELS "python;cli;study;no-sanitize" TIMEOUT 600)
+# Issue 17's analyses and plots through the commands: static, response --force, log
+# decrement and stability map, mode-shape and orbit plots, the GIF's views.
+add_test(NAME FlexmechAnalyses.StaticFrfStabilityAndPlots
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_flexmech_analyses.py
+                 $<TARGET_FILE:flexmech_cli> ${PROJECT_SOURCE_DIR}/examples/scenes)
+set_tests_properties(FlexmechAnalyses.StaticFrfStabilityAndPlots PROPERTIES LABELS "python;cli;no-sanitize" TIMEOUT 600)
 add_test(NAME FlexmechCli.FaultsKeepRowsAndRecords
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_flexmech_faults.py
                  $<TARGET_FILE:flexmech_cli> ${PROJECT_SOURCE_DIR}/examples/scenes)
@@ -110,7 +120,8 @@ add_test(NAME FlexmechSweep.LocalMpiResumeAndFailures
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_flexmech_sweep.py
                  $<TARGET_FILE:flexmech_cli> ${PROJECT_SOURCE_DIR}/examples/scenes)
 set_tests_properties(FlexmechSweep.LocalMpiResumeAndFailures PROPERTIES LABELS "python;cli;mpi;no-sanitize" TIMEOUT 600)
-flexmech_add_simbody_test(test_PolylineDecorations)
+flexmech_add_simbody_test(test_PolylineDecorations flexmech_scene)
+target_compile_definitions(test_PolylineDecorations PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 
 # run --visualize without a display, with a broken one, and on Xvfb.
 add_test(NAME FlexmechVisualize.FailsClearlyWithoutDisplayAndShowsFramesOnXvfb

@@ -25,6 +25,17 @@ SimTK::Vec3 PolylineDecorations::calcDrawnPoint(const SimTK::State& state, const
   return X_GP * (p_P0 + magnification_ * (p_P - p_P0));
 }
 
+SimTK::Vec3 PolylineDecorations::calcDrawnPoint(const SimTK::State& state, const BodyPolyline& line,
+                                                std::size_t k) const {
+  const auto& [body, p_BP] = line.points[k];
+  if (line.elastic) return body.findStationLocationInGround(state, line.calcPointInBody(state, k, magnification_));
+  if (line.reference) {  // the rigid reference true to scale, the elastic deflection magnified
+    const SimTK::Vec3 p_GR = line.reference(state, k);
+    return p_GR + magnification_ * (line.calcPointInGround(state, k) - p_GR);
+  }
+  return calcDrawnPoint(state, body, p_BP, line.deformable);
+}
+
 void PolylineDecorations::generateDecorations(const SimTK::State& state,
                                               SimTK::Array_<SimTK::DecorativeGeometry>& geometry) {
   static const SimTK::Vec3 palette[] = {SimTK::Blue,   SimTK::Red,    SimTK::Green,
@@ -35,9 +46,7 @@ void PolylineDecorations::generateDecorations(const SimTK::State& state,
     SimTK::Vec3 previous;
     for (std::size_t k = 0; k < line.points.size(); ++k) {
       const auto& [body, p_BP] = line.points[k];
-      const SimTK::Vec3 p =
-          line.elastic ? body.findStationLocationInGround(state, line.calcPointInBody(state, k, magnification_))
-                       : calcDrawnPoint(state, body, p_BP, line.deformable);
+      const SimTK::Vec3 p = calcDrawnPoint(state, line, k);
       geometry.push_back(SimTK::DecorativeSphere(0.004).setTransform(p).setColor(rgb));
       if (k > 0) geometry.push_back(SimTK::DecorativeLine(previous, p).setColor(rgb).setLineThickness(3));
       previous = p;

@@ -58,6 +58,15 @@ void VtkSeriesWriter::writeFrame(const SimTK::State& state) {
     const SimTK::Vec3 d = p_GP[i] - reference_[i];
     out << d[0] << ' ' << d[1] << ' ' << d[2] << '\n';
   }
+  // The elastic deflection alone, from each body's rigid reference motion
+  // (BodyPolyline::calcElasticInGround); pictures magnify this one.
+  out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"elastic\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  size_t point = 0;
+  for (const Polyline& l : lines_)
+    for (std::size_t k = 0; k < l.points.size(); ++k, ++point) {
+      const SimTK::Vec3 e = l.hasElasticReference() ? l.calcElasticInGround(state, k) : p_GP[point] - reference_[point];
+      out << e[0] << ' ' << e[1] << ' ' << e[2] << '\n';
+    }
   out << "</DataArray></PointData>\n<Lines>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n";
   size_t index = 0;
   for (const Polyline& l : lines_) {

@@ -241,6 +241,7 @@ SceneModel::SceneModel(const SceneDocument& document, ScenePurpose purpose)
   buildMechanism(root);
   buildUnbalances(root);
   buildGravity(root);
+  buildStaticLoads(root);
 
   const SceneTable integrator = root.getTable("integrator");
   integrator.requireOnly(keysOf("integrator"));
@@ -312,9 +313,10 @@ SceneModel::SceneModel(const SceneDocument& document, ScenePurpose purpose)
 void SceneModel::makeInitialState() {
   // Moved, not copied (a conditional expression here would yield a const State and
   // copy it): a copied State's cache entries with prerequisites are out of date.
-  if (rotor_)
+  if (rotor_) {
     initial_ = rotor_->calcSteadySpinState(speed_);
-  else
+    if (initialDeflection_) applyInitialDeflection(initial_);
+  } else
     initial_ = system_.realizeTopology();
   if (mechanism_) {
     mechanism_->initialize(initial_);
@@ -582,6 +584,7 @@ void SceneModel::buildBearings(const SceneTable& root) {
     K << kyy, kyz, kzy, kzz;
     C << cyy, cyz, czy, czz;
     bearings_.push_back(withContext(t, "station", [&] { return Bearing(forces_, *shafts_[shaft].shaft, node, K, C); }));
+    bearingSites_.push_back({shaft, node});
   }
 }
 
@@ -852,6 +855,11 @@ std::vector<VtkSeriesWriter::Polyline> SceneModel::getPolylines() const {
       };
     } else {
       for (int n = 0; n < shaft->getNumNodes(); ++n) line.points.emplace_back(shaft->getNodeBody(n), SimTK::Vec3(0));
+      // The rigid reference: the node's station on the axis of S (the spin leaves the axis in place).
+      line.reference = [shaft, &matter = matter_](const SimTK::State& s, std::size_t k) {
+        const SimTK::Transform& X_GP = matter.getMobilizedBody(shaft->getParentIndex()).getBodyTransform(s);
+        return SimTK::Vec3(X_GP * (shaft->getX_PS() * SimTK::Vec3(shaft->getStation(static_cast<int>(k)), 0, 0)));
+      };
     }
     lines.push_back(std::move(line));
   }
@@ -867,6 +875,12 @@ std::vector<VtkSeriesWriter::Polyline> SceneModel::getPolylines() const {
       };
     } else {
       for (int n = 0; n < rod->getNumNodes(); ++n) line.points.emplace_back(rod->getNodeBody(n), SimTK::Vec3(0));
+      // The rigid reference: the node's station on the x axis of the rod frame F,
+      // the root body's frame, which carries the rigid rocking (FlexibleRod.h).
+      line.reference = [rod](const SimTK::State& s, std::size_t k) {
+        return rod->getRootBody().findStationLocationInGround(s,
+                                                              SimTK::Vec3(rod->getStation(static_cast<int>(k)), 0, 0));
+      };
     }
     lines.push_back(std::move(line));
     const Crank& crank = mechanism_->getCrank();

@@ -147,6 +147,8 @@ std::vector<TableSpec> makeTables() {
        sub("drive", KeyType::Table, "none", "what turns the rotor"),
        sub("unbalances", KeyType::TableArray, "none", "static unbalances (point masses off the axis) at shaft nodes"),
        sub("gravity", KeyType::Table, "none (no gravity)", "uniform gravity on every body (node scenes only)"),
+       sub("static_loads", KeyType::TableArray, "none",
+           "constant point forces and moments at shaft nodes (flexmech static; time runs feel them too)"),
        sub("mechanism", KeyType::Table, "none", "the quick-return mechanism (QuickReturnMechanism.h)"),
        sub("integrator", KeyType::Table, "required", "the time integrator (IntegratorSettings.h)"),
        sub("run", KeyType::Table, "required", "duration and output of a run"),
@@ -262,6 +264,17 @@ std::vector<TableSpec> makeTables() {
             "modal shaft or rod: their carrier bodies are unit-mass stand-ins, not the body's mass (ModalCarriers.h).",
             {numbers("g", "m/s^2", any(), "required", "[gx, gy, gz] in Ground (the shafts' axis is Ground x)",
                      "[0.0, -9.81, 0.0]")}));
+  // Issue 17: constant point loads (SceneStaticLoads.cpp, StaticAnalysis.h).
+  t.push_back(table(
+      "static_loads[]",
+      "A constant point load at a shaft node, fixed in Ground (Simbody's Force::ConstantForce and ConstantTorque on "
+      "the node body): what `flexmech static` deflects the shaft under, with gravity; a time run feels it too. "
+      "Node shafts only (a modal shaft has no node bodies). At least one of force and moment.",
+      {text("shaft", "required", "the shaft's name", "\"rotor\""),
+       number("station", "m", any(), "required", "a node of the shaft", "0.25"),
+       numbers("force", "N", any(), "[0, 0, 0]", "[Fx, Fy, Fz] in Ground (the shafts' axis is Ground x)",
+               "[0.0, -1000.0, 0.0]"),
+       numbers("moment", "N m", any(), "[0, 0, 0]", "[Mx, My, Mz] in Ground", "[0.0, 0.0, 0.0]")}));
   t.push_back(table(
       "mechanism", "The quick-return mechanism (QuickReturnMechanism.h).",
       {number("pivot_distance", "m", length, "required", "l_g: the pivot A at l_g along +Z from the crank centre O",
@@ -321,7 +334,11 @@ std::vector<TableSpec> makeTables() {
                      number("output_interval", "s", positive(), "required",
                             "time between CSV rows (at most the duration; at most 1e7 rows)", "1e-4"),
                      number("cpu_limit", "s", nonNegative(), "0",
-                            "CPU seconds after which the run fails with a message naming the limit (0: none)", "0")}));
+                            "CPU seconds after which the run fails with a message naming the limit (0: none)", "0"),
+                     choice("initial_deflection", {"none", "static"}, "\"none\"",
+                            "none: start undeformed; static: start from the static deflection under gravity and "
+                            "[[static_loads]] at rest (StaticAnalysis.h), then spin as usual (rotor scenes without "
+                            "a mechanism)")}));
   auto kind = [](const std::string& k) {
     KeySpec s = choice("kind", {"node", "energy", "drive", "mesh", "tip", "joint"}, "required",
                        "what the probe measures (selects the other keys)");

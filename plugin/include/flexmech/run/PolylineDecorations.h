@@ -10,7 +10,12 @@ with parent P, the undeformed pose is the mobilizer at q = 0, X_PB0 = X_PF ~X_BM
 
     p_GP' = X_GP ( p_P0 + F (p_P - p_P0) ),
 
-where p_P and p_P0 are the point in P now and in the undeformed pose. Only
+where p_P and p_P0 are the point in P now and in the undeformed pose; a
+polyline with a rigid reference (BodyPolyline::reference: the scene's node
+shafts and rod) is drawn at p_GR + F (p_GP - p_GR) instead, the elastic
+deflection from the body's rigid reference motion magnified and nothing else
+(a node rod's root rocks on its pin: magnifying the root's mobilizer would
+magnify the rocking). Only
 polylines marked deformable are magnified; rigid links (the crank) are drawn as
 they are, so with F != 1 the picture is not a true-scale configuration.
 */
@@ -25,6 +30,11 @@ class PolylineDecorations : public SimTK::DecorationGenerator {
  public:
   explicit PolylineDecorations(std::vector<BodyPolyline> lines, double magnification = 1.0);
   void generateDecorations(const SimTK::State& state, SimTK::Array_<SimTK::DecorativeGeometry>& geometry) override;
+  /// Where point k of a polyline is drawn (Ground), state realized to Position:
+  /// with the line's rigid reference (BodyPolyline::reference) p_GR + F (p_GP -
+  /// p_GR), the gross motion true to scale; a modal body's elastic part
+  /// magnified; otherwise as the overload below.
+  SimTK::Vec3 calcDrawnPoint(const SimTK::State& state, const BodyPolyline& line, std::size_t k) const;
   /// Where a point is drawn (Ground), for the state realized to Position.
   SimTK::Vec3 calcDrawnPoint(const SimTK::State& state, const SimTK::MobilizedBody& body, const SimTK::Vec3& p_BP,
                              bool deformable) const;

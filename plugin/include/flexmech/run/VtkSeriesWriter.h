@@ -7,7 +7,13 @@ Each polyline is a list of points, each point a station on a mobilized body
 (a node body's origin, or any point fixed on a body). Every file holds the
 points' positions in Ground at that time and, as point data, the displacement
 from their positions in the first frame's reference state ("displacement", m),
-so a viewer can magnify deflections with a Warp By Vector filter.
+so a viewer can magnify deflections with a Warp By Vector filter, and
+("elastic", m) the elastic deflection alone, measured from each body's rigid
+reference motion (BodyPolyline::calcElasticInGround: a shaft's axis, the rod
+frame on its rocking root; zero for a rigid link): magnifying "elastic" draws
+the mechanism's gross motion true to scale (flexmech_plot.py animate does). A
+polyline without a rigid reference (a user's, deformable) has its displacement
+from the first frame there too.
 */
 #include <string>
 #include <vector>

@@ -22,6 +22,7 @@ every body's mass, refused when a shaft or the rod is modal (unit-mass carrier
 bodies). A scene with gravity still starts undeformed: it sags from there.
 */
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,7 @@ bodies). A scene with gravity still starts undeformed: it sags from there.
 #include "flexmech/analyses/RotorModel.h"
 #include "flexmech/forces/Unbalance.h"
 #include "flexmech/analyses/UnbalanceResponse.h"
+#include "flexmech/analyses/StaticAnalysis.h"
 #include "flexmech/analyses/CoupledModes.h"
 #include "flexmech/machines/QuickReturnMechanism.h"
 
@@ -114,6 +116,22 @@ class SceneModel {
   /// calcUnbalanceResponse (UnbalanceResponse.h).
   const std::vector<UnbalanceLoad>& getUnbalanceLoads() const { return unbalanceLoads_; }
 
+  /// A [[static_loads]] entry as read: at a node of a shaft (indices as in
+  /// getShaft), force and moment in Ground.
+  struct StaticPointLoad {
+    int shaft = 0;
+    int node = 0;
+    SimTK::Vec3 force_G{0}, moment_G{0};
+  };
+  const std::vector<StaticPointLoad>& getStaticLoads() const { return staticLoads_; }
+  /// Where each [[bearings]] entry acts (for its reaction: getBearings()[i]).
+  struct BearingSite {
+    int shaft = 0;
+    int node = 0;
+  };
+  const std::vector<Bearing>& getBearings() const { return bearings_; }
+  const std::vector<BearingSite>& getBearingSites() const { return bearingSites_; }
+
   int getNumShafts() const { return static_cast<int>(shafts_.size()); }
   /// One polyline per shaft through its node bodies, for VTK output.
   std::vector<VtkSeriesWriter::Polyline> getPolylines() const;
@@ -136,6 +154,9 @@ class SceneModel {
   void buildMechanism(const SceneTable& root);
   void buildUnbalances(const SceneTable& root);
   void buildGravity(const SceneTable& root);
+  // SceneStaticLoads.cpp: [[static_loads]] and [run] initial_deflection.
+  void buildStaticLoads(const SceneTable& root);
+  void applyInitialDeflection(SimTK::State& state) const;
   void buildProbes(const SceneTable& root);
   void makeInitialState();
   int findShaft(const SceneTable& table, const std::string& key) const;
@@ -151,6 +172,10 @@ class SceneModel {
   std::vector<GearMesh> meshes_;
   std::vector<Unbalance> unbalances_;
   std::vector<UnbalanceLoad> unbalanceLoads_;  ///< [[unbalances]] only (not a modal crank's)
+  std::vector<StaticPointLoad> staticLoads_;
+  std::vector<BearingSite> bearingSites_;
+  /// [run] initial_deflection = "static": the key's place, for messages from the static solve.
+  std::optional<SceneError> initialDeflection_;
   Drive drive_;
   int driveShaft_ = -1;
   double speed_ = 0;

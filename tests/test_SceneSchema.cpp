@@ -95,14 +95,18 @@ toml::value baseFor(const TableSpec& spec, bool reference) {
     return load("paper_uncoupled.toml");
   toml::value root = load(modal ? "paper_coupled_modal.toml" : "paper_coupled.toml");
   // Tables that no example scene has (issue 17): one made of the required keys' examples.
-  if (spec.path == "unbalances[]" || spec.path == "gravity") {
+  if (spec.path == "unbalances[]" || spec.path == "gravity" || spec.path == "static_loads[]") {
     toml::value table(toml::table{});
     for (const KeySpec& k : spec.keys)
       if (k.defaultValue == "required") table.as_table()[k.name] = parseValue(k.example);
     if (spec.path == "gravity")
       root.as_table()["gravity"] = table;
-    else
+    else if (spec.path == "unbalances[]")
       root.as_table()["unbalances"] = toml::value(toml::array{table});
+    else {  // a static load needs a force or a moment, neither required alone
+      table.as_table()["force"] = parseValue(spec.findKey("force")->example);
+      root.as_table()["static_loads"] = toml::value(toml::array{table});
+    }
   }
   if (spec.path == "sections.NAME" && (spec.selector.value == "hollow-circle" || spec.selector.value == "rectangle")) {
     toml::value section(toml::table{});
@@ -269,11 +273,12 @@ TEST(SceneSchema, EveryDocumentedKeyIsAcceptedByTheReferenceOrRefusedAsNotSuppor
   }
   // Exactly the keys the reference documents as unsupported (ReferenceScene.h).
   EXPECT_EQ(refused, referenceUnsupported());
-  EXPECT_EQ(refused, (std::set<std::string>{"shafts[].modes", "shafts[].cutoff_hz", "shafts[].basis_elements",
-                                            "shafts[].static_corrections", "shafts[].static_correction_hz",
-                                            "mechanism.rod.modes", "mechanism.rod.cutoff_hz",
-                                            "mechanism.rod.basis_elements", "mechanism.rod.static_corrections",
-                                            "mechanism.rod.static_correction_hz", ".unbalances", ".gravity"}));
+  EXPECT_EQ(refused,
+            (std::set<std::string>{"shafts[].modes", "shafts[].cutoff_hz", "shafts[].basis_elements",
+                                   "shafts[].static_corrections", "shafts[].static_correction_hz",
+                                   "mechanism.rod.modes", "mechanism.rod.cutoff_hz", "mechanism.rod.basis_elements",
+                                   "mechanism.rod.static_corrections", "mechanism.rod.static_correction_hz",
+                                   ".unbalances", ".gravity", ".static_loads", "run.initial_deflection"}));
 }
 
 TEST(SceneSchema, ReferenceExceptionsNameSchemaKeys) {

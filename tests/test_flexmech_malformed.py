@@ -171,6 +171,25 @@ with tempfile.TemporaryDirectory() as d:
     for angle in ["nan", "1e300"]:
         out = fresh()
         add(f"modes --crank-angle {angle}", ["modes", COUPLED, "-o", out, "--crank-angle", angle], ["--crank-angle"], out=out)
+    # Issue 17: static and response --force (an FRF's options, each bad in turn).
+    jeffcott = os.path.join(os.path.dirname(MALFORMED), "jeffcott_unbalance.toml")
+    for option, value in [("--force", "rotor:0.25"), ("--force", "shaft:0.25:uy"), ("--force", "rotor:x:uy"),
+                          ("--force", "rotor:0.2:uy"), ("--force", "rotor:0.25:uq"), ("--frequencies", "0:10"),
+                          ("--frequencies", "-5:10:3"), ("--frequencies", "0:1e400:3"), ("--speed", "nan"),
+                          ("--dof", "ur")]:
+        given = {"--force": "rotor:0.25:uy", "--frequencies": "0:100:3", option: value}
+        out = fresh()
+        add(f"response {option} {value}", ["response", jeffcott, "--shaft", "rotor", "--station", "0.25", "-o", out]
+            + [a for kv in given.items() for a in kv], [option], out=out)
+    out = fresh()
+    add("response --frequencies without --force", ["response", jeffcott, "--shaft", "rotor", "--station", "0.25", "-o",
+                                                   out, "--speeds", "1:2:2", "--frequencies", "0:100:3"],
+        ["--frequencies"], out=out)
+    out = fresh()
+    add("response without --speeds or --force", ["response", jeffcott, "--shaft", "rotor", "--station", "0.25", "-o",
+                                                 out], ["--speeds"], out=out)
+    out = fresh()
+    add("static on a mechanism scene", ["static", COUPLED, "-o", out], ["mechanism"], out=out)
     out = fresh()
     add("--vary the same path twice", ["sweep", ROTOR, "-o", out, "--vary", "bearing.k=1e6", "--vary", "bearing.k=1e7"],
         ["--vary", "varied twice"], out=out)

@@ -5,7 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(MPI COMPONENTS CXX QUIET)
 # The subcommands' code as a library of its own, so that the Python module
 # (plugin/python) runs the very same code as the command (same numbers, same files).
-add_library(flexmech_commands STATIC Commands.cpp Sweep.cpp Visualize.cpp)
+add_library(flexmech_commands STATIC Commands.cpp AnalysisCommands.cpp Sweep.cpp Visualize.cpp)
 target_include_directories(flexmech_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexmech_commands PUBLIC flexmech_scene nlohmann_json::nlohmann_json)
 target_compile_options(flexmech_commands PRIVATE -Wall -Wextra)

@@ -22,6 +22,7 @@
 #include "flexmech/scene/SceneModel.h"
 #include "flexmech/scene/SceneSchema.h"
 #include "flexmech/analyses/Campbell.h"
+#include "flexmech/analyses/StabilityMap.h"
 
 namespace flexmech::cli {
 
@@ -406,29 +407,32 @@ void writeModes(const Common& c, const SceneDocument& doc, const SceneModel& mod
   const fs::path csvPath = fs::path(c.outDir) / "modes.csv";
   std::ofstream csv(csvPath);
   csv.precision(10);
-  csv << "mode,damped_frequency_rad_s,damped_frequency_hz,damping_ratio,whirl"
+  // log_decrement before the last columns, which earlier readers take from the end.
+  csv << "mode,damped_frequency_rad_s,damped_frequency_hz,damping_ratio,whirl,log_decrement"
       << (mechanism ? ",location,rod_energy_share" : ",type") << "\n";
   if (print) {
     if (mechanism)
       std::printf(
-          "modes at %.6g rad/s, crank angle %.6g deg\n  #   frequency [Hz]   damping ratio   whirl     "
+          "modes at %.6g rad/s, crank angle %.6g deg\n  #   frequency [Hz]   damping ratio   log dec    whirl     "
           "location  rod energy\n",
           r.speed, r.crankAngleDeg);
     else
-      std::printf("modes at %.6g rad/s\n  #   frequency [Hz]   damping ratio   whirl     type\n", r.speed);
+      std::printf("modes at %.6g rad/s\n  #   frequency [Hz]   damping ratio   log dec    whirl     type\n", r.speed);
   }
   for (int k = 0; k < count && k < static_cast<int>(r.modes.size()); ++k) {
     const auto& m = r.modes[k];
     const char* whirl = r.whirl[k].c_str();
+    // The logarithmic decrement (StabilityMap.h): negative for a growing mode.
+    const double logDec = calcLogDecrement(m.dampingRatio);
     csv << k + 1 << ',' << m.dampedFrequency << ',' << m.dampedFrequency / (2 * M_PI) << ',' << m.dampingRatio << ','
-        << whirl;
+        << whirl << ',' << logDec;
     if (mechanism)
       csv << ',' << toString(m.location) << ',' << m.rodEnergyShare;
     else
       csv << ',' << r.types[k];
     csv << '\n';
     if (!print) continue;
-    std::printf("%3d %16.4f %15.5f   %-9s", k + 1, m.dampedFrequency / (2 * M_PI), m.dampingRatio, whirl);
+    std::printf("%3d %16.4f %15.5f %9.4f   %-9s", k + 1, m.dampedFrequency / (2 * M_PI), m.dampingRatio, logDec, whirl);
     if (mechanism)
       std::printf(" %-8s  %10.4f", toString(m.location), m.rodEnergyShare);
     else
@@ -436,6 +440,25 @@ void writeModes(const Common& c, const SceneDocument& doc, const SceneModel& mod
     std::printf("\n");
   }
   checkWritten(csv, csvPath);
+  // Rotor scenes: each mode's shape on the shafts' node coordinates (complex, the
+  // largest entry 1; V = Re(shape e^{i omega t}) per node), for the mode-shape and
+  // orbit plots (flexmech_plot.py mode-shape).
+  if (!mechanism) {
+    const fs::path shapePath = fs::path(c.outDir) / "mode_shapes.csv";
+    std::ofstream shapes(shapePath);
+    shapes.precision(10);
+    shapes << "mode,shaft,node,station_m,dof,real,imag\n";
+    for (int k = 0; k < count && k < static_cast<int>(r.modes.size()); ++k)
+      for (size_t i = 0; i < r.coordinates.size() && static_cast<Eigen::Index>(i) < r.modes[k].shape.size(); ++i) {
+        const RotorCoordinate& rc = r.coordinates[i];
+        if (rc.shaft < 0 || rc.node < 0) continue;  // modal carriers and user coordinates: no station
+        const FlexibleShaft& shaft = model.getShaft(rc.shaft);
+        const std::complex<double> x = r.modes[k].shape(static_cast<Eigen::Index>(i));
+        shapes << k + 1 << ',' << shaft.getName() << ',' << rc.node << ',' << shaft.getStation(rc.node) << ','
+               << dofName(rc.dof) << ',' << x.real() << ',' << x.imag() << '\n';
+      }
+    checkWritten(shapes, shapePath);
+  }
   nlohmann::json record = baseRecord("modes", c, doc);
   record["speed_rad_s"] = r.speed;
   if (mechanism) {
@@ -574,12 +597,29 @@ void writeCampbell(const Common& c, const SceneDocument& doc, const SceneCampbel
   makeOutputDirectory(c.outDir);
   std::ofstream csv(fs::path(c.outDir) / "campbell.csv");
   csv.precision(10);
-  csv << "speed_rad_s,mode,damped_frequency_rad_s,damping_ratio,whirl,type\n";
+  csv << "speed_rad_s,mode,damped_frequency_rad_s,damping_ratio,whirl,log_decrement,type\n";
+  const Eigen::MatrixXd logDec = calcLogDecrements(diagram);
   for (size_t i = 0; i < speeds.size(); ++i)
     for (int k = 0; k < diagram.getNumModes(); ++k)
       csv << speeds[i] << ',' << k + 1 << ',' << diagram.frequencies(i, k) << ',' << diagram.dampingRatios(i, k) << ','
-          << r.whirlAt(i, k) << ',' << r.types[i][k] << '\n';
+          << r.whirlAt(i, k) << ',' << logDec(i, k) << ',' << r.types[i][k] << '\n';
   checkWritten(csv, fs::path(c.outDir) / "campbell.csv");
+  // The stability map (StabilityMap.h): one row per speed, the log decrement of
+  // each sorted mode; flexmech_plot.py stability draws it.
+  const fs::path mapPath = fs::path(c.outDir) / "stability_map.csv";
+  std::ofstream map(mapPath);
+  map.precision(10);
+  map << "speed_rad_s";
+  for (int k = 0; k < diagram.getNumModes(); ++k) map << ",log_decrement_" << k + 1;
+  for (int k = 0; k < diagram.getNumModes(); ++k) map << ",whirl_" << k + 1;
+  map << '\n';
+  for (size_t i = 0; i < speeds.size(); ++i) {
+    map << speeds[i];
+    for (int k = 0; k < diagram.getNumModes(); ++k) map << ',' << logDec(i, k);
+    for (int k = 0; k < diagram.getNumModes(); ++k) map << ',' << r.whirlAt(i, k);
+    map << '\n';
+  }
+  checkWritten(map, mapPath);
   std::ofstream crit(fs::path(c.outDir) / "critical_speeds.csv");
   crit << "order,mode,speed_rad_s,frequency_rad_s,whirl,type,damping_ratio\n";
   for (const auto& cs : r.critical) {
@@ -594,6 +634,12 @@ void writeCampbell(const Common& c, const SceneDocument& doc, const SceneCampbel
   record["orders"] = r.orders;
   record["max_damping_ratio"] = maxDampingRatio;
   record["crossings_skipped_as_damped"] = r.skipped;
+  nlohmann::json thresholds = nlohmann::json::array();
+  for (const StabilityThreshold& t : findStabilityThresholds(diagram))
+    thresholds.push_back(
+        {{"mode", t.mode + 1}, {"speed_rad_s", t.speed}, {"becomes", t.onset ? "unstable" : "stable"}});
+  record["stability_thresholds"] = thresholds;
+  record["least_log_decrement"] = logDec.size() ? logDec.minCoeff() : 0.0;
   writeJson(fs::path(c.outDir) / "campbell_record.json", record);
 }
 

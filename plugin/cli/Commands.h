@@ -78,4 +78,20 @@ int campbellCommand(const Common& c, const std::string& speeds, int count, const
 /// speeds "A:B:N" (response.csv, response_record.json).
 int responseCommand(const Common& c, const std::string& speeds, const std::string& shaft, double station);
 
+/// `flexmech static` (AnalysisCommands.cpp): the static deflection under gravity and
+/// [[static_loads]] (StaticAnalysis.h): static.csv, bearing_reactions.csv, static_record.json.
+int staticCommand(const Common& c);
+
+/// `flexmech response --force SHAFT:STATION:DOF`: the receptance from a unit harmonic
+/// force there to (shaft, station, dof) over frequencies "A:B:N" at one spin speed
+/// (FrequencyResponse.h): frf.csv, frf_record.json.
+struct FrfOptions {
+  std::string frequencies, force, shaft, dof = "uy";
+  double station = 0;
+  std::optional<double> speed;  ///< std::nullopt: the scene's nominal speed
+};
+int frfCommand(const Common& c, const FrfOptions& options);
+/// Throws SceneError naming the option unless w is finite and within the format's speed limit.
+void checkSpeedOption(const std::string& option, double w);
+
 }  // namespace flexmech::cli

@@ -4,6 +4,8 @@
 //   flexmech modes SCENE [--speed RAD_S] [--crank-angle DEG] [--count N] [-o DIR]
 //   flexmech campbell SCENE --speeds A:B:N [--count N] [--orders 1,28] [-o DIR]
 //   flexmech response SCENE --speeds A:B:N --shaft NAME --station X [-o DIR]
+//   flexmech response SCENE --force SHAFT:X:DOF --frequencies A:B:N --shaft NAME --station X [--dof D] [--speed W]
+//   flexmech static SCENE [-o DIR]
 //   flexmech sweep SCENE --vary path=v1,v2,... [--vary ...] [--jobs N] [--resume] [-o DIR]
 //   mpirun -np 4 flexmech sweep ...      (the same sweep across MPI ranks)
 //   flexmech keys [--format md] [-o FILE]  (every scene key, from the scene schema)
@@ -72,13 +74,27 @@ int main(int argc, char** argv) {
                    "critical speeds only of modes damped at most this (above 0.5 a mode has no resonance peak)")
       ->capture_default_str();
 
-  CLI::App* response = app.add_subcommand("response", "steady-state unbalance response over speed (linearized)");
+  CLI::App* response = app.add_subcommand(
+      "response", "steady-state unbalance response over speed, or a frequency response function (--force)");
   addCommon(response);
   std::string responseSpeeds, responseShaft;
   double responseStation = 0;
-  response->add_option("--speeds", responseSpeeds, "A:B:N speeds [rad/s]")->required();
+  FrfOptions frf;
+  double frfSpeed = std::nan("");
+  response->add_option("--speeds", responseSpeeds, "unbalance response: A:B:N speeds [rad/s]");
   response->add_option("--shaft", responseShaft, "the shaft of the station")->required();
   response->add_option("--station", responseStation, "the station [m] (a node of the shaft)")->required();
+  response->add_option("--force", frf.force,
+                       "FRF: the unit harmonic force's place SHAFT:STATION:DOF (e.g. rotor:0.25:uy; a moment on rx, "
+                       "ry, rz)");
+  response->add_option("--frequencies", frf.frequencies, "FRF: A:B:N excitation frequencies [rad/s]");
+  response->add_option("--dof", frf.dof, "FRF: the output coordinate at the station (ux, uy, uz, rx, ry, rz)")
+      ->capture_default_str();
+  response->add_option("--speed", frfSpeed, "FRF: spin speed [rad/s] (default: the drive's)");
+
+  CLI::App* statics = app.add_subcommand(
+      "static", "static deflection and bearing reactions under gravity and [[static_loads]] (linear, at rest)");
+  addCommon(statics);
 
   CLI::App* sweep = app.add_subcommand("sweep", "a grid of overrides run in parallel; one record per point");
   addCommon(sweep);
@@ -111,7 +127,31 @@ int main(int argc, char** argv) {
           common, modes->get_option("--speed")->count() ? std::optional<double>(speed) : std::nullopt, count,
           modes->get_option("--crank-angle")->count() ? std::optional<double>(crankAngle) : std::nullopt);
     if (*campbell) return campbellCommand(common, speeds, campbellCount, orders, maxDampingRatio);
-    if (*response) return responseCommand(common, responseSpeeds, responseShaft, responseStation);
+    if (*statics) return staticCommand(common);
+    if (*response) {
+      const bool isFrf = response->get_option("--force")->count() > 0;
+      // One kind per call: the unbalance response's options and the FRF's do not mix.
+      if (isFrf && response->get_option("--speeds")->count())
+        throw SceneError("command line", 0, "--speeds",
+                         "not with --force: an FRF is over --frequencies at one --speed");
+      if (!isFrf) {
+        for (const char* o : {"--frequencies", "--speed"})
+          if (response->get_option(o)->count())
+            throw SceneError("command line", 0, o, "applies to a frequency response only (give --force)");
+        if (response->get_option("--dof")->count())
+          throw SceneError("command line", 0, "--dof", "applies to a frequency response only (give --force)");
+        if (responseSpeeds.empty())
+          throw SceneError("command line", 0, "--speeds",
+                           "missing: the unbalance response needs --speeds A:B:N (or --force for an FRF)");
+        return responseCommand(common, responseSpeeds, responseShaft, responseStation);
+      }
+      if (frf.frequencies.empty())
+        throw SceneError("command line", 0, "--frequencies", "missing: an FRF needs --frequencies A:B:N [rad/s]");
+      frf.shaft = responseShaft;
+      frf.station = responseStation;
+      if (response->get_option("--speed")->count()) frf.speed = frfSpeed;
+      return frfCommand(common, frf);
+    }
     if (*sweep) {
 #ifdef FLEXMECH_WITH_MPI
       if (isLaunchedByMpi()) {

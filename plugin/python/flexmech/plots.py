@@ -166,3 +166,136 @@ def mode_shapes(modes, which=None, out=None):
         ax.set_ylabel("deflection (largest entry 1)")
         ax.legend(fontsize=7)
     return _finish(fig, out)
+
+
+def stability_map(speed, log_decrements, whirl=None, out=None):
+    """Logarithmic decrement of each mode against speed (campbell's stability_map.csv):
+    negative below the zero line is a growing, unstable mode (StabilityMap.h).
+
+    speed: [rad/s], n speeds; log_decrements: n x modes (columns = modes sorted by damped
+    frequency, as campbell sorts them); whirl: the same shape of labels, or None."""
+    import matplotlib.pyplot as plt
+
+    speed = np.asarray(speed, dtype=float)
+    delta = np.asarray(log_decrements, dtype=float).reshape(len(speed), -1)
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    style = {"forward": ("^", "tab:red"), "backward": ("v", "tab:blue"), "none": ("o", "0.3")}
+    shown = np.where(np.isfinite(delta), delta, np.nan)
+    for k in range(delta.shape[1]):
+        ax.plot(speed, shown[:, k], color="0.5", linewidth=0.8)
+        ax.annotate(f"{k + 1}", (speed[-1], shown[-1, k]), fontsize=7, ha="left", va="center")
+    if whirl is not None:
+        labels = np.asarray(whirl, dtype=object).reshape(delta.shape)
+        for kind, (marker, color) in style.items():
+            sel = labels == kind
+            if sel.any():
+                ax.scatter(np.broadcast_to(speed[:, None], delta.shape)[sel], shown[sel], marker=marker, s=10,
+                           color=color, label=kind)
+        ax.legend(fontsize=8)
+    ax.axhline(0, color="k", linewidth=1)
+    low = np.nanmin(shown) if np.isfinite(shown).any() else -1
+    if low < -1e-9:  # below the neutral band of undamped modes (StabilityMap.h)
+        ax.axhspan(low * 1.1, 0, color="tab:red", alpha=0.08)
+        ax.annotate("unstable", (speed[0], low), fontsize=8, va="bottom")
+    ax.set_xlabel("speed [rad/s]")
+    ax.set_ylabel("logarithmic decrement")
+    return _finish(fig, out)
+
+
+def whirl_direction(v, w):
+    """+1 forward, -1 backward, 0 neither: the sense of the orbit Re([v, w] e^{i wt}) of a
+    complex (v, w) pair, forward when it turns from +y towards +z (the sense of a spin
+    about +x), i.e. Im(conj(v) w) < 0 (ModalSolver.h's rule, station by station)."""
+    s = float(np.imag(np.conj(v) * w))
+    scale = abs(v) ** 2 + abs(w) ** 2
+    if scale == 0 or abs(s) <= 1e-6 * scale:
+        return 0
+    return 1 if s < 0 else -1
+
+
+def orbit_direction(y, z):
+    """+1 forward (turning from +y towards +z: the signed area of the y-z orbit is
+    positive), -1 backward, 0 for a straight line, from sampled y(t), z(t)."""
+    y = np.asarray(y, dtype=float) - np.mean(y)
+    z = np.asarray(z, dtype=float) - np.mean(z)
+    area = 0.5 * np.sum(y[:-1] * z[1:] - y[1:] * z[:-1])
+    scale = np.ptp(y) * np.ptp(z) + 1e-300
+    if abs(area) <= 1e-6 * scale:
+        return 0
+    return 1 if area > 0 else -1
+
+
+_DIRECTION = {1: "forward", -1: "backward", 0: "none"}
+
+
+def mode_shape(stations, v, w, title="", out=None):
+    """One mode of a rotor: the deflected shaft line (the real part of V and W at phases
+    0, 90, 180, 270 deg of a period) and, per station, the orbit Re([V, W] e^{i theta}) in
+    the y-z plane, its start marked and its sense (forward or backward whirl) by an
+    arrow and the station's label. Returns (figure, [direction per station]), the
+    directions as whirl_direction gives them.
+
+    stations [m]; v, w: complex shapes at the stations (modes' mode_shapes.csv)."""
+    import matplotlib.pyplot as plt
+
+    x = np.asarray(stations, dtype=float)
+    v = np.asarray(v, dtype=complex)
+    w = np.asarray(w, dtype=complex)
+    theta = np.linspace(0, 2 * np.pi, 73)
+    fig = plt.figure(figsize=(9, 6.5))
+    line = fig.add_subplot(2, 1, 1)
+    for phase, style in ((0, "-"), (np.pi / 2, "--")):
+        e = np.exp(1j * phase)
+        line.plot(x, (v * e).real, style, color="tab:red", marker="o", markersize=3, label=f"y at {np.degrees(phase):.0f} deg")
+        line.plot(x, (w * e).real, style, color="tab:blue", marker="s", markersize=3, label=f"z at {np.degrees(phase):.0f} deg")
+    line.set_xlabel("station x [m]")
+    line.set_ylabel("deflection (largest entry 1)")
+    line.legend(fontsize=7, ncol=2)
+    line.set_title(title, fontsize=9)
+    orbits = fig.add_subplot(2, 1, 2)
+    directions = [whirl_direction(a, b) for a, b in zip(v, w)]
+    size = max(np.max(np.abs(v)), np.max(np.abs(w)), 1e-300)
+    # Each station's orbit drawn around its station, scaled to a common size
+    # (the largest orbit fills a half gap between stations).
+    gap = np.min(np.diff(x)) if len(x) > 1 else 1.0
+    scale = 0.45 * gap / size
+    for xs, a, b, d in zip(x, v, w, directions):
+        yy = (a * np.exp(1j * theta)).real * scale
+        zz = (b * np.exp(1j * theta)).real * scale
+        color = {1: "tab:red", -1: "tab:blue", 0: "0.4"}[d]
+        orbits.plot(xs + yy, zz, color=color, linewidth=1)
+        orbits.plot(xs + yy[0], zz[0], "o", color=color, markersize=3)
+        if d != 0:
+            orbits.annotate("", xy=(xs + yy[6], zz[6]), xytext=(xs + yy[3], zz[3]),
+                            arrowprops={"arrowstyle": "->", "color": color})
+    for d, color in ((1, "tab:red"), (-1, "tab:blue")):
+        if d in directions:
+            orbits.plot([], [], color=color, label=_DIRECTION[d] + " whirl")
+    orbits.set_aspect("equal", adjustable="datalim")
+    orbits.set_xlabel("station x [m]; orbit: y to the right, z up (scaled)")
+    orbits.set_ylabel("z")
+    orbits.legend(fontsize=7)
+    return _finish(fig, out), directions
+
+
+def orbit(y, z, label="", out=None):
+    """A station's orbit from a time run (two columns, y and z [m]): z against y, the
+    start marked, the sense (forward: from +y towards +z) by arrows and in the title.
+    Returns (figure, direction) with direction as orbit_direction gives it."""
+    import matplotlib.pyplot as plt
+
+    y = np.asarray(y, dtype=float)
+    z = np.asarray(z, dtype=float)
+    d = orbit_direction(y, z)
+    fig, ax = plt.subplots(figsize=(5.5, 5.5))
+    ax.plot(y, z, linewidth=0.8, color="tab:red" if d > 0 else "tab:blue" if d < 0 else "0.3")
+    ax.plot(y[0], z[0], "ko", markersize=4, label="start")
+    step = max(1, len(y) // 8)
+    for i in range(step, len(y) - 1, step):
+        ax.annotate("", xy=(y[i + 1], z[i + 1]), xytext=(y[i], z[i]), arrowprops={"arrowstyle": "->"})
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("y [m]")
+    ax.set_ylabel("z [m]")
+    ax.set_title(f"{label} orbit: {_DIRECTION[d]} whirl", fontsize=9)
+    ax.legend(fontsize=7)
+    return _finish(fig, out), d

@@ -270,8 +270,8 @@ std::vector<TableSpec> makeTables() {
       "A constant point load at a shaft node, fixed in Ground (Simbody's Force::ConstantForce and ConstantTorque on "
       "the node body): what `flexmech static` deflects the shaft under, with gravity; a time run feels it too. "
       "Node shafts only (a modal shaft has no node bodies). At least one of force and moment.",
-      {text("shaft", "required", "the shaft's name", "\"rotor\""),
-       number("station", "m", any(), "required", "a node of the shaft", "0.25"),
+      {text("shaft", "required", "the shaft's name", "\"driven\""),
+       number("station", "m", any(), "required", "a node of the shaft", "0.127"),
        numbers("force", "N", any(), "[0, 0, 0]", "[Fx, Fy, Fz] in Ground (the shafts' axis is Ground x)",
                "[0.0, -1000.0, 0.0]"),
        numbers("moment", "N m", any(), "[0, 0, 0]", "[Mx, My, Mz] in Ground", "[0.0, 0.0, 0.0]")}));

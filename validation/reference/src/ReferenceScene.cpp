@@ -401,6 +401,9 @@ const std::vector<ReferenceKeyException>& getReferenceKeyExceptions() {
     // Issue 17's loads are not in the paper's formulation.
     k.push_back({"", "unbalances", U::Unsupported, "the paper's formulation has no unbalance"});
     k.push_back({"", "gravity", U::Unsupported, "the paper's formulation has no gravity"});
+    k.push_back({"", "static_loads", U::Unsupported, "the paper's formulation has no static point loads"});
+    k.push_back(
+        {"run", "initial_deflection", U::Unsupported, "the paper's formulation starts undeformed (no static solve)"});
     // Refused where it matters, at drive.type = "constant-torque" (the drive's model).
     k.push_back({"drive", "torque", U::Noted, "used by a constant-torque drive only, which the reference has not"});
     k.push_back({"shafts[]", "origin", U::Noted, "placement only"});

@@ -135,6 +135,19 @@ TEST(StabilityMap, ThresholdsAreTheZerosOfTheLogDecrementAlongSpeed) {
     d.dampingRatios(j, 2) = (j % 2 ? 1e-15 : -1e-15);
     d.whirl[j].push_back(Whirl::None);
   }
+  // A fourth and fifth: a forward mode of delta -0.3 and a backward one of +2.7
+  // that swap places in the frequency order between 0 and 10 rad/s (the sorted
+  // delta jumps sign): no threshold, since the whirl changes with it.
+  d.frequencies.conservativeResize(n, 5);
+  d.dampingRatios.conservativeResize(n, 5);
+  for (int j = 0; j < n; ++j) {
+    const bool swapped = j > 0;
+    d.frequencies(j, 3) = 400, d.frequencies(j, 4) = 401;
+    d.dampingRatios(j, 3) = swapped ? 0.4 : -0.05;
+    d.dampingRatios(j, 4) = swapped ? -0.05 : 0.4;
+    d.whirl[j].push_back(swapped ? Whirl::Backward : Whirl::Forward);
+    d.whirl[j].push_back(swapped ? Whirl::Forward : Whirl::Backward);
+  }
   const auto t = findStabilityThresholds(d);
   ASSERT_EQ(t.size(), 2u);
   EXPECT_EQ(t[0].mode, 0);

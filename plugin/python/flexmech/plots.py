@@ -181,11 +181,15 @@ def stability_map(speed, log_decrements, whirl=None, out=None):
     fig, ax = plt.subplots(figsize=(7, 4.5))
     style = {"forward": ("^", "tab:red"), "backward": ("v", "tab:blue"), "none": ("o", "0.3")}
     shown = np.where(np.isfinite(delta), delta, np.nan)
+    labels = None if whirl is None else np.asarray(whirl, dtype=object).reshape(delta.shape)
     for k in range(delta.shape[1]):
-        ax.plot(speed, shown[:, k], color="0.5", linewidth=0.8)
+        # Sorted by frequency, a column may pass from one mode to another where
+        # forward and backward whirl swap places: no line across a change of whirl.
+        for j in range(1, len(speed)):
+            if labels is None or labels[j, k] == labels[j - 1, k]:
+                ax.plot(speed[j - 1:j + 1], shown[j - 1:j + 1, k], color="0.5", linewidth=0.8)
         ax.annotate(f"{k + 1}", (speed[-1], shown[-1, k]), fontsize=7, ha="left", va="center")
-    if whirl is not None:
-        labels = np.asarray(whirl, dtype=object).reshape(delta.shape)
+    if labels is not None:
         for kind, (marker, color) in style.items():
             sel = labels == kind
             if sel.any():

@@ -26,7 +26,10 @@ std::vector<StabilityThreshold> findStabilityThresholds(const CampbellDiagram& d
     for (size_t j = 0; j < diagram.speeds.size(); ++j) {
       const double b = delta(j, k);
       if (!std::isfinite(b) || std::abs(b) <= t) continue;
-      if (last >= 0 && (delta(last, k) > 0) != (b > 0)) {
+      // Sorted by frequency, mode k may be another mode at the next speed (forward
+      // and backward whirl swap places): a change of whirl is no threshold.
+      const bool sameMode = last >= 0 && diagram.whirl[last][k] == diagram.whirl[j][k];
+      if (sameMode && (delta(last, k) > 0) != (b > 0)) {
         // Linear interpolation of delta between the two speeds.
         const double a = delta(last, k), s0 = diagram.speeds[last], s1 = diagram.speeds[j];
         out.push_back({k, s0 + (s1 - s0) * a / (a - b), a > 0});

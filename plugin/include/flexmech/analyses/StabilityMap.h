@@ -46,7 +46,9 @@ struct StabilityThreshold {
 
 /// Every sign change of delta along the speed grid, in order of mode then speed:
 /// between successive speeds where |delta| > kNeutralLogDecrement (neutral
-/// points in between are stepped over) with opposite signs.
+/// points in between are stepped over) with opposite signs and the same whirl
+/// label (sorted by frequency, forward and backward modes swap places; such a
+/// swap changes the sorted mode, not its stability).
 std::vector<StabilityThreshold> findStabilityThresholds(const CampbellDiagram& diagram);
 
 }  // namespace flexmech

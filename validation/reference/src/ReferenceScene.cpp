@@ -403,6 +403,9 @@ const std::vector<ReferenceKeyException>& getReferenceKeyExceptions() {
     k.push_back({"", "gravity", U::Unsupported, "the paper's formulation has no gravity"});
     k.push_back({"", "drives", U::Unsupported, "the paper's formulation has one prescribed speed ([drive])"});
     k.push_back({"", "loads", U::Unsupported, "the paper's formulation has no load torque or damper"});
+    k.push_back({"", "static_loads", U::Unsupported, "the paper's formulation has no static point loads"});
+    k.push_back(
+        {"run", "initial_deflection", U::Unsupported, "the paper's formulation starts undeformed (no static solve)"});
     // Refused where it matters, at drive.type = "constant-torque" (the drive's model).
     k.push_back({"drive", "torque", U::Noted, "used by a constant-torque drive only, which the reference has not"});
     k.push_back({"shafts[]", "origin", U::Noted, "placement only"});

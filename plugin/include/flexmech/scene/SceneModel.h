@@ -32,6 +32,7 @@ drives + excitation = (E(t) - E(0)) + dissipation + loads is read off the CSV.
 */
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,7 @@ drives + excitation = (E(t) - E(0)) + dissipation + loads is read off the CSV.
 #include "flexmech/analyses/RotorModel.h"
 #include "flexmech/forces/Unbalance.h"
 #include "flexmech/analyses/UnbalanceResponse.h"
+#include "flexmech/analyses/StaticAnalysis.h"
 #include "flexmech/analyses/CoupledModes.h"
 #include "flexmech/machines/QuickReturnMechanism.h"
 
@@ -134,6 +136,22 @@ class SceneModel {
   int getNumLoads() const { return static_cast<int>(loads_.size()); }
   const RotaryLoad& getLoad(int i) const { return loads_.at(i); }
 
+  /// A [[static_loads]] entry as read: at a node of a shaft (indices as in
+  /// getShaft), force and moment in Ground.
+  struct StaticPointLoad {
+    int shaft = 0;
+    int node = 0;
+    SimTK::Vec3 force_G{0}, moment_G{0};
+  };
+  const std::vector<StaticPointLoad>& getStaticLoads() const { return staticLoads_; }
+  /// Where each [[bearings]] entry acts (for its reaction: getBearings()[i]).
+  struct BearingSite {
+    int shaft = 0;
+    int node = 0;
+  };
+  const std::vector<Bearing>& getBearings() const { return bearings_; }
+  const std::vector<BearingSite>& getBearingSites() const { return bearingSites_; }
+
   int getNumShafts() const { return static_cast<int>(shafts_.size()); }
   /// One polyline per shaft through its node bodies, for VTK output.
   std::vector<VtkSeriesWriter::Polyline> getPolylines() const;
@@ -168,6 +186,9 @@ class SceneModel {
   void buildMechanism(const SceneTable& root);
   void buildUnbalances(const SceneTable& root);
   void buildGravity(const SceneTable& root);
+  // SceneStaticLoads.cpp: [[static_loads]] and [run] initial_deflection.
+  void buildStaticLoads(const SceneTable& root);
+  void applyInitialDeflection(SimTK::State& state) const;
   void buildProbes(const SceneTable& root);
   void makeInitialState();
   int findShaft(const SceneTable& table, const std::string& key) const;
@@ -183,6 +204,10 @@ class SceneModel {
   std::vector<GearMesh> meshes_;
   std::vector<Unbalance> unbalances_;
   std::vector<UnbalanceLoad> unbalanceLoads_;  ///< [[unbalances]] only (not a modal crank's)
+  std::vector<StaticPointLoad> staticLoads_;
+  std::vector<BearingSite> bearingSites_;
+  /// [run] initial_deflection = "static": the key's place, for messages from the static solve.
+  std::optional<SceneError> initialDeflection_;
   Drive drive_;
   int driveShaft_ = -1;
   struct DriveEntry {

@@ -78,6 +78,8 @@ flexmech_add_test(test_SceneModel flexmech_scene flexmech_paper)
 target_compile_definitions(test_SceneModel PRIVATE
   FLEXMECH_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
   FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+flexmech_add_simbody_test(test_SceneBodies flexmech_scene)
+target_compile_definitions(test_SceneBodies PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 
 # The flexmech command end to end (exit codes, records, reruns from a record).
 add_test(NAME FlexmechCli.ExitCodesRecordsAndReruns

@@ -104,6 +104,44 @@ toml::value baseFor(const TableSpec& spec, bool reference) {
     else
       root.as_table()["unbalances"] = toml::value(toml::array{table});
   }
+  // Rigid bodies, loops, couplings and their probes (issue 17, SceneBodies.cpp):
+  // a body "arm" made of the required keys' examples (on the coupled scene's crank
+  // node for a bodies[] variant, a bushing to Ground under a loop, a pin to
+  // Ground otherwise), then the table itself. The reference refuses bodies as a
+  // whole, so its base for a body probe has the probe alone.
+  auto required = [](const TableSpec& t) {
+    toml::value table(toml::table{});
+    for (const KeySpec& k : t.keys)
+      if (k.defaultValue == "required") table.as_table()[k.name] = parseValue(k.example);
+    return table;
+  };
+  auto append = [&](const std::string& key, const toml::value& table) {
+    if (!root.as_table().count(key)) root.as_table()[key] = toml::value(toml::array{});
+    root.as_table().at(key).as_array().push_back(table);
+  };
+  const bool bodyProbe =
+      spec.path == "probes[]" && (spec.selector.value == "body" || spec.selector.value == "reaction");
+  if (spec.path == "bodies[]") {
+    toml::value body = required(spec);
+    body.as_table()["shaft"] = parseValue("\"driven\"");
+    body.as_table()["station"] = parseValue("0.284");
+    append("bodies", body);
+  } else if (spec.path == "loops[]" || spec.path == "couplings[]" || (bodyProbe && !reference)) {
+    toml::value arm = required(getSceneSchema().getVariant("bodies[]", spec.path == "loops[]" ? "bushing" : "pin"));
+    append("bodies", arm);
+  }
+  if (spec.path == "loops[]") append("loops", required(spec));
+  if (spec.path == "couplings[]") {
+    toml::value coupling = required(spec);
+    coupling.as_table()["shaft1"] = parseValue("\"driven\"");
+    coupling.as_table()["station1"] = parseValue("0.284");
+    coupling.as_table()["body2"] = parseValue("\"arm\"");
+    append("couplings", coupling);
+  }
+  if (bodyProbe) {
+    toml::value probe = required(spec);
+    root.as_table().at("probes").as_array().push_back(probe);
+  }
   if (spec.path == "sections.NAME" && (spec.selector.value == "hollow-circle" || spec.selector.value == "rectangle")) {
     toml::value section(toml::table{});
     for (const KeySpec& k : spec.keys)
@@ -122,10 +160,27 @@ SceneDocument documentOf(const toml::value& root, const std::string& name) {
 // Keys that exclude or need others: inserting one takes its partner out.
 void makeRoomFor(toml::value& table, const std::string& key) {
   static const std::vector<std::pair<std::string, std::string>> exclusive{
-      {"G", "nu"},           {"nu", "G"}, {"sections", "section"}, {"section", "sections"}, {"modes", "cutoff_hz"},
-      {"cutoff_hz", "modes"}};
+      {"G", "nu"},
+      {"nu", "G"},
+      {"sections", "section"},
+      {"section", "sections"},
+      {"modes", "cutoff_hz"},
+      {"cutoff_hz", "modes"},
+      // A body's parent and a coupling's side: Ground or a body, or a shaft node.
+      {"parent", "shaft"},
+      {"parent", "station"},
+      {"body1", "shaft1"},
+      {"body1", "station1"},
+      {"shaft2", "body2"},
+      {"station2", "body2"}};
   for (const auto& [inserted, removed] : exclusive)
     if (key == inserted) table.as_table().erase(removed);
+  // A shaft node needs both its keys (a coupling's side 2 on another node of the crank's shaft).
+  static const std::vector<std::pair<std::string, std::string>> partners{{"shaft2", "station2"},
+                                                                         {"station2", "shaft2"}};
+  for (const auto& [inserted, partner] : partners)
+    if (key == inserted && !table.as_table().count(partner))
+      table.as_table()[partner] = parseValue(partner == "shaft2" ? "\"driven\"" : "0.254");
 }
 
 struct Placed {
@@ -273,7 +328,8 @@ TEST(SceneSchema, EveryDocumentedKeyIsAcceptedByTheReferenceOrRefusedAsNotSuppor
                                             "shafts[].static_corrections", "shafts[].static_correction_hz",
                                             "mechanism.rod.modes", "mechanism.rod.cutoff_hz",
                                             "mechanism.rod.basis_elements", "mechanism.rod.static_corrections",
-                                            "mechanism.rod.static_correction_hz", ".unbalances", ".gravity"}));
+                                            "mechanism.rod.static_correction_hz", ".unbalances", ".gravity", ".bodies",
+                                            ".loops", ".couplings", "bearings[].housing"}));
 }
 
 TEST(SceneSchema, ReferenceExceptionsNameSchemaKeys) {

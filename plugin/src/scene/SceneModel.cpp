@@ -234,6 +234,9 @@ SceneModel::SceneModel(const SceneDocument& document, ScenePurpose purpose)
     name_ = scene->getString("name", "");
   }
   buildShafts(root);
+  buildBodies(root);  // SceneBodies.cpp: before the bearings, which may name a body as housing
+  buildLoops(root);
+  buildCouplings(root);
   buildBearings(root);
   buildGearPairs(root);
   buildDrive(root);
@@ -320,6 +323,7 @@ void SceneModel::makeInitialState() {
     mechanism_->initialize(initial_);
     system_.realize(initial_, SimTK::Stage::Velocity);
   }
+  setBodyInitialConditions(initial_);  // SceneBodies.cpp
 }
 
 void SceneModel::rebuildInitialState() {
@@ -330,14 +334,15 @@ void SceneModel::rebuildInitialState() {
 }
 
 void SceneModel::buildShafts(const SceneTable& root) {
-  const std::map<std::string, Material> materials = readMaterials(root);
-  const SceneTable sections = root.getTable("sections");
   const auto shafts = root.getTableArray("shafts");
   const bool uncoupledMechanism = root.has("mechanism") && root.getTable("mechanism").has("crank") &&
                                   !root.getTable("mechanism").getTable("crank").has("shaft");
-  if (shafts.empty() && !uncoupledMechanism)
-    throw root.makeError("shafts", "a scene needs at least one [[shafts]] entry (or an uncoupled mechanism)");
-  if (shafts.empty()) return;
+  if (shafts.empty() && !uncoupledMechanism && root.getTableArray("bodies").empty())
+    throw root.makeError("shafts",
+                         "a scene needs at least one [[shafts]] entry (or an uncoupled mechanism, or [[bodies]])");
+  if (shafts.empty()) return;  // materials and sections are then needed by the rod only
+  const std::map<std::string, Material> materials = readMaterials(root);
+  const SceneTable sections = root.getTable("sections");
 
   // Read every description first: the gear pairs decide where unplaced shafts go.
   std::vector<ShaftDescription> descriptions;
@@ -581,7 +586,16 @@ void SceneModel::buildBearings(const SceneTable& root) {
     Eigen::Matrix2d K, C;
     K << kyy, kyz, kzy, kzz;
     C << cyy, cyz, czy, czz;
-    bearings_.push_back(withContext(t, "station", [&] { return Bearing(forces_, *shafts_[shaft].shaft, node, K, C); }));
+    // A housing body (SceneBodies.cpp) takes the reaction; the bearing frame sits at
+    // the node's undeformed station in the default pose, as a bearing to Ground.
+    const int housing = t.has("housing") ? findBodyIndex(t, "housing") : -1;
+    if (housing >= 0 && shafts_[shaft].shaft->isModal())
+      throw t.makeError("housing", "a modal shaft's bearings act to Ground only (representation = \"nodes\")");
+    bearings_.push_back(withContext(t, housing >= 0 ? "housing" : "station", [&] {
+      if (housing < 0) return Bearing(forces_, *shafts_[shaft].shaft, node, K, C);
+      const SimTK::Transform X_HB = ~calcDefaultPose(housing) * calcDefaultNodePose(shaft, node);
+      return Bearing(forces_, *shafts_[shaft].shaft, node, updBodyOrGround(housing), X_HB, K, C);
+    }));
   }
 }
 
@@ -886,7 +900,8 @@ void SceneModel::buildProbes(const SceneTable& root) {
     if ((kind == "tip" || kind == "joint") && !mechanism_)
       throw t.makeError("kind", "'" + kind + "' probes need a [mechanism]");
     Probe probe;
-    if (kind == "node") {
+    if (buildBodyProbe(t, kind, probe)) {  // SceneBodies.cpp: kinds "body" and "reaction"
+    } else if (kind == "node") {
       t.requireOnly(keysOf("probes[]", kind));
       const int shaft = findShaft(t, "shaft");
       const int node = findNode(t, shaft, "station");

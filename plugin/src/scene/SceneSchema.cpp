@@ -136,9 +136,9 @@ std::vector<TableSpec> makeTables() {
   t.push_back(table(
       "", "The top level of a scene file.",
       {sub("scene", KeyType::Table, "optional", "the scene's name and description"),
-       sub("materials", KeyType::NamedTables, "required", "materials by name"),
-       sub("sections", KeyType::NamedTables, "required", "cross-sections by name"),
-       sub("shafts", KeyType::TableArray, "required unless the mechanism is uncoupled",
+       sub("materials", KeyType::NamedTables, "required with shafts or a rod", "materials by name"),
+       sub("sections", KeyType::NamedTables, "required with shafts or a rod", "cross-sections by name"),
+       sub("shafts", KeyType::TableArray, "required unless the mechanism is uncoupled or there are bodies",
            "the shafts (rotating Timoshenko beams along x)"),
        sub("disks", KeyType::TableArray, "none", "rigid disks (gears) on shaft nodes"),
        sub("bearing", KeyType::Table, "none", "defaults for every bearing"),
@@ -147,6 +147,11 @@ std::vector<TableSpec> makeTables() {
        sub("drive", KeyType::Table, "none", "what turns the rotor"),
        sub("unbalances", KeyType::TableArray, "none", "static unbalances (point masses off the axis) at shaft nodes"),
        sub("gravity", KeyType::Table, "none (no gravity)", "uniform gravity on every body (node scenes only)"),
+       sub("bodies", KeyType::TableArray, "none",
+           "rigid bodies, each joined to Ground, an earlier body or a shaft node (SceneModel.h)"),
+       sub("loops", KeyType::TableArray, "none", "constraints that close kinematic loops between bodies"),
+       sub("couplings", KeyType::TableArray, "none",
+           "flexible couplings (linear bushings) between bodies, shaft nodes and Ground"),
        sub("mechanism", KeyType::Table, "none", "the quick-return mechanism (QuickReturnMechanism.h)"),
        sub("integrator", KeyType::Table, "required", "the time integrator (IntegratorSettings.h)"),
        sub("run", KeyType::Table, "required", "duration and output of a run"),
@@ -216,8 +221,12 @@ std::vector<TableSpec> makeTables() {
   std::vector<KeySpec> bearing = coefficientKeys();
   bearing.push_back(text("shaft", "required", "the shaft's name", "\"driving\""));
   bearing.push_back(number("station", "m", any(), "required", "a node of the shaft", "0.0"));
-  t.push_back(
-      table("bearings[]", "A linear bearing to ground; any coefficient overrides [bearing]'s.", std::move(bearing)));
+  bearing.push_back(text("housing", "\"ground\"",
+                         "\"ground\" or a body of [[bodies]] that carries the bearing and takes its reaction",
+                         "\"ground\""));
+  t.push_back(table("bearings[]",
+                    "A linear bearing to ground or to a housing body; any coefficient overrides [bearing]'s.",
+                    std::move(bearing)));
   t.push_back(
       table("gear_pairs[]", "A spur gear mesh along the line of action (GearMesh.h).",
             {sub("gear1", KeyType::Table, "required", "the driving gear"),
@@ -262,6 +271,108 @@ std::vector<TableSpec> makeTables() {
             "modal shaft or rod: their carrier bodies are unit-mass stand-ins, not the body's mass (ModalCarriers.h).",
             {numbers("g", "m/s^2", any(), "required", "[gx, gy, gz] in Ground (the shafts' axis is Ground x)",
                      "[0.0, -9.81, 0.0]")}));
+  // Issue 17: rigid bodies, loops and couplings (SceneBodies.cpp).
+  const std::vector<std::string> joints{"weld", "pin", "slider", "ball", "universal", "bushing"};
+  auto bodyKeys = [&](const std::string& joint) {
+    KeySpec j = choice("joint", joints, "required", "the joint to the parent (selects the other keys)");
+    j.example = "\"" + joint + "\"";
+    return std::vector<KeySpec>{
+        text("name", "required", "the body's name (unique, not \"ground\")", "\"arm\""),
+        j,
+        number("mass", "kg", positive(), "required", "mass", "1.0"),
+        numbers("mass_center", "m", magnitude(1e3), "[0.0, 0.0, 0.0]", "the mass centre in the body frame",
+                "[0.0, 0.0, 0.0]"),
+        numbers("inertia", "kg m^2", any(), "required",
+                "about the mass centre in the body frame: [Ixx, Iyy, Izz] or [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] "
+                "(positive definite, each principal moment at most the sum of the others)",
+                "[0.01, 0.01, 0.01]"),
+        text("parent", "\"ground\"", "\"ground\" or a body defined before this one (not with shaft)", "\"ground\""),
+        text("shaft", "none", "the parent is a node of this shaft (node shafts only; with station)", "\"driven\""),
+        number("station", "m", any(), "none", "with shaft: the parent node", "0.284"),
+        numbers("joint_in_parent", "m", magnitude(1e3), "[0.0, 0.0, 0.0]",
+                "the joint's location in the parent's frame (a shaft node's: x along the axis)", "[0.0, 0.0, 0.0]"),
+        numbers("joint_in_body", "m", magnitude(1e3), "[0.0, 0.0, 0.0]", "the joint's location in the body frame",
+                "[0.0, 0.0, 0.0]"),
+    };
+  };
+  auto bodyVariant = [&](const std::string& joint, const std::string& meaning, std::vector<KeySpec> extra) {
+    std::vector<KeySpec> keys = bodyKeys(joint);
+    for (KeySpec& k : extra) keys.push_back(std::move(k));
+    t.push_back(variant("bodies[]", equals("joint", joint), meaning, std::move(keys)));
+  };
+  bodyVariant("weld", "A rigid body welded to its parent.", {});
+  bodyVariant(
+      "pin", "A rigid body turning about an axis fixed in its parent.",
+      {numbers("axis", "", any(), "[0.0, 0.0, 1.0]", "the pin's axis in the parent's frame", "[0.0, 0.0, 1.0]"),
+       number("angle_deg", "deg", any(), "0", "the initial angle (held while [[loops]] are closed at the start)",
+              "0.0"),
+       number("rate", "rad/s", magnitude(1e6), "0", "the initial angular rate (held when loops are closed)", "0.0")});
+  bodyVariant(
+      "slider", "A rigid body translating along an axis fixed in its parent.",
+      {numbers("axis", "", any(), "[1.0, 0.0, 0.0]", "the sliding direction in the parent's frame", "[1.0, 0.0, 0.0]"),
+       number("position", "m", magnitude(1e3), "0", "the initial position (held when loops are closed)", "0.0"),
+       number("velocity", "m/s", any(), "0", "the initial velocity (held when loops are closed)", "0.0")});
+  bodyVariant("ball", "A rigid body turning freely about a point of its parent (quaternion coordinates).", {});
+  bodyVariant(
+      "universal", "A rigid body on a universal joint: about axis, then about axis2 as turned.",
+      {numbers("axis", "", any(), "[1.0, 0.0, 0.0]", "the first axis in the parent's frame", "[1.0, 0.0, 0.0]"),
+       numbers("axis2", "", any(), "[0.0, 1.0, 0.0]",
+               "the second axis in the parent's frame at zero angles (perpendicular to axis)", "[0.0, 1.0, 0.0]")});
+  bodyVariant(
+      "bushing",
+      "A rigid body on six coordinates (x-y-z angles, then translations of the joint frame in the parent's) held "
+      "by a linear spring and damper (Simbody's Force::LinearBushing): a flexible coupling or mount.",
+      {numbers("rotational_stiffness", "N m/rad", nonNegative(), "required", "[kx, ky, kz] about the joint axes",
+               "[1000.0, 1000.0, 1000.0]"),
+       numbers("translational_stiffness", "N/m", nonNegative(), "required", "[kx, ky, kz] along the joint axes",
+               "[1e6, 1e6, 1e6]"),
+       numbers("rotational_damping", "N m s/rad", nonNegative(), "[0.0, 0.0, 0.0]", "[cx, cy, cz]", "[0.0, 0.0, 0.0]"),
+       numbers("translational_damping", "N s/m", nonNegative(), "[0.0, 0.0, 0.0]", "[cx, cy, cz]", "[0.0, 0.0, 0.0]")});
+  const std::vector<std::string> loopTypes{"ball", "weld", "point-on-line"};
+  auto loopKeys = [&](const std::string& type) {
+    KeySpec k = choice("type", loopTypes, "required", "the constraint (selects the other keys)");
+    k.example = "\"" + type + "\"";
+    return std::vector<KeySpec>{
+        k,
+        text("body1", "required", "\"ground\" or a body", "\"ground\""),
+        numbers("point1", "m", magnitude(1e3), "[0.0, 0.0, 0.0]", "the point on body1 (its frame)", "[0.0, 0.0, 0.0]"),
+        text("body2", "required", "\"ground\" or a body (not body1)", "\"arm\""),
+        numbers("point2", "m", magnitude(1e3), "[0.0, 0.0, 0.0]", "the point on body2 (its frame)", "[0.0, 0.0, 0.0]"),
+    };
+  };
+  t.push_back(
+      variant("loops[]", equals("type", "ball"), "point1 and point2 coincide (Constraint::Ball).", loopKeys("ball")));
+  t.push_back(variant("loops[]", equals("type", "weld"),
+                      "The bodies keep the relative pose of the start with point1 on point2 (Constraint::Weld).",
+                      loopKeys("weld")));
+  std::vector<KeySpec> online = loopKeys("point-on-line");
+  online.push_back(
+      numbers("axis", "", any(), "[0.0, 0.0, 1.0]", "the line's direction in body1's frame", "[0.0, 0.0, 1.0]"));
+  t.push_back(variant("loops[]", equals("type", "point-on-line"),
+                      "point2 stays on the line through point1 along axis (Constraint::PointOnLine).",
+                      std::move(online)));
+  t.push_back(table(
+      "couplings[]",
+      "A flexible coupling (Simbody's Force::LinearBushing) between two of Ground, a body and a shaft node: frames "
+      "at location, parallel to Ground in the start pose (zero joint coordinates, undeformed shafts at zero spin "
+      "angle); torques from x-y-z angles of one frame in the other, forces from their offset.",
+      {text("body1", "see meaning", "side 1: \"ground\" or a body (or shaft1 and station1)", "\"ground\""),
+       text("shaft1", "none", "side 1: a node shaft", "\"driven\""),
+       number("station1", "m", any(), "none", "side 1: the node", "0.284"),
+       text("body2", "see meaning", "side 2: \"ground\" or a body (or shaft2 and station2)", "\"arm\""),
+       text("shaft2", "none", "side 2: a node shaft", "\"driven\""),
+       number("station2", "m", any(), "none", "side 2: the node", "0.254"),
+       numbers("location", "m", magnitude(1e3), "side 2's origin",
+               "[x, y, z] in Ground of the coupling's centre in the start pose (default: side 2's node station or "
+               "body frame origin)",
+               "[0.0, 0.0, 0.0]"),
+       numbers("rotational_stiffness", "N m/rad", nonNegative(), "required", "[kx, ky, kz] about Ground's axes",
+               "[1000.0, 1000.0, 1000.0]"),
+       numbers("translational_stiffness", "N/m", nonNegative(), "required", "[kx, ky, kz] along Ground's axes",
+               "[1e6, 1e6, 1e6]"),
+       numbers("rotational_damping", "N m s/rad", nonNegative(), "[0.0, 0.0, 0.0]", "[cx, cy, cz]", "[0.0, 0.0, 0.0]"),
+       numbers("translational_damping", "N s/m", nonNegative(), "[0.0, 0.0, 0.0]", "[cx, cy, cz]",
+               "[0.0, 0.0, 0.0]")}));
   t.push_back(table(
       "mechanism", "The quick-return mechanism (QuickReturnMechanism.h).",
       {number("pivot_distance", "m", length, "required", "l_g: the pivot A at l_g along +Z from the crank centre O",
@@ -323,7 +434,7 @@ std::vector<TableSpec> makeTables() {
                      number("cpu_limit", "s", nonNegative(), "0",
                             "CPU seconds after which the run fails with a message naming the limit (0: none)", "0")}));
   auto kind = [](const std::string& k) {
-    KeySpec s = choice("kind", {"node", "energy", "drive", "mesh", "tip", "joint"}, "required",
+    KeySpec s = choice("kind", {"node", "energy", "drive", "mesh", "tip", "joint", "body", "reaction"}, "required",
                        "what the probe measures (selects the other keys)");
     s.example = "\"" + k + "\"";
     return s;
@@ -353,6 +464,22 @@ std::vector<TableSpec> makeTables() {
                        choice("quantity", {"station", "residual"}, "required",
                               "the joint's station on the rod, or its constraint residual"),
                        name}));
+  const KeySpec component = choice("component", {"x", "y", "z"}, "\"x\"", "which component, in Ground");
+  t.push_back(variant(
+      "probes[]", equals("kind", "body"),
+      "A body of [[bodies]]: a point's motion, its orientation or joint coordinates.",
+      {kind("body"), text("body", "required", "the body's name", "\"arm\""),
+       choice("quantity", {"position", "velocity", "orientation", "angular_velocity", "coordinate", "rate"}, "required",
+              "a point's position or velocity in Ground, the body's x-y-z angles or angular velocity in Ground, or "
+              "its joint's coordinate or speed number index (pin: angle, slider: position)"),
+       component,
+       numbers("point", "m", magnitude(1e3), "[0.0, 0.0, 0.0]", "position, velocity: the point in the body frame",
+               "[0.0, 0.0, 0.0]"),
+       integer("index", atLeast(0), "0", "coordinate, rate: which coordinate of the joint", "0"), name}));
+  t.push_back(variant("probes[]", equals("kind", "reaction"),
+                      "The joint's reaction on a body of [[bodies]] at the joint, in Ground (from the accelerations).",
+                      {kind("reaction"), text("body", "required", "the body's name", "\"arm\""),
+                       choice("quantity", {"force", "moment"}, "required", "which"), component, name}));
   return t;
 }
 

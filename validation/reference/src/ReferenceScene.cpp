@@ -401,13 +401,17 @@ const std::vector<ReferenceKeyException>& getReferenceKeyExceptions() {
     // Issue 17's loads are not in the paper's formulation.
     k.push_back({"", "unbalances", U::Unsupported, "the paper's formulation has no unbalance"});
     k.push_back({"", "gravity", U::Unsupported, "the paper's formulation has no gravity"});
+    for (const char* key : {"bodies", "loops", "couplings"})
+      k.push_back({"", key, U::Unsupported, "the paper's formulation has no rigid bodies other than its own"});
+    k.push_back({"bearings[]", "housing", U::Unsupported, "the paper's bearings act to ground"});
     // Refused where it matters, at drive.type = "constant-torque" (the drive's model).
     k.push_back({"drive", "torque", U::Noted, "used by a constant-torque drive only, which the reference has not"});
     k.push_back({"shafts[]", "origin", U::Noted, "placement only"});
     for (const char* key : {"accuracy", "constraint_tolerance", "max_step", "order_limit", "rho_inf"})
       k.push_back({"integrator", key, U::Noted, integrator});
     k.push_back({"run", "cpu_limit", U::Noted, "the Simbody run's CPU limit; the reference runs to the end"});
-    for (const char* key : {"kind", "shaft", "station", "dof", "rate", "name", "quantity", "frame", "pair"})
+    for (const char* key : {"kind", "shaft", "station", "dof", "rate", "name", "quantity", "frame", "pair", "body",
+                            "component", "point", "index"})
       k.push_back({"probes[]", key, U::Noted, probe});
     return k;
   }();

@@ -20,6 +20,20 @@ Loads: [[unbalances]] are flexmech::Unbalance forces at shaft nodes
 (m e phi.^2, steady speed assumed); [gravity] is Simbody's Force::Gravity on
 every body's mass, refused when a shaft or the rod is modal (unit-mass carrier
 bodies). A scene with gravity still starts undeformed: it sags from there.
+
+Rigid bodies ([[bodies]], SceneBodies.cpp): plain Simbody MobilizedBody's built in
+file order, so that a body's joint names a parent defined before it ("ground",
+an earlier body, or a node of a node shaft). Each joint is a mobilizer (weld,
+pin, slider, ball, universal, or a bushing: six coordinates with a linear spring
+and damper, Force::LinearBushing); the joint frame sits at joint_in_parent in the
+parent and joint_in_body in the body, both parallel to the parent's frame, so that
+at zero joint coordinates the body frame is parallel to its parent's. Joints that
+would close a loop are constraints instead ([[loops]]: ball, weld, point-on-line),
+assembled at the start with the given joint angles held (Simbody's Assembler) and
+the given rates held while the other speeds are projected onto the constraints.
+[[couplings]] are Force::LinearBushing's between two of Ground, a body and a
+shaft node; a bearing may name a body as its housing (Bearing.h: the reaction
+acts on the housing).
 */
 #include <memory>
 #include <string>
@@ -119,7 +133,36 @@ class SceneModel {
   std::vector<VtkSeriesWriter::Polyline> getPolylines() const;
   const FlexibleShaft& getShaft(int i) const { return *shafts_.at(i).shaft; }
 
+  /// The Simbody body of a [[bodies]] entry by its scene name (SceneBodies.cpp),
+  /// e.g. to drive it or load it from C++; "ground" gives Ground. Throws SceneError
+  /// (key 'bodies') naming the scene's bodies if there is no such body.
+  const SimTK::MobilizedBody& findBody(const std::string& name) const;
+  SimTK::MobilizedBody& updBody(const std::string& name);
+  int getNumBodies() const { return static_cast<int>(bodies_.size()); }
+
  private:
+  // A [[bodies]] entry (SceneBodies.cpp).
+  struct BodyEntry {
+    std::string name;
+    std::string joint;  ///< the joint type ("pin", ...)
+    SimTK::MobilizedBody body;
+    SimTK::Transform X_GB0;  ///< at zero joint coordinates on undeformed shafts at zero spin angle
+    bool hasInitialQ = false, hasInitialU = false;  ///< angle/position, rate/velocity given
+    double q0 = 0, u0 = 0;                          ///< pin and slider: the joint's coordinate and its rate
+  };
+  void buildBodies(const SceneTable& root);
+  void buildLoops(const SceneTable& root);
+  void buildCouplings(const SceneTable& root);
+  void setBodyInitialConditions(SimTK::State& state) const;
+  /// kind = "body" or "reaction"; false for other kinds.
+  bool buildBodyProbe(const SceneTable& t, const std::string& kind, Probe& probe) const;
+  /// A body of [[bodies]] named by `key` of `t` (index), or -1 for "ground".
+  int findBodyIndex(const SceneTable& t, const std::string& key) const;
+  /// The body frame's pose at zero joint coordinates and undeformed shafts: of
+  /// body `index`, Ground (-1), or a shaft node.
+  SimTK::Transform calcDefaultPose(int index) const;
+  SimTK::Transform calcDefaultNodePose(int shaft, int node) const;
+  SimTK::MobilizedBody& updBodyOrGround(int index);
   struct ShaftEntry {
     std::string name;
     std::unique_ptr<FlexibleShaft> shaft;
@@ -156,6 +199,8 @@ class SceneModel {
   double speed_ = 0;
   RunSettings run_;
   std::vector<Probe> probes_;
+  std::vector<BodyEntry> bodies_;
+  bool hasLoops_ = false;
   std::unique_ptr<RotorModel> rotor_;
   std::unique_ptr<QuickReturnMechanism> mechanism_;
   std::unique_ptr<CoupledModalAnalysis> mechanismModes_;

@@ -1,0 +1,215 @@
+// Rigid bodies, joints, loops, couplings, housing bearings and body probes in scene
+// files (issue 17; SceneBodies.cpp), each against a closed form or a conservation
+// law: the slider-crank's exact kinematics, the compound pendulum's energy, period
+// and pin reaction, the coupling's and the shaft's twist under a torque, and the
+// momentum a housing bearing exchanges with its housing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "flexmech/run/SimulationRunner.h"
+#include "flexmech/scene/SceneModel.h"
+
+using namespace flexmech;
+using namespace flexmech::scene;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kExamples = FLEXMECH_EXAMPLE_SCENES_DIR;
+constexpr double kPi = 3.14159265358979323846;
+
+// Runs the scene as it stands, calling `observe` at every output row.
+void run(const SceneModel& scene, double duration, double interval,
+         const std::function<void(const SimTK::State&)>& observe) {
+  RunSettings settings = scene.getRunSettings();
+  settings.duration = duration;
+  settings.outputInterval = interval;
+  settings.showProgress = false;
+  std::ostringstream csv;
+  const RunResult r = runSimulation(scene.getSystem(), scene.getInitialState(), scene.getProbes(), settings, csv,
+                                    [&](const SimTK::State& s) {
+                                      scene.getSystem().realize(s, SimTK::Stage::Acceleration);
+                                      observe(s);
+                                    });
+  ASSERT_TRUE(r.completed) << r.failure;
+}
+
+double probe(const SceneModel& scene, const std::string& name, const SimTK::State& s) {
+  for (const Probe& p : scene.getProbes())
+    if (p.name == name) return p.evaluate(s);
+  ADD_FAILURE() << "no probe " << name;
+  return NAN;
+}
+
+}  // namespace
+
+TEST(SceneBodies, SliderCrankFollowsTheExactKinematicsAtConstantCrankSpeed) {
+  // examples/scenes/slider_crank.toml: crank r = 0.1 m from 30 degrees at 10 rad/s,
+  // rod l = 0.3 m, the loop closed at the start by the assembler. Held at constant
+  // speed here (Constraint::ConstantSpeed on the scene's crank), the slider follows
+  //   x = r cos(theta) + sqrt(l^2 - r^2 sin^2 theta),
+  //   v = -r w sin(theta) (1 + r cos(theta) / sqrt(l^2 - r^2 sin^2 theta)),
+  // theta = 30 deg + w t, to the integrator's constraint tolerance.
+  SceneModel scene(SceneDocument::load((kExamples / "slider_crank.toml").string()));
+  const double r = 0.1, l = 0.3, w = 10, theta0 = 30 * kPi / 180;
+  SimTK::Constraint::ConstantSpeed(scene.updBody("crank"), w);
+  scene.rebuildInitialState();
+  const SimTK::State& s0 = scene.getInitialState();
+  EXPECT_NEAR(scene.findBody("crank").getOneQ(s0, SimTK::MobilizerQIndex(0)), theta0, 1e-14);  // held
+  EXPECT_NEAR(scene.findBody("crank").getOneU(s0, SimTK::MobilizerUIndex(0)), w, 1e-12);       // held
+  int rows = 0;
+  double worstX = 0, worstV = 0;
+  run(scene, 1.0, 1e-2, [&](const SimTK::State& s) {
+    const double theta = theta0 + w * s.getTime();
+    const double root = std::sqrt(l * l - r * r * std::sin(theta) * std::sin(theta));
+    const double x = r * std::cos(theta) + root;
+    const double v = -r * w * std::sin(theta) * (1 + r * std::cos(theta) / root);
+    worstX = std::max(worstX, std::abs(probe(scene, "slider_x_m", s) - x));
+    worstV = std::max(worstV, std::abs(probe(scene, "slider_vx_m_per_s", s) - v));
+    // The angle is integrated (its rate held by the constraint): within the accuracy, 1e-8 of about 10 rad.
+    EXPECT_NEAR(probe(scene, "crank_coordinate0_rad", s), theta, 1e-7);
+    ++rows;
+  });
+  std::cout << "  slider-crank: worst |x - x(theta)| " << worstX << " m, |v - v(theta)| " << worstV << " m/s over "
+            << rows << " rows\n";
+  EXPECT_EQ(rows, 101);
+  EXPECT_LT(worstX, 1e-8 * (r + l));
+  EXPECT_LT(worstV, 1e-6 * r * w);
+}
+
+TEST(SceneBodies, PendulumKeepsItsEnergyAndHasTheCompoundPeriodAndPinReaction) {
+  // examples/scenes/pendulum.toml: m = 2 kg, Izz = 0.02 kg m^2 about the mass centre,
+  // d = 0.25 m below the pin, g = 9.81 m/s^2. I_O = Izz + m d^2.
+  const double m = 2, Izz = 0.02, d = 0.25, g = 9.81, IO = Izz + m * d * d;
+  {
+    // Released at 60 degrees: the total energy (kinetic + gravity) stays within
+    // 1e-7 of the swing's energy m g d (1 - cos 60) over three periods, and the
+    // pin's reaction on the body is m a_C - m g with a_C from the angle alone:
+    // alpha = -(m g d / I_O) sin(theta), w^2 = 2 m g d (cos theta - cos theta0) / I_O.
+    const SceneModel scene(SceneDocument::load((kExamples / "pendulum.toml").string()));
+    const double theta0 = 60 * kPi / 180, swing = m * g * d * (1 - std::cos(theta0));
+    const double E0 = scene.getSystem().calcEnergy(scene.getInitialState());
+    double worstE = 0, worstR = 0;
+    run(scene, 3.0, 1e-2, [&](const SimTK::State& s) {
+      worstE = std::max(worstE, std::abs(probe(scene, "total_energy_J", s) - E0));
+      const double theta = probe(scene, "bob_coordinate0_rad", s);
+      const double w2 = 2 * m * g * d * (std::cos(theta) - std::cos(theta0)) / IO;
+      const double alpha = -m * g * d * std::sin(theta) / IO;
+      const double Ry = m * (alpha * d * std::sin(theta) + w2 * d * std::cos(theta)) + m * g;
+      worstR = std::max(worstR, std::abs(probe(scene, "bob_reaction_fy_N", s) - Ry));
+    });
+    std::cout << "  pendulum at 60 deg: energy drift " << worstE / swing << " of m g d (1 - cos), pin reaction "
+              << worstR / (m * g) << " of m g\n";
+    EXPECT_LT(worstE, 1e-7 * swing);
+    EXPECT_LT(worstR, 1e-6 * m * g);
+  }
+  {
+    // At 2 degrees: the period from the zero crossings of the angle against
+    // 2 pi sqrt(I_O/(m g d)) (1 + theta0^2/16), the first amplitude correction
+    // (the next, 11 theta0^4/3072, is 5e-9).
+    SceneDocument doc = SceneDocument::load((kExamples / "pendulum.toml").string());
+    doc.applyOverride("bodies[0].angle_deg=2.0");
+    const SceneModel scene(doc);
+    const double theta0 = 2 * kPi / 180;
+    const double T = 2 * kPi * std::sqrt(IO / (m * g * d)) * (1 + theta0 * theta0 / 16);
+    std::vector<double> crossings;
+    double lastT = 0, lastTheta = theta0;
+    run(scene, 3.3, 1e-3, [&](const SimTK::State& s) {
+      const double theta = probe(scene, "bob_coordinate0_rad", s);
+      // Linear interpolation: the angle is nearly linear near a zero (error ~ dt^2 theta''' ~ 1e-12 s).
+      if (s.getTime() > 0 && (theta < 0) != (lastTheta < 0))
+        crossings.push_back(lastT + (s.getTime() - lastT) * lastTheta / (lastTheta - theta));
+      lastT = s.getTime();
+      lastTheta = theta;
+    });
+    ASSERT_GE(crossings.size(), 6u);
+    const double period = 2 * (crossings.back() - crossings.front()) / (crossings.size() - 1);
+    std::cout << "  pendulum at 2 deg: period " << period << " s, closed form " << T << " s (" << (period / T - 1)
+              << ")\n";
+    EXPECT_NEAR(period / T, 1, 1e-6);
+  }
+}
+
+TEST(SceneBodies, CouplingTransmitsTorqueByItsStiffness) {
+  // examples/scenes/motor_line.toml at rest (drive speed 0, motor rate 0), a torque
+  // T about x on the motor (C++: the scene's [[loads]] are another issue). The
+  // coupling's damper brings the line to rest; then the coupling twists T/k_c, the
+  // shaft T L/(G J) at its end, and the drive holds -T (the whole line's balance).
+  SceneDocument doc = SceneDocument::load((kExamples / "motor_line.toml").string());
+  doc.applyOverride("drive.speed=0.0");
+  doc.applyOverride("bodies[0].rate=0.0");
+  // One element (the end node carries the flywheel) and more damping: the same
+  // statics, reached in fewer and longer steps.
+  doc.applyOverride("shafts[0].stations=[0.0, 0.5]");
+  doc.applyOverride("couplings[0].rotational_damping=[5.0, 0.0, 0.0]");
+  SceneModel scene(doc);
+  const double T = 10, kc = 500, L = 0.5, r = 0.01, G = 79.5e9, J = kPi * std::pow(r, 4) / 2;
+  SimTK::Force::ConstantTorque(scene.updForceSubsystem(), scene.updBody("motor"), SimTK::Vec3(T, 0, 0));
+  scene.rebuildInitialState();
+  SimTK::State last;
+  run(scene, 1.5, 0.1, [&](const SimTK::State& s) { last = s; });
+  scene.getSystem().realize(last, SimTK::Stage::Acceleration);
+  const double motor = scene.findBody("motor").getOneQ(last, SimTK::MobilizerQIndex(0));
+  const double end = scene.getShaft(0).getNodeDisplacement(last, 1, Rx);
+  std::cout << "  coupling: twist " << motor - end << " rad (T/k " << T / kc << "), shaft end " << end
+            << " rad (T L/(G J) " << T * L / (G * J) << "), drive torque " << probe(scene, "drive_torque_N_m", last)
+            << " N m\n";
+  EXPECT_NEAR((motor - end) / (T / kc), 1, 1e-6);
+  EXPECT_NEAR(end / (T * L / (G * J)), 1, 1e-6);
+  EXPECT_NEAR(probe(scene, "drive_torque_N_m", last) / T, -1, 1e-6);
+  EXPECT_LT(std::abs(probe(scene, "motor_rate0_rad_per_s", last)), 1e-6 * T / kc);  // at rest
+}
+
+TEST(SceneBodies, HousingBearingReactionActsOnTheHousing) {
+  // A lateral shaft (no spin) on two bearings whose housing is a frame body on a
+  // slider along ground y, set moving at v0 = 0.1 m/s while the shaft rests. Only
+  // the bearings act between them, and no node is held in y (lateral node bodies
+  // translate freely), so the system's y momentum m_f v0 stays, while the bearings
+  // drag the shaft along: a bearing that put its reaction on Ground instead would
+  // leave the shaft at rest (its momentum 0).
+  std::ostringstream text;
+  text << "[materials.steel]\nE = 207e9\nG = 79.5e9\ndensity = 7800\n"
+       << "[sections.round]\nshape = \"solid-circle\"\nradius = 0.02\n"
+       << "[[shafts]]\nname = \"s\"\nstations = [0.0, 0.25, 0.5]\nmaterial = \"steel\"\nsection = \"round\"\n"
+       << "coordinates = \"lateral\"\n"
+       << "[[bodies]]\nname = \"frame\"\njoint = \"slider\"\naxis = [0.0, 1.0, 0.0]\nmass = 5.0\n"
+       << "inertia = [0.1, 0.1, 0.1]\nvelocity = 0.1\n"
+       << "[bearing]\nk = 1e5\nc = 20.0\n"
+       << "[[bearings]]\nshaft = \"s\"\nstation = 0.0\nhousing = \"frame\"\n"
+       << "[[bearings]]\nshaft = \"s\"\nstation = 0.5\nhousing = \"frame\"\n"
+       << "[integrator]\ntype = \"rk-merson\"\naccuracy = 1e-9\n[run]\nduration = 0.2\noutput_interval = 1e-3\n"
+       << "[[probes]]\nkind = \"body\"\nbody = \"frame\"\nquantity = \"velocity\"\ncomponent = \"y\"\n";
+  const SceneModel scene(SceneDocument::parse(text.str(), "housing.toml"));
+  const double mf = 5, v0 = 0.1;
+  const SimTK::SimbodyMatterSubsystem& matter = scene.getSystem().getMatterSubsystem();
+  double worst = 0, shaftShare = 0;
+  run(scene, 0.2, 1e-3, [&](const SimTK::State& s) {
+    const double p = matter.calcSystemMomentumAboutGroundOrigin(s)[1][1];
+    worst = std::max(worst, std::abs(p - mf * v0));
+    const double frame = mf * probe(scene, "frame_vy_m_per_s", s);
+    shaftShare = std::max(shaftShare, std::abs(p - frame) / (mf * v0));
+  });
+  std::cout << "  housing: y momentum drift " << worst / (mf * v0) << " of m_f v0; the shaft's share up to "
+            << shaftShare << "\n";
+  EXPECT_LT(worst, 1e-9 * mf * v0);
+  EXPECT_GT(shaftShare, 0.1);  // the shaft was dragged along by the housing
+}
+
+TEST(SceneBodies, FindBodyNamesTheSceneBodiesAndRefusesOthers) {
+  const SceneModel scene(SceneDocument::load((kExamples / "slider_crank.toml").string()));
+  EXPECT_EQ(scene.getNumBodies(), 3);
+  EXPECT_TRUE(scene.findBody("ground").isGround());
+  EXPECT_EQ(scene.findBody("rod").getMobilizedBodyIndex(), scene.findBody("crank").getMobilizedBodyIndex() + 1);
+  try {
+    scene.findBody("flywheel");
+    ADD_FAILURE() << "accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("no body named 'flywheel' (bodies: 'crank', 'rod', 'slider')"),
+              std::string::npos)
+        << e.what();
+  }
+}

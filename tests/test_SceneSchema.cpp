@@ -107,8 +107,8 @@ toml::value baseFor(const TableSpec& spec, bool reference) {
   // Rigid bodies, loops, couplings and their probes (issue 17, SceneBodies.cpp):
   // a body "arm" made of the required keys' examples (on the coupled scene's crank
   // node for a bodies[] variant, a bushing to Ground under a loop, a pin to
-  // Ground otherwise), then the table itself. The reference refuses bodies as a
-  // whole, so its base for a body probe has the probe alone.
+  // Ground otherwise), then the table itself. The reference refuses bodies, loops
+  // and couplings each as a whole, so its bases have the table alone.
   auto required = [](const TableSpec& t) {
     toml::value table(toml::table{});
     for (const KeySpec& k : t.keys)
@@ -126,7 +126,7 @@ toml::value baseFor(const TableSpec& spec, bool reference) {
     body.as_table()["shaft"] = parseValue("\"driven\"");
     body.as_table()["station"] = parseValue("0.284");
     append("bodies", body);
-  } else if (spec.path == "loops[]" || spec.path == "couplings[]" || (bodyProbe && !reference)) {
+  } else if (!reference && (spec.path == "loops[]" || spec.path == "couplings[]" || bodyProbe)) {
     toml::value arm = required(getSceneSchema().getVariant("bodies[]", spec.path == "loops[]" ? "bushing" : "pin"));
     append("bodies", arm);
   }

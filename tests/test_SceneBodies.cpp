@@ -199,6 +199,130 @@ TEST(SceneBodies, HousingBearingReactionActsOnTheHousing) {
   EXPECT_GT(shaftShare, 0.1);  // the shaft was dragged along by the housing
 }
 
+namespace {
+
+// The period of a swing from the zero crossings of `x` (an interpolated mean over
+// every half period in the run).
+double calcPeriod(const SceneModel& scene, const std::string& column, double duration) {
+  std::vector<double> crossings;
+  double lastT = 0, lastX = NAN;
+  run(scene, duration, 1e-3, [&](const SimTK::State& s) {
+    const double x = probe(scene, column, s);
+    if (s.getTime() > 0 && (x < 0) != (lastX < 0))
+      crossings.push_back(lastT + (s.getTime() - lastT) * lastX / (lastX - x));
+    lastT = s.getTime();
+    lastX = x;
+  });
+  if (crossings.size() < 4) return NAN;
+  return 2 * (crossings.back() - crossings.front()) / (crossings.size() - 1);
+}
+
+}  // namespace
+
+TEST(SceneBodies, BallUniversalAndWeldedBodiesSwingWithTheCompoundPeriod) {
+  // The same compound pendulum three ways, each started 2 degrees from hanging by
+  // its mass centre's offset (no initial joint coordinates needed): a ball joint;
+  // a universal joint whose first axis is ground z (the swing) and second ground x;
+  // and a pin carrying a second body welded at the mass centre (m2, I2 about its
+  // own centre), whose composite I_O = Izz + I2 + (m + m2) d^2 about the pivot.
+  // Period 2 pi sqrt(I_O/(M g d)) (1 + theta0^2/16), M the swinging mass; the
+  // x of the mass centre (a body probe at that point) crosses zero at each half period.
+  const double m = 2, Izz = 0.02, d = 0.25, g = 9.81, theta0 = 2 * kPi / 180, m2 = 1, I2 = 0.005;
+  const double cx = d * std::sin(theta0), cy = -d * std::cos(theta0);
+  for (const std::string joint : {"ball", "universal", "pin+weld"}) {
+    SCOPED_TRACE(joint);
+    std::ostringstream text;
+    text.precision(17);
+    text << "[[bodies]]\nname = \"bob\"\njoint = \"" << (joint == "pin+weld" ? "pin" : joint) << "\"\n"
+         << "mass = " << m << "\nmass_center = [" << cx << ", " << cy << ", 0.0]\ninertia = [0.01, 0.01, " << Izz
+         << "]\n";
+    if (joint == "universal") text << "axis = [0.0, 0.0, 1.0]\naxis2 = [1.0, 0.0, 0.0]\n";
+    if (joint == "pin+weld")
+      text << "[[bodies]]\nname = \"extra\"\njoint = \"weld\"\nparent = \"bob\"\njoint_in_parent = [" << cx << ", "
+           << cy << ", 0.0]\nmass = " << m2 << "\ninertia = [" << I2 << ", " << I2 << ", " << I2 << "]\n";
+    text << "[gravity]\ng = [0.0, " << -g << ", 0.0]\n[integrator]\ntype = \"rk-merson\"\naccuracy = 1e-10\n"
+         << "[run]\nduration = 3.3\noutput_interval = 1e-3\n"
+         << "[[probes]]\nkind = \"body\"\nbody = \"bob\"\nquantity = \"position\"\npoint = [" << cx << ", " << cy
+         << ", 0.0]\nname = \"cx\"\n";
+    const SceneModel scene(SceneDocument::parse(text.str(), joint + ".toml"));
+    const double M = joint == "pin+weld" ? m + m2 : m;
+    const double IO = Izz + (joint == "pin+weld" ? I2 : 0) + M * d * d;
+    const double T = 2 * kPi * std::sqrt(IO / (M * g * d)) * (1 + theta0 * theta0 / 16);
+    const double period = calcPeriod(scene, "cx", 3.3);
+    std::cout << "  " << joint << ": period " << period << " s, closed form " << T << " s (" << period / T - 1 << ")\n";
+    EXPECT_NEAR(period / T, 1, 1e-6);
+  }
+}
+
+TEST(SceneBodies, BushingBodyOscillatesAboutItsStaticSag) {
+  // A body on a bushing joint to Ground (translational stiffness k along every
+  // axis, its joint frame at the mass centre, no damping) released at the
+  // joint's zero under gravity: y(t) = -(m g / k) (1 - cos(sqrt(k/m) t)) exactly,
+  // and the joint's reaction is zero: the bushing's spring is a force element on
+  // a six-coordinate mobilizer, which carries no reaction. The integrator's error
+  // scales with its accuracy (1.5e-7 m at 1e-8, 5.6e-9 m at 1e-10, 1.5e-10 m at
+  // 1e-12, measured), hence 1e-12 here.
+  const double m = 3, k = 1200, g = 9.81, w = std::sqrt(k / m);
+  std::ostringstream text;
+  text << "[[bodies]]\nname = \"mount\"\njoint = \"bushing\"\nmass = 3.0\ninertia = [0.01, 0.02, 0.03]\n"
+       << "rotational_stiffness = [10.0, 10.0, 10.0]\ntranslational_stiffness = [1200.0, 1200.0, 1200.0]\n"
+       << "[gravity]\ng = [0.0, -9.81, 0.0]\n[integrator]\ntype = \"rk-merson\"\naccuracy = 1e-12\n"
+       << "[run]\nduration = 1.0\noutput_interval = 1e-2\n"
+       << "[[probes]]\nkind = \"body\"\nbody = \"mount\"\nquantity = \"position\"\ncomponent = \"y\"\n"
+       << "[[probes]]\nkind = \"body\"\nbody = \"mount\"\nquantity = \"coordinate\"\nindex = 4\n"
+       << "[[probes]]\nkind = \"reaction\"\nbody = \"mount\"\nquantity = \"force\"\ncomponent = \"y\"\n";
+  const SceneModel scene(SceneDocument::parse(text.str(), "bushing.toml"));
+  double worst = 0, worstQ = 0, worstR = 0;
+  run(scene, 1.0, 1e-2, [&](const SimTK::State& s) {
+    const double y = -(m * g / k) * (1 - std::cos(w * s.getTime()));
+    worst = std::max(worst, std::abs(probe(scene, "mount_y_m", s) - y));
+    worstQ = std::max(worstQ, std::abs(probe(scene, "mount_coordinate4_m", s) - y));
+    worstR = std::max(worstR, std::abs(probe(scene, "mount_reaction_fy_N", s)));
+  });
+  std::cout << "  bushing: worst |y - y(t)| " << worst << " m of a sag " << m * g / k << " m\n";
+  EXPECT_LT(worst, 1e-7 * m * g / k);
+  EXPECT_LT(worstQ, 1e-7 * m * g / k);
+  EXPECT_LT(worstR, 1e-9 * m * g);
+}
+
+TEST(SceneBodies, BodyWeldedToAShaftNodeActsAsTheSameDisk) {
+  // A rigid body welded to a shaft node (parent: the node) against the same mass
+  // and inertia as a [[disks]] entry (RigidDisk on the node body, an independent
+  // path): a lateral shaft on two bearings sagging under gravity from rest has the
+  // same mid-span deflection at every output time. Polar inertia about the shaft
+  // axis (body x), diametral about y and z.
+  std::string common =
+      "[materials.steel]\nE = 207e9\nG = 79.5e9\ndensity = 7800\n"
+      "[sections.round]\nshape = \"solid-circle\"\nradius = 0.02\n"
+      "[[shafts]]\nname = \"s\"\nstations = [0.0, 0.125, 0.25, 0.375, 0.5]\nmaterial = \"steel\"\n"
+      "section = \"round\"\ncoordinates = \"lateral\"\n"
+      "[bearing]\nk = 1e6\nc = 100.0\n[[bearings]]\nshaft = \"s\"\nstation = 0.0\n"
+      "[[bearings]]\nshaft = \"s\"\nstation = 0.5\n[gravity]\ng = [0.0, -9.81, 0.0]\n"
+      "[integrator]\ntype = \"rk-merson\"\naccuracy = 1e-9\n[run]\nduration = 0.05\noutput_interval = 1e-3\n"
+      "[[probes]]\nkind = \"node\"\nshaft = \"s\"\nstation = 0.25\ndof = \"uy\"\nname = \"v\"\n"
+      "[[probes]]\nkind = \"node\"\nshaft = \"s\"\nstation = 0.25\ndof = \"rz\"\nname = \"tilt\"\n";
+  const SceneModel disk(SceneDocument::parse(
+      common +
+          "[[disks]]\nshaft = \"s\"\nstation = 0.25\nmass = 2.0\npolar_inertia = 0.01\ndiametral_inertia = 0.005\n",
+      "disk.toml"));
+  const SceneModel body(
+      SceneDocument::parse(common + "[[bodies]]\nname = \"wheel\"\njoint = \"weld\"\nshaft = \"s\"\nstation = 0.25\n"
+                                    "mass = 2.0\ninertia = [0.01, 0.005, 0.005]\n",
+                           "body.toml"));
+  std::vector<double> a, b;
+  run(disk, 0.05, 1e-3, [&](const SimTK::State& s) { a.push_back(probe(disk, "v", s)); });
+  run(body, 0.05, 1e-3, [&](const SimTK::State& s) { b.push_back(probe(body, "v", s)); });
+  ASSERT_EQ(a.size(), b.size());
+  double peak = 0, worst = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    peak = std::max(peak, std::abs(a[i]));
+    worst = std::max(worst, std::abs(a[i] - b[i]));
+  }
+  std::cout << "  welded body vs disk: worst difference " << worst << " m of a peak " << peak << " m\n";
+  EXPECT_GT(peak, 1e-6);
+  EXPECT_LT(worst, 1e-6 * peak);
+}
+
 TEST(SceneBodies, FindBodyNamesTheSceneBodiesAndRefusesOthers) {
   const SceneModel scene(SceneDocument::load((kExamples / "slider_crank.toml").string()));
   EXPECT_EQ(scene.getNumBodies(), 3);

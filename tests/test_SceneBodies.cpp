@@ -323,6 +323,20 @@ TEST(SceneBodies, BodyWeldedToAShaftNodeActsAsTheSameDisk) {
   EXPECT_LT(worst, 1e-6 * peak);
 }
 
+TEST(SceneBodies, InitialStateClosesTheLoopAtTheGivenCrankAngleAndRate) {
+  // slider_crank.toml as written (no added constraint): the assembler holds the
+  // crank at 30 degrees and the projection holds its 10 rad/s, so the slider
+  // starts at x(theta0) with v(theta0) of the exact kinematics.
+  const SceneModel scene(SceneDocument::load((kExamples / "slider_crank.toml").string()));
+  const SimTK::State& s = scene.getInitialState();
+  const double r = 0.1, l = 0.3, w = 10, theta = 30 * kPi / 180;
+  const double root = std::sqrt(l * l - r * r * std::sin(theta) * std::sin(theta));
+  EXPECT_NEAR(scene.findBody("crank").getOneQ(s, SimTK::MobilizerQIndex(0)), theta, 1e-15);
+  EXPECT_NEAR(scene.findBody("crank").getOneU(s, SimTK::MobilizerUIndex(0)), w, 1e-15);
+  EXPECT_NEAR(probe(scene, "slider_x_m", s), r * std::cos(theta) + root, 1e-12);
+  EXPECT_NEAR(probe(scene, "slider_vx_m_per_s", s), -r * w * std::sin(theta) * (1 + r * std::cos(theta) / root), 1e-10);
+}
+
 TEST(SceneBodies, FindBodyNamesTheSceneBodiesAndRefusesOthers) {
   const SceneModel scene(SceneDocument::load((kExamples / "slider_crank.toml").string()));
   EXPECT_EQ(scene.getNumBodies(), 3);

@@ -265,7 +265,7 @@ void SceneModel::buildLoops(const SceneTable& root) {
       const SimTK::Rotation R_B2B1 = ~calcDefaultPose(b).R() * calcDefaultPose(a).R();
       SimTK::Constraint::Weld(b1, SimTK::Transform(p1), b2, SimTK::Transform(R_B2B1, p2));
     }
-    hasLoops_ = true;
+    if (!loops_) loops_ = t;
   }
 }
 
@@ -318,7 +318,7 @@ void SceneModel::setBodyInitialConditions(SimTK::State& state) const {
     b.body.setOneQ(state, SimTK::MobilizerQIndex(0), b.q0);
     b.body.setOneU(state, SimTK::MobilizerUIndex(0), b.u0);
   }
-  if (hasLoops_) {
+  if (loops_) {
     // Close the loops holding the joint coordinates the scene gives; then the
     // speeds: the given rates held (locked), the others projected onto the
     // velocity constraints (the least change in the mass metric).
@@ -329,15 +329,30 @@ void SceneModel::setBodyInitialConditions(SimTK::State& state) const {
     try {
       assembler.assemble(state);
     } catch (const std::exception& e) {
-      throw SceneError(file_, 0, "loops",
-                       std::string("the loops cannot be closed at the given joint coordinates (") + e.what() + ")");
+      // Simbody's message is long and internal; the user's is about the geometry.
+      throw loops_->makeError("type",
+                              "the [[loops]] cannot be closed with the joint coordinates the scene gives "
+                              "(angle_deg, position): check the bodies' lengths and those coordinates");
     }
     for (const BodyEntry& b : bodies_)
       if (b.hasInitialU) b.body.lock(state, SimTK::Motion::Velocity);
     system_.realize(state, SimTK::Stage::Position);
-    system_.projectU(state, 1e-12);
+    bool projected = true;
+    try {
+      system_.projectU(state, 1e-12);
+    } catch (const std::exception&) {
+      projected = false;
+    }
     for (const BodyEntry& b : bodies_)
       if (b.hasInitialU) b.body.unlock(state);
+    // Rates that over-determine a loop (a crank's and its slider's) leave a velocity error.
+    system_.realize(state, SimTK::Stage::Velocity);
+    if (!projected || !(state.getUErr().normInf() <= 1e-9))
+      throw loops_->makeError("type",
+                              "the rates the scene gives (rate, velocity) do not fit the [[loops]] (velocity "
+                              "error " +
+                                  format(state.getUErr().normInf()) +
+                                  "): give the rate of one joint per loop and leave the others to the loop");
   }
   system_.realize(state, SimTK::Stage::Velocity);
 }

@@ -36,6 +36,7 @@ shaft node; a bearing may name a body as its housing (Bearing.h: the reaction
 acts on the housing).
 */
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -200,7 +201,7 @@ class SceneModel {
   RunSettings run_;
   std::vector<Probe> probes_;
   std::vector<BodyEntry> bodies_;
-  bool hasLoops_ = false;
+  std::optional<SceneTable> loops_;  ///< the first [[loops]] entry, for messages about closing them
   std::unique_ptr<RotorModel> rotor_;
   std::unique_ptr<QuickReturnMechanism> mechanism_;
   std::unique_ptr<CoupledModalAnalysis> mechanismModes_;

@@ -337,6 +337,20 @@ TEST(SceneBodies, InitialStateClosesTheLoopAtTheGivenCrankAngleAndRate) {
   EXPECT_NEAR(probe(scene, "slider_vx_m_per_s", s), -r * w * std::sin(theta) * (1 + r * std::cos(theta) / root), 1e-10);
 }
 
+TEST(SceneBodies, MotorRotorTurnsWithTheRotorInTheModalReference) {
+  // motor_line.toml: the motor's rate 100 rad/s at drive.speed 100 makes it a
+  // rotating body of ratio 1 (RotorModel::addRotatingBody): in the reference state
+  // at 40 rad/s it turns at 40 rad/s with the shaft; with rate = 50 at ratio 0.5.
+  for (const double rate : {100.0, 50.0}) {
+    SceneDocument doc = SceneDocument::load((kExamples / "motor_line.toml").string());
+    doc.applyOverride("bodies[0].rate=" + std::to_string(rate));
+    const SceneModel scene(doc);
+    const SimTK::State s = scene.getRotor().calcSteadySpinState(40);
+    EXPECT_NEAR(scene.findBody("motor").getOneU(s, SimTK::MobilizerUIndex(0)), 40 * rate / 100, 1e-12);
+    EXPECT_NEAR(scene.getShaft(0).getNodeVelocity(s, 2, Rx), 40, 1e-12);
+  }
+}
+
 TEST(SceneBodies, FindBodyNamesTheSceneBodiesAndRefusesOthers) {
   const SceneModel scene(SceneDocument::load((kExamples / "slider_crank.toml").string()));
   EXPECT_EQ(scene.getNumBodies(), 3);

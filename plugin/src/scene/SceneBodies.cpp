@@ -357,6 +357,16 @@ void SceneModel::setBodyInitialConditions(SimTK::State& state) const {
   system_.realize(state, SimTK::Stage::Velocity);
 }
 
+// A pin body given a rate (a motor's rotor) turns with the rotor: in the reference
+// state of modes and Campbell diagrams (RotorModel::addRotatingBody) at the ratio
+// rate / drive.speed of the scene's, so that it keeps its gyroscopic terms at
+// every speed. With drive.speed = 0 no ratio exists: such a body is at rest in
+// the reference, as every other body.
+void SceneModel::addRotatingBodies(RotorModel& rotor) const {
+  for (const BodyEntry& b : bodies_)
+    if (b.joint == "pin" && b.u0 != 0 && speed_ != 0) rotor.addRotatingBody(b.body, 0, b.u0 / speed_);
+}
+
 bool SceneModel::buildBodyProbe(const SceneTable& t, const std::string& kind, Probe& probe) const {
   if (kind != "body" && kind != "reaction") return false;
   t.requireOnly(getSceneSchema().getVariant("probes[]", kind).getKeyNames());

@@ -297,6 +297,7 @@ SceneModel::SceneModel(const SceneDocument& document, ScenePurpose purpose)
     for (const Bearing& b : bearings_) rotor_->addBearing(b);
     for (const GearMesh& m : meshes_) rotor_->addGearMesh(m);
     if (driveShaft_ >= 0) rotor_->setDrive(drive_, shafts_[driveShaft_].speedRatio);
+    addRotatingBodies(*rotor_);  // SceneBodies.cpp
     // A modal crank's unbalance is an excitation about the steady spin, not a stiffness.
     for (const Unbalance& u : unbalances_) rotor_->addExcitation(u);
   }

@@ -306,7 +306,10 @@ std::vector<TableSpec> makeTables() {
       {numbers("axis", "", any(), "[0.0, 0.0, 1.0]", "the pin's axis in the parent's frame", "[0.0, 0.0, 1.0]"),
        number("angle_deg", "deg", any(), "0", "the initial angle (held while [[loops]] are closed at the start)",
               "0.0"),
-       number("rate", "rad/s", magnitude(1e6), "0", "the initial angular rate (held when loops are closed)", "0.0")});
+       number("rate", "rad/s", magnitude(1e6), "0",
+              "the initial angular rate (held when loops are closed); modes and campbell turn the body at rate / "
+              "drive.speed times their speed",
+              "0.0")});
   bodyVariant(
       "slider", "A rigid body translating along an axis fixed in its parent.",
       {numbers("axis", "", any(), "[1.0, 0.0, 0.0]", "the sliding direction in the parent's frame", "[1.0, 0.0, 0.0]"),

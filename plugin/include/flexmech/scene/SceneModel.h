@@ -155,6 +155,8 @@ class SceneModel {
   void buildLoops(const SceneTable& root);
   void buildCouplings(const SceneTable& root);
   void setBodyInitialConditions(SimTK::State& state) const;
+  /// Pin bodies given a rate turn with the rotor in its reference state.
+  void addRotatingBodies(RotorModel& rotor) const;
   /// kind = "body" or "reaction"; false for other kinds.
   bool buildBodyProbe(const SceneTable& t, const std::string& kind, Probe& probe) const;
   /// A body of [[bodies]] named by `key` of `t` (index), or -1 for "ground".

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "flexmech/run/SimulationRunner.h"
@@ -349,6 +350,29 @@ TEST(SceneBodies, MotorRotorTurnsWithTheRotorInTheModalReference) {
     EXPECT_NEAR(scene.findBody("motor").getOneU(s, SimTK::MobilizerUIndex(0)), 40 * rate / 100, 1e-12);
     EXPECT_NEAR(scene.getShaft(0).getNodeVelocity(s, 2, Rx), 40, 1e-12);
   }
+}
+
+TEST(SceneBodies, PolylinesDrawTheLinksThroughTheirJoints) {
+  // Pictures of slider_crank.toml: the crank from its pin through its mass centre
+  // to the rod's pin, the rod from there to its loop point; at the start the rod's
+  // last point is the slider's origin (the loop closed), the crank's last the rod's first.
+  const SceneModel scene(SceneDocument::load((kExamples / "slider_crank.toml").string()));
+  const SimTK::State& s = scene.getInitialState();
+  std::map<std::string, VtkSeriesWriter::Polyline> lines;
+  for (const auto& line : scene.getPolylines()) lines.emplace(line.name, line);
+  ASSERT_EQ(lines.count("body_crank"), 1u);
+  ASSERT_EQ(lines.count("body_rod"), 1u);
+  EXPECT_EQ(lines.count("body_slider"), 0u);  // joint and mass centre coincide: nothing to draw
+  auto at = [&](const VtkSeriesWriter::Polyline& l, size_t k) {
+    return l.points[k].first.findStationLocationInGround(s, l.points[k].second);
+  };
+  const auto& crank = lines.at("body_crank");
+  const auto& rod = lines.at("body_rod");
+  ASSERT_EQ(crank.points.size(), 3u);
+  ASSERT_EQ(rod.points.size(), 3u);
+  EXPECT_LT((at(crank, 2) - at(rod, 0)).norm(), 1e-15);
+  EXPECT_LT((at(rod, 2) - scene.findBody("slider").getBodyOriginLocation(s)).norm(), 1e-10);
+  EXPECT_NEAR(at(crank, 2)[0], 0.1 * std::cos(30 * kPi / 180), 1e-15);
 }
 
 TEST(SceneBodies, FindBodyNamesTheSceneBodiesAndRefusesOthers) {

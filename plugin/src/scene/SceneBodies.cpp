@@ -174,6 +174,7 @@ void SceneModel::buildBodies(const SceneTable& root) {
     // The parent: a shaft node, Ground or an earlier body.
     SimTK::MobilizedBody* parent = nullptr;
     SimTK::Transform X_GP0;
+    int parentIndex = -1;  // a body of bodies_ (else Ground or a shaft node)
     if (t.has("shaft")) {
       if (t.getString("parent", "ground") != "ground")
         throw t.makeError("parent", "give either parent or shaft and station, not both");
@@ -189,12 +190,14 @@ void SceneModel::buildBodies(const SceneTable& root) {
       if (t.has("station")) throw t.makeError("station", "applies with shaft only (the parent is a shaft node)");
       if (t.getString("parent", "ground") == entry.name)
         throw t.makeError("parent", "joins body '" + entry.name + "' to itself");
-      const int p = t.has("parent") ? findBodyIndex(t, "parent") : -1;
-      parent = &updBodyOrGround(p);
-      X_GP0 = calcDefaultPose(p);
+      parentIndex = t.has("parent") ? findBodyIndex(t, "parent") : -1;
+      parent = &updBodyOrGround(parentIndex);
+      X_GP0 = calcDefaultPose(parentIndex);
     }
     const SimTK::Vec3 p_PF = getVec3(t, "joint_in_parent", SimTK::Vec3(0), true);
     const SimTK::Vec3 p_BM = getVec3(t, "joint_in_body", SimTK::Vec3(0), true);
+    entry.outline = {p_BM, p_BC};
+    if (parentIndex >= 0) bodies_[parentIndex].outline.push_back(p_PF);
     SimTK::Rotation R_PF;  // identity: ball, weld, bushing
     if (joint == "pin") R_PF = SimTK::Rotation(getDirection(t, "axis", SimTK::Vec3(0, 0, 1)), SimTK::ZAxis);
     if (joint == "slider") R_PF = SimTK::Rotation(getDirection(t, "axis", SimTK::Vec3(1, 0, 0)), SimTK::XAxis);
@@ -255,6 +258,8 @@ void SceneModel::buildLoops(const SceneTable& root) {
       throw t.makeError("body2", "a loop of " + (a < 0 ? std::string("Ground") : "body '" + bodies_[a].name + "'") +
                                      " to itself (body1 and body2 must differ)");
     const SimTK::Vec3 p1 = getVec3(t, "point1", SimTK::Vec3(0), true), p2 = getVec3(t, "point2", SimTK::Vec3(0), true);
+    if (a >= 0) bodies_[a].outline.push_back(p1);
+    if (b >= 0) bodies_[b].outline.push_back(p2);
     SimTK::MobilizedBody& b1 = updBodyOrGround(a);
     SimTK::MobilizedBody& b2 = updBodyOrGround(b);
     if (type == "ball") SimTK::Constraint::Ball(b1, p1, b2, p2);
@@ -355,6 +360,17 @@ void SceneModel::setBodyInitialConditions(SimTK::State& state) const {
                                   "): give the rate of one joint per loop and leave the others to the loop");
   }
   system_.realize(state, SimTK::Stage::Velocity);
+}
+
+// Rigid links for pictures (VTK, the visualizer): through the body's outline
+// points, without repeats; a body whose points all coincide is not drawn.
+void SceneModel::appendBodyPolylines(std::vector<VtkSeriesWriter::Polyline>& lines) const {
+  for (const BodyEntry& b : bodies_) {
+    VtkSeriesWriter::Polyline line{"body_" + b.name, {}, /*deformable=*/false, {}};
+    for (const SimTK::Vec3& p : b.outline)
+      if (line.points.empty() || (line.points.back().second - p).norm() > 0) line.points.emplace_back(b.body, p);
+    if (line.points.size() >= 2) lines.push_back(std::move(line));
+  }
 }
 
 // A pin body given a rate (a motor's rotor) turns with the rotor: in the reference

@@ -891,6 +891,7 @@ std::vector<VtkSeriesWriter::Polyline> SceneModel::getPolylines() const {
                         {crank.getBody(), SimTK::Vec3(mechanism_->getOptions().crankLength, 0, 0)}},
                        /*deformable=*/false});
   }
+  appendBodyPolylines(lines);  // SceneBodies.cpp
   return lines;
 }
 

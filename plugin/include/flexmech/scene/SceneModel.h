@@ -150,7 +150,11 @@ class SceneModel {
     SimTK::Transform X_GB0;  ///< at zero joint coordinates on undeformed shafts at zero spin angle
     bool hasInitialQ = false, hasInitialU = false;  ///< angle/position, rate/velocity given
     double q0 = 0, u0 = 0;                          ///< pin and slider: the joint's coordinate and its rate
+    /// Points of the body frame drawn as its polyline: its joint, its mass centre,
+    /// the joints of its children and its loop points.
+    std::vector<SimTK::Vec3> outline;
   };
+  void appendBodyPolylines(std::vector<VtkSeriesWriter::Polyline>& lines) const;
   void buildBodies(const SceneTable& root);
   void buildLoops(const SceneTable& root);
   void buildCouplings(const SceneTable& root);

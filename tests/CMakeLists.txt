@@ -87,6 +87,8 @@ flexmech_add_simbody_test(test_RotaryLoad)
 # Several drives and loads, speed profiles, run-up and the work probes (issue 17).
 flexmech_add_test(test_SceneLoads flexmech_scene)
 target_compile_definitions(test_SceneLoads PRIVATE FLEXMECH_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+flexmech_add_simbody_test(test_SceneBodies flexmech_scene)
+target_compile_definitions(test_SceneBodies PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 
 # The flexmech command end to end (exit codes, records, reruns from a record).
 add_test(NAME FlexmechCli.ExitCodesRecordsAndReruns

@@ -29,6 +29,20 @@ nodes that carry the spin. The nominal speed is [drive].speed, else the first
 share of it. Probes of kind "work" integrate the drives' and loads' work, the
 excitation and the dissipation (PowerMeter z states), so that the energy balance
 drives + excitation = (E(t) - E(0)) + dissipation + loads is read off the CSV.
+
+Rigid bodies ([[bodies]], SceneBodies.cpp): plain Simbody MobilizedBody's built in
+file order, so that a body's joint names a parent defined before it ("ground",
+an earlier body, or a node of a node shaft). Each joint is a mobilizer (weld,
+pin, slider, ball, universal, or a bushing: six coordinates with a linear spring
+and damper, Force::LinearBushing); the joint frame sits at joint_in_parent in the
+parent and joint_in_body in the body, both parallel to the parent's frame, so that
+at zero joint coordinates the body frame is parallel to its parent's. Joints that
+would close a loop are constraints instead ([[loops]]: ball, weld, point-on-line),
+assembled at the start with the given joint angles held (Simbody's Assembler) and
+the given rates held while the other speeds are projected onto the constraints.
+[[couplings]] are Force::LinearBushing's between two of Ground, a body and a
+shaft node; a bearing may name a body as its housing (Bearing.h: the reaction
+acts on the housing).
 */
 #include <map>
 #include <memory>
@@ -157,7 +171,42 @@ class SceneModel {
   std::vector<VtkSeriesWriter::Polyline> getPolylines() const;
   const FlexibleShaft& getShaft(int i) const { return *shafts_.at(i).shaft; }
 
+  /// The Simbody body of a [[bodies]] entry by its scene name (SceneBodies.cpp),
+  /// e.g. to drive it or load it from C++; "ground" gives Ground. Throws SceneError
+  /// (key 'bodies') naming the scene's bodies if there is no such body.
+  const SimTK::MobilizedBody& findBody(const std::string& name) const;
+  SimTK::MobilizedBody& updBody(const std::string& name);
+  int getNumBodies() const { return static_cast<int>(bodies_.size()); }
+
  private:
+  // A [[bodies]] entry (SceneBodies.cpp).
+  struct BodyEntry {
+    std::string name;
+    std::string joint;  ///< the joint type ("pin", ...)
+    SimTK::MobilizedBody body;
+    SimTK::Transform X_GB0;  ///< at zero joint coordinates on undeformed shafts at zero spin angle
+    bool hasInitialQ = false, hasInitialU = false;  ///< angle/position, rate/velocity given
+    double q0 = 0, u0 = 0;                          ///< pin and slider: the joint's coordinate and its rate
+    /// Points of the body frame drawn as its polyline: its joint, its mass centre,
+    /// the joints of its children and its loop points.
+    std::vector<SimTK::Vec3> outline;
+  };
+  void appendBodyPolylines(std::vector<VtkSeriesWriter::Polyline>& lines) const;
+  void buildBodies(const SceneTable& root);
+  void buildLoops(const SceneTable& root);
+  void buildCouplings(const SceneTable& root);
+  void setBodyInitialConditions(SimTK::State& state) const;
+  /// Pin bodies given a rate turn with the rotor in its reference state.
+  void addRotatingBodies(RotorModel& rotor) const;
+  /// kind = "body" or "reaction"; false for other kinds.
+  bool buildBodyProbe(const SceneTable& t, const std::string& kind, Probe& probe) const;
+  /// A body of [[bodies]] named by `key` of `t` (index), or -1 for "ground".
+  int findBodyIndex(const SceneTable& t, const std::string& key) const;
+  /// The body frame's pose at zero joint coordinates and undeformed shafts: of
+  /// body `index`, Ground (-1), or a shaft node.
+  SimTK::Transform calcDefaultPose(int index) const;
+  SimTK::Transform calcDefaultNodePose(int shaft, int node) const;
+  SimTK::MobilizedBody& updBodyOrGround(int index);
   struct ShaftEntry {
     std::string name;
     std::unique_ptr<FlexibleShaft> shaft;
@@ -221,6 +270,8 @@ class SceneModel {
   double speed_ = 0;
   RunSettings run_;
   std::vector<Probe> probes_;
+  std::vector<BodyEntry> bodies_;
+  std::optional<SceneTable> loops_;  ///< the first [[loops]] entry, for messages about closing them
   std::unique_ptr<RotorModel> rotor_;
   std::unique_ptr<QuickReturnMechanism> mechanism_;
   std::unique_ptr<CoupledModalAnalysis> mechanismModes_;

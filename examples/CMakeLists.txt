@@ -10,7 +10,7 @@ target_link_libraries(geared_rotor_modes PRIVATE flexmech_paper)
 target_compile_options(geared_rotor_modes PRIVATE -Wall -Wextra)
 
 add_executable(quick_return_uncoupled quick_return_uncoupled.cpp)
-target_link_libraries(quick_return_uncoupled PRIVATE flexmech)
+target_link_libraries(quick_return_uncoupled PRIVATE flexmech_paper)
 target_compile_options(quick_return_uncoupled PRIVATE -Wall -Wextra)
 
 # The tutorial (examples/tutorial/README.md): its programs.

@@ -1,6 +1,6 @@
 // The paper's uncoupled quick-return scene (Fig. 7): crank driven at constant
 // 100 rad/s, every deflection at O held zero, flexible rod of 6 Timoshenko elements
-// (the paper's data, NOTES.md), started undeformed on the rigid kinematics at crank
+// (the paper's data, validation/paper/PaperQuickReturn.h), started undeformed on the rigid kinematics at crank
 // angle 0, run for five crank revolutions. Writes the tip deflections u, v, w, beta,
 // gamma at B in the paper's rod frame (Eq. (29) from the crank angle) to CSV, with
 // the joint station, the constraint residual and the energy balance.
@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "flexmech/machines/QuickReturnMechanism.h"
+#include "paper/PaperQuickReturn.h"
 
 namespace fm = flexmech;
 
@@ -90,7 +91,7 @@ Result runScene(const fm::QuickReturnOptions& o, double revolutions, const char*
 }  // namespace
 
 int main(int argc, char** argv) {
-  fm::QuickReturnOptions o;
+  fm::QuickReturnOptions o = fm::paper::quickReturnOptions();
   int elements = 6;
   double ratio = 0.01, revolutions = 5;
   bool convergence = false;
@@ -128,7 +129,7 @@ int main(int argc, char** argv) {
   o.crankLength = ratio * o.pivotDistance;
   try {
     if (!convergence) {
-      o.rod = fm::RodDescription::paper(elements);
+      o.rod = fm::paper::rodDescription(elements);
       const Result r = runScene(o, revolutions, out.c_str());
       std::printf(
           "uncoupled quick-return, %d elements, l_c = %.3g l_g, %.3g revolutions at %.0f rad/s (%s):\n"
@@ -141,7 +142,7 @@ int main(int argc, char** argv) {
     const int meshes[5] = {2, 4, 6, 8, 16};
     std::vector<Result> results;
     for (int m : meshes) {
-      o.rod = fm::RodDescription::paper(m);
+      o.rod = fm::paper::rodDescription(m);
       results.push_back(runScene(o, revolutions, nullptr));
     }
     std::printf(

@@ -71,8 +71,8 @@ flexmech_add_test(test_GeneralizedAlphaStepper flexmech_scene)
 target_compile_definitions(test_GeneralizedAlphaStepper PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 flexmech_add_test(test_QuickReturnGeometry)
 flexmech_add_test(test_RodCenterline)
-flexmech_add_simbody_test(test_FlexibleRod)
-flexmech_add_simbody_test(test_SlidingJoint flexmech_validation_support)
+flexmech_add_simbody_test(test_FlexibleRod flexmech_paper)
+flexmech_add_simbody_test(test_SlidingJoint flexmech_validation_support flexmech_paper)
 flexmech_add_test(test_ReferenceFormulation flexmech_reference)
 flexmech_add_test(test_SceneModel flexmech_scene flexmech_paper)
 target_compile_definitions(test_SceneModel PRIVATE
@@ -103,14 +103,14 @@ add_test(NAME FlexmechCli.FaultsKeepRowsAndRecords
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_flexmech_faults.py
                  $<TARGET_FILE:flexmech_cli> ${PROJECT_SOURCE_DIR}/examples/scenes)
 set_tests_properties(FlexmechCli.FaultsKeepRowsAndRecords PROPERTIES LABELS "python;cli" TIMEOUT 300)
-flexmech_add_simbody_test(test_QuickReturnMechanism flexmech_analytic flexmech_validation_support)
+flexmech_add_simbody_test(test_QuickReturnMechanism flexmech_analytic flexmech_validation_support flexmech_paper)
 
 # Sweeps on local cores and under mpirun (2 ranks), resume and failed points.
 add_test(NAME FlexmechSweep.LocalMpiResumeAndFailures
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_flexmech_sweep.py
                  $<TARGET_FILE:flexmech_cli> ${PROJECT_SOURCE_DIR}/examples/scenes)
 set_tests_properties(FlexmechSweep.LocalMpiResumeAndFailures PROPERTIES LABELS "python;cli;mpi;no-sanitize" TIMEOUT 600)
-flexmech_add_simbody_test(test_PolylineDecorations)
+flexmech_add_simbody_test(test_PolylineDecorations flexmech_paper)
 
 # run --visualize without a display, with a broken one, and on Xvfb.
 add_test(NAME FlexmechVisualize.FailsClearlyWithoutDisplayAndShowsFramesOnXvfb
@@ -159,7 +159,7 @@ if(FLEXMECH_BUILD_VALIDATION)
   set_tests_properties(ReferenceComparison.RefinementStudyReduced PROPERTIES LABELS "study;no-sanitize" TIMEOUT 300)
 endif()
 # Rod momentum balance against the reactions at A and at the joint.
-flexmech_add_simbody_test(test_MechanismReactions flexmech_scene flexmech_validation_support)
+flexmech_add_simbody_test(test_MechanismReactions flexmech_scene flexmech_validation_support flexmech_paper)
 target_compile_definitions(test_MechanismReactions PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 # Reduced coupled convergence study (validation/mechanism_convergence.cpp): numerical, not
 # a memory check, so the sanitizer pass skips it.

@@ -14,6 +14,7 @@
 #include "flexmech/analyses/CoupledModes.h"
 #include "flexmech/scene/SceneModel.h"
 #include "paper/PaperGearedRotor.h"
+#include "paper/PaperQuickReturn.h"
 
 namespace fm = flexmech;
 
@@ -22,7 +23,7 @@ namespace {
 constexpr double kSpeed = 100;  // the driving shaft [rad/s]
 
 fm::RodDescription scaledRod(int elements, double stiffnessScale, double massScale) {
-  fm::RodDescription d = fm::RodDescription::paper(elements);
+  fm::RodDescription d = fm::paper::rodDescription(elements);
   for (fm::BeamProperties& p : d.elements) {
     for (double* k : {&p.EA, &p.EIy, &p.EIz, &p.kGAy, &p.kGAz, &p.GJ}) *k *= stiffnessScale;
     for (double* m : {&p.rhoA, &p.rhoIy, &p.rhoIz, &p.rhoIp, &p.torsionalInertia}) *m *= massScale;
@@ -95,7 +96,7 @@ double hz(double w) { return w / (2 * M_PI); }
 }  // namespace
 
 TEST(CoupledModes, OperatingPointFollowsTheExactKinematics) {
-  fm::QuickReturnOptions o;
+  fm::QuickReturnOptions o = fm::paper::quickReturnOptions();
   o.crankLength = 0.1 * o.pivotDistance;  // a large rod swing, so the rate is far from zero
   Coupled c(fm::GearedRotorParameters(), o);
   for (double phi0 : {0.0, 1.0, 2.5, -2.0}) {
@@ -116,8 +117,7 @@ TEST(CoupledModes, StiffRotorGivesTheRodAloneFrequencies) {
   // the crank held still (the remaining shift is the shafts' bending and tilt compliance
   // under the joint's force and moment, of order 1/s; the rod turns at
   // phi'(phi0) * 100 rad/s = 1 rad/s, whose centrifugal and Coriolis terms are ~1e-7).
-  fm::QuickReturnOptions o;
-  o.rod = fm::RodDescription::paper(8);
+  fm::QuickReturnOptions o = fm::paper::quickReturnOptions(8);
   const double phi0 = 0.7;
   const std::vector<fm::CoupledMode> alone = RodAlone(o).modes(phi0);
   const auto a = select(alone, fm::ModeLocation::Rod);
@@ -157,14 +157,14 @@ TEST(CoupledModes, LightSoftRodGivesTheRotorAloneModes) {
   // is not axisymmetric). Modes with zeta > 0.9 (nearly critically damped bearing
   // modes, whose small imaginary parts are ill-conditioned) are left out.
   const fm::GearedRotorParameters p;
-  fm::QuickReturnOptions paperRod;
+  fm::QuickReturnOptions paperRod = fm::paper::quickReturnOptions();
   const std::vector<fm::ComplexMode> aloneAll = rotorAloneModes(p, paperRod);
   std::vector<const fm::ComplexMode*> alone;
   for (const fm::ComplexMode& m : aloneAll)
     if (m.dampedFrequency > 0 && m.dampingRatio < 0.9) alone.push_back(&m);
   ASSERT_GE(alone.size(), 8u);
   auto worstShift = [&](double s, bool checkDampingAndWhirl) {
-    fm::QuickReturnOptions o;
+    fm::QuickReturnOptions o = fm::paper::quickReturnOptions();
     o.rod = scaledRod(6, s, s);
     const std::vector<fm::CoupledMode> coupled = Coupled(p, o).analysis->calcModes(0.0, kSpeed);
     std::vector<const fm::CoupledMode*> c;
@@ -194,8 +194,7 @@ TEST(CoupledModes, LightSoftRodGivesTheRotorAloneModes) {
 }
 
 TEST(CoupledModes, IndependentOfStepAndOfTheConstraintElimination) {
-  fm::QuickReturnOptions o;
-  o.rod = fm::RodDescription::paper(4);
+  fm::QuickReturnOptions o = fm::paper::quickReturnOptions(4);
   Coupled c(fm::GearedRotorParameters(), o);
   const double phi0 = 2.0;
   fm::ConstrainedLinearizationOptions coarse, fine;
@@ -238,8 +237,7 @@ TEST(CoupledModes, IndependentOfStepAndOfTheConstraintElimination) {
 }
 
 TEST(CoupledModes, ConservativeSystemAtRestHasImaginaryEigenvalues) {
-  fm::QuickReturnOptions o;
-  o.rod = fm::RodDescription::paper(4);
+  fm::QuickReturnOptions o = fm::paper::quickReturnOptions(4);
   fm::GearedRotorParameters p;
   p.bearingDamping.setZero();
   p.mesh.meshDamping = 0;
@@ -265,7 +263,7 @@ TEST(CoupledModes, SceneFileGivesTheSameModesAsTheAssembledModel) {
   const fm::scene::SceneModel scene(fm::scene::SceneDocument::load(FLEXMECH_EXAMPLE_SCENES_DIR "/paper_coupled.toml"));
   const std::vector<fm::CoupledMode> a = scene.getMechanismModes().calcModes(0.3, kSpeed);
   const std::vector<fm::CoupledMode> b =
-      Coupled(fm::GearedRotorParameters(), fm::QuickReturnOptions()).analysis->calcModes(0.3, kSpeed);
+      Coupled(fm::GearedRotorParameters(), fm::paper::quickReturnOptions()).analysis->calcModes(0.3, kSpeed);
   ASSERT_EQ(a.size(), b.size());
   for (size_t k = 0; k < 20; ++k) {
     EXPECT_NEAR(a[k].dampedFrequency / b[k].dampedFrequency, 1.0, 1e-8) << "mode " << k + 1;
@@ -290,7 +288,7 @@ TEST(CoupledModes, SceneFileGivesTheSameModesAsTheAssembledModel) {
 //    tip v of the paper's scenes is in plane (modal_trade.md).
 TEST(CoupledModes, ModalRodMatchesTheFullModelAtSeveralPinPositions) {
   for (bool scaled : {false, true}) {
-    fm::QuickReturnOptions o;
+    fm::QuickReturnOptions o = fm::paper::quickReturnOptions();
     o.rod.representation = fm::BeamRepresentation::Modal;
     o.rod.modal.modes = 6;
     if (!scaled) o.rod.modal.staticCorrectionFrequency = 1e9;  // no mass scaling

@@ -12,6 +12,7 @@
 #include "flexmech/element/ModalSolver.h"
 #include "flexmech/bodies/FlexibleRod.h"
 #include "flexmech/machines/QuickReturnMechanism.h"
+#include "paper/PaperQuickReturn.h"
 
 namespace fm = flexmech;
 
@@ -19,7 +20,7 @@ TEST(FlexibleRod, LinearizationMatchesElementLayer) {
   // Rod welded to Ground: the Simbody model's frequencies against BeamModel with the
   // same node inertia (RigidHalfElements), node 0 clamped; without and with torsion.
   for (bool torsion : {false, true}) {
-    fm::RodDescription d = fm::RodDescription::paper(4);
+    fm::RodDescription d = fm::paper::rodDescription(4);
     d.torsion = torsion;
     SimTK::MultibodySystem system;
     SimTK::SimbodyMatterSubsystem matter(system);
@@ -49,8 +50,7 @@ TEST(FlexibleRod, TorsionOptionLeavesPlanarSceneUnchanged) {
   // nodes) must give the same tip deflection as the 5-coordinate nodes.
   double v[2];
   for (int torsion = 0; torsion < 2; ++torsion) {
-    fm::QuickReturnOptions o;
-    o.rod = fm::RodDescription::paper(2);
+    fm::QuickReturnOptions o = fm::paper::quickReturnOptions(2);
     o.rod.torsion = torsion == 1;
     SimTK::MultibodySystem system;
     SimTK::SimbodyMatterSubsystem matter(system);
@@ -74,7 +74,7 @@ TEST(FlexibleRod, FullRevolutionsCarryNoSpuriousStrain) {
   // (K - w^2 m) u = w^2 m (x + c) of the axial model, nothing may change over two
   // revolutions; the transverse coordinates stay zero.
   const double omega = 60;
-  const fm::RodDescription d = fm::RodDescription::paper(6);
+  const fm::RodDescription d = fm::paper::rodDescription(6);
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter(system);
   SimTK::GeneralForceSubsystem forces(system);

@@ -16,6 +16,7 @@
 #include "flexmech/machines/QuickReturnMechanism.h"
 #include "flexmech/scene/SceneModel.h"
 #include "support/MechanismRig.h"
+#include "paper/PaperQuickReturn.h"
 
 namespace fm = flexmech;
 
@@ -67,9 +68,9 @@ using Uncoupled = flexmech::validation::UncoupledMechanismRig;
 
 TEST(MechanismReactions, RodMomentumBalanceUncoupled) {
   // l_c = 0.1 l_g: the rod swings +-6 deg and the joint pushes hard.
-  fm::QuickReturnOptions o;
+  fm::QuickReturnOptions o = fm::paper::quickReturnOptions();
   o.crankLength = 0.1 * o.pivotDistance;
-  o.rod = fm::RodDescription::paper(4);
+  o.rod = fm::paper::rodDescription(4);
   const Uncoupled u(o);
   expectBalance("uncoupled", checkBalance(u.system, u.state, *u.mech, 0.25 * 2 * M_PI / o.crankSpeed, 20), 10.0);
 }
@@ -89,9 +90,9 @@ TEST(MechanismReactions, PinForceMatchesRigidRodDynamics) {
   // frictionless joint pushes along y_F with s f = I_A theta'' (I_A = m L^2/3 + rho I_z L);
   // so F_A = m a_G - f y_F, computed here without Simbody. The stiff rod's small elastic
   // vibration rides on the measured force: least-squares gain and residual over half a revolution.
-  fm::QuickReturnOptions o;
+  fm::QuickReturnOptions o = fm::paper::quickReturnOptions();
   o.crankLength = 0.1 * o.pivotDistance;
-  o.rod = fm::RodDescription::paper(2);
+  o.rod = fm::paper::rodDescription(2);
   for (fm::BeamProperties& p : o.rod.elements)
     for (double* k : {&p.EA, &p.EIy, &p.EIz, &p.kGAy, &p.kGAz}) *k *= 100;
   const Uncoupled u(o);

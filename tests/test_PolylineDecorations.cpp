@@ -6,6 +6,7 @@
 
 #include "flexmech/bodies/FlexibleRod.h"
 #include "flexmech/run/PolylineDecorations.h"
+#include "paper/PaperQuickReturn.h"
 
 namespace fm = flexmech;
 
@@ -16,7 +17,7 @@ TEST(PolylineDecorations, MagnifiesDeflectionsOfNodeBodiesOnly) {
   // The rod hangs from a turned frame, so parent and Ground frames differ.
   const SimTK::Transform X_GA(SimTK::Rotation(0.7, SimTK::ZAxis) * SimTK::Rotation(0.3, SimTK::XAxis),
                               SimTK::Vec3(0.2, -0.1, 0.4));
-  fm::FlexibleRod rod(matter, forces, fm::RodDescription::paper(4), matter.Ground(), X_GA, fm::RodRoot::Weld);
+  fm::FlexibleRod rod(matter, forces, fm::paper::rodDescription(4), matter.Ground(), X_GA, fm::RodRoot::Weld);
   SimTK::MobilizedBody::Pin link(matter.Ground(), SimTK::Transform(SimTK::Vec3(1, 0, 0)),
                                  SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1))),
                                  SimTK::Transform());

@@ -1,6 +1,7 @@
 // The quick-return mechanism assembled from Crank, FlexibleRod and SlidingJoint
 // (uncoupled scene): rigid limit, rod modes with the crank held still, energy balance,
-// element convergence of the tip deflection, quasi-static limit.
+// element convergence of the tip deflection, quasi-static limit; options without a
+// machine refused.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -9,12 +10,17 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "flexmech/element/BeamModel.h"
+#include "flexmech/element/CrossSection.h"
+#include "flexmech/element/Material.h"
 #include "flexmech/element/ModalSolver.h"
 #include "flexmech/machines/QuickReturnMechanism.h"
 #include "flexmech_analytic/ExactBeam.h"
 #include "support/MechanismRig.h"
+#include "paper/PaperQuickReturn.h"
 
 namespace fm = flexmech;
 namespace an = flexmech::analytic;
@@ -24,7 +30,7 @@ namespace {
 using Scene = flexmech::validation::UncoupledMechanismRig;
 
 fm::RodDescription scaledPaperRod(int elements, double stiffnessScale) {
-  fm::RodDescription d = fm::RodDescription::paper(elements);
+  fm::RodDescription d = fm::paper::rodDescription(elements);
   for (fm::BeamProperties& p : d.elements) {
     p.EA *= stiffnessScale;
     p.EIy *= stiffnessScale;
@@ -38,7 +44,7 @@ fm::RodDescription scaledPaperRod(int elements, double stiffnessScale) {
 }  // namespace
 
 TEST(QuickReturnMechanism, RigidLimitFollowsExactKinematicsAndTimeRatio) {
-  fm::QuickReturnOptions o;
+  fm::QuickReturnOptions o = fm::paper::quickReturnOptions();
   o.crankLength = 0.1 * o.pivotDistance;
   o.rod = scaledPaperRod(2, 100);  // 100x stiffer: deflections 1 % of the real rod's
   Scene sc(o);
@@ -119,8 +125,7 @@ struct ClassifiedModes {
   double station = 0;
 };
 ClassifiedModes rodModes(int elements, bool rotational, bool nodeAtJoint) {
-  fm::QuickReturnOptions o;
-  o.rod = fm::RodDescription::paper(elements);
+  fm::QuickReturnOptions o = fm::paper::quickReturnOptions(elements);
   // Crank at phi0 = 0: the joint at x_r1 = sqrt(l_g^2 + l_c^2).
   const double x0 = std::hypot(o.pivotDistance, o.crankLength);
   if (nodeAtJoint) o.rod.stations = fm::BeamModel::calcMeshStations(1.0, elements, {x0});
@@ -153,7 +158,7 @@ ClassifiedModes rodModes(int elements, bool rotational, bool nodeAtJoint) {
 }  // namespace
 
 TEST(QuickReturnMechanism, RodModesWithCrankHeldStillMatchExactBeam) {
-  const fm::BeamProperties p = fm::RodDescription::paperRodProperties();
+  const fm::BeamProperties p = fm::paper::rodProperties();
   const an::UniformBeam beam{1.0, p.EIz, p.kGAy, p.rhoA, p.rhoIz};
   for (bool rotational : {true, false}) {
     // With Eq. (33) the joint clamps the rod (w = beta = 0): a node at the joint lets
@@ -196,9 +201,9 @@ TEST(QuickReturnMechanism, RodModesWithCrankHeldStillMatchExactBeam) {
 }
 
 TEST(QuickReturnMechanism, DriveWorkEqualsEnergyChange) {
-  fm::QuickReturnOptions o;
+  fm::QuickReturnOptions o = fm::paper::quickReturnOptions();
   o.crankLength = 0.1 * o.pivotDistance;
-  o.rod = fm::RodDescription::paper(4);
+  o.rod = fm::paper::rodDescription(4);
   Scene sc(o);
   const fm::MechanismEnergy e0 = sc.mech->calcEnergy(sc.state);
   double worst = 0, workMax = 0;
@@ -221,8 +226,7 @@ TEST(QuickReturnMechanism, TipDeflectionConvergesWithElements) {
   std::vector<std::vector<double>> v(5);
   double peak16 = 0;
   for (int m = 0; m < 5; ++m) {
-    fm::QuickReturnOptions o;
-    o.rod = fm::RodDescription::paper(meshes[m]);
+    fm::QuickReturnOptions o = fm::paper::quickReturnOptions(meshes[m]);
     Scene sc(o);
     sc.run(0.125 * 2 * M_PI / o.crankSpeed, 40, 1e-6,
            [&](const SimTK::State& s) { v[m].push_back(sc.mech->calcTipDeflection(s).v); });
@@ -243,13 +247,13 @@ TEST(QuickReturnMechanism, TipDeflectionConvergesWithElements) {
 TEST(QuickReturnMechanism, QuasiStaticLimitMatchesStaticInertiaLoading) {
   // Slow crank (10 rad/s), started where the rod's angular acceleration is zero
   // (phi0 = -pi/2) so that no free vibration is excited.
-  fm::QuickReturnOptions o;
+  fm::QuickReturnOptions o = fm::paper::quickReturnOptions();
   o.crankLength = 0.1 * o.pivotDistance;
   o.crankSpeed = 10;
   o.initialCrankAngle = -M_PI / 2;
-  o.rod = fm::RodDescription::paper(8);
+  o.rod = fm::paper::rodDescription(8);
   Scene sc(o);
-  const fm::BeamProperties p = fm::RodDescription::paperRodProperties();
+  const fm::BeamProperties p = fm::paper::rodProperties();
   double worst = 0, peak = 0;
   int compared = 0;
   sc.run(0.25 * 2 * M_PI / o.crankSpeed, 4, 1e-8, [&](const SimTK::State& s) {
@@ -284,8 +288,7 @@ TEST(QuickReturnMechanism, QuasiStaticLimitMatchesStaticInertiaLoading) {
 TEST(QuickReturnMechanism, WeldedCrankOnDrivenBodyReproducesUncoupledScene) {
   // The coupled constructor (crank welded to a body) with that body on a Pin driven at
   // the same constant speed must reproduce the uncoupled scene.
-  fm::QuickReturnOptions o;
-  o.rod = fm::RodDescription::paper(2);
+  fm::QuickReturnOptions o = fm::paper::quickReturnOptions(2);
   o.crankLength = 0.1 * o.pivotDistance;
   const double tEnd = 0.004;
   Scene reference(o);
@@ -322,4 +325,75 @@ TEST(QuickReturnMechanism, WeldedCrankOnDrivenBodyReproducesUncoupledScene) {
   }
   EXPECT_GT(peak, 1e-5);
   EXPECT_LT(worst, 1e-4 * peak);
+}
+
+// The library has no default mechanism: options that leave out the machine's data
+// are refused by every constructor, naming the first missing field; the same
+// options with a machine of one's own (not the paper's) build, and start on the
+// triangle's closed form.
+TEST(QuickReturnMechanism, OptionsWithoutAMachineAreRefusedNamingTheField) {
+  const fm::BeamProperties steel =
+      fm::BeamProperties::from(fm::Material::fromModuli(207e9, 79.5e9, 7800), fm::CrossSection::solidCircle(0.01, 0.3));
+  auto refusal = [](const fm::QuickReturnOptions& o, bool welded = false) -> std::string {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter(system);
+    SimTK::GeneralForceSubsystem forces(system);
+    try {
+      if (welded)
+        fm::QuickReturnMechanism mechanism(matter, forces, matter.Ground(), SimTK::Transform(), o);
+      else
+        fm::QuickReturnMechanism mechanism(matter, forces, o);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  auto says = [](const std::string& message, const std::string& part) {
+    return message.find(part) != std::string::npos;
+  };
+  fm::QuickReturnOptions o;
+  for (bool welded : {false, true}) {
+    const std::string m = refusal(o, welded);
+    EXPECT_TRUE(says(m, "QuickReturnOptions: pivotDistance") && says(m, "is not set")) << m;
+  }
+  o.pivotDistance = 0.3;
+  EXPECT_TRUE(says(refusal(o), "crankLength (l_c, the crank's length) is not set")) << refusal(o);
+  o.crankLength = 0.03;
+  EXPECT_TRUE(says(refusal(o), "crankMass (m_c, the crank's mass) is not set")) << refusal(o);
+  o.crankMass = -0.1;
+  EXPECT_TRUE(says(refusal(o), "crankMass (m_c, the crank's mass) must be positive and finite (got -0.1 kg)"))
+      << refusal(o);
+  o.crankMass = 0.1;
+  EXPECT_TRUE(says(refusal(o), "rod is not set (no stations)")) << refusal(o);
+  o.rod = fm::RodDescription::uniform(0.32, 4, steel, "short rod");
+  EXPECT_TRUE(says(refusal(o),
+                   "the joint must stay on the rod: l_g + l_c = 0.33 m is not below the length 0.32 m of "
+                   "rod 'short rod'"))
+      << refusal(o);
+  o.rod = fm::RodDescription::uniform(0.5, 4, steel, "steel rod");
+  o.crankLength = 0.3;
+  EXPECT_TRUE(says(refusal(o), "must be shorter than the pivot distance")) << refusal(o);
+  o.crankLength = 0.03;
+  o.crankSpeed = std::nan("");
+  EXPECT_TRUE(says(refusal(o), "crankSpeed and initialCrankAngle must be finite")) << refusal(o);
+  o.crankSpeed = 20;
+  o.rod.stations[2] = o.rod.stations[1];  // the rod's own check, reached through the options
+  EXPECT_TRUE(says(refusal(o), "rod 'steel rod': stations must increase")) << refusal(o);
+  o.rod = fm::RodDescription::uniform(0.5, 4, steel, "steel rod");
+  EXPECT_NO_THROW(fm::paper::quickReturnOptions().validate());
+
+  // A machine of one's own builds. Its start is the triangle O-J-A: J = l_c (cos, sin)
+  // of the crank angle in (Y, Z), A = (0, l_g), the rod's x axis (sin theta, -cos theta)
+  // along J - A, and the rate is dtheta/dphi0 times the crank speed.
+  o.initialCrankAngle = 0.7;
+  EXPECT_EQ(refusal(o), "accepted");
+  Scene sc(o, SimTK::Stage::Position);
+  auto theta = [&](double p0) {
+    return std::atan2(o.crankLength * std::cos(p0), o.pivotDistance - o.crankLength * std::sin(p0));
+  };
+  const double h = 1e-6;
+  const double rate = (theta(0.7 + h) - theta(0.7 - h)) / (2 * h) * o.crankSpeed;
+  EXPECT_NEAR(sc.mech->getRod().getRootAngle(sc.state), theta(0.7), 1e-12);
+  EXPECT_NEAR(sc.mech->getRod().getRootRate(sc.state), rate, 1e-8 * std::abs(rate));
+  EXPECT_LT(sc.mech->calcResidual(sc.state), 1e-12);
 }

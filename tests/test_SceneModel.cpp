@@ -13,6 +13,7 @@
 #include "paper/PaperGearedRotor.h"
 #include "flexmech/machines/QuickReturnMechanism.h"
 #include "flexmech/run/SimulationRunner.h"
+#include "paper/PaperQuickReturn.h"
 
 #include <complex>
 #include <iostream>
@@ -96,17 +97,17 @@ TEST(SceneModel, OverridesReachThePhysics) {
 
 TEST(SceneModel, UncoupledMechanismSceneMatchesTheCppBuild) {
   // The scene file against the same mechanism built directly in C++ (the paper's rod
-  // from RodDescription::paper): the same tip deflection at every output time, to
+  // from paper::rodDescription): the same tip deflection at every output time, to
   // rounding (the scene derives rhoA from density x area, the C++ build takes 7.15).
   const SceneModel scene(SceneDocument::load((kExamples / "paper_uncoupled.toml").string()));
   ASSERT_TRUE(scene.hasMechanism());
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter(system);
   SimTK::GeneralForceSubsystem forces(system);
-  QuickReturnOptions o;
+  QuickReturnOptions o = paper::quickReturnOptions();
   o.crankLength = 0.0059997;
   o.crankSpeed = -100;
-  o.rod = RodDescription::paper(6);
+  o.rod = paper::rodDescription(6);
   const QuickReturnMechanism mech(matter, forces, o);
   SimTK::State state = system.realizeTopology();
   mech.initialize(state);

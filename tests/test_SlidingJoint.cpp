@@ -17,6 +17,7 @@
 #include "flexmech/element/CrossSection.h"
 #include "flexmech/element/Material.h"
 #include "support/MechanismRig.h"
+#include "paper/PaperQuickReturn.h"
 
 namespace fm = flexmech;
 
@@ -28,9 +29,9 @@ struct Scene : flexmech::validation::UncoupledMechanismRig {
 };
 
 fm::QuickReturnOptions longCrank(int elements, double smoothing, double crankRatio = 0.1) {
-  fm::QuickReturnOptions o;
+  fm::QuickReturnOptions o = fm::paper::quickReturnOptions();
   o.crankLength = crankRatio * o.pivotDistance;
-  o.rod = fm::RodDescription::paper(elements);
+  o.rod = fm::paper::rodDescription(elements);
   // A node exactly at l_g: the joint crosses it twice per revolution.
   o.rod.stations = fm::BeamModel::calcMeshStations(1.0, elements, {o.pivotDistance});
   o.smoothing = smoothing;
@@ -311,8 +312,7 @@ TEST(SlidingJoint, StationSolveThatDoesNotConvergeIsAnError) {
   // failure keeping its rows: test_GeneralizedAlphaStepper,
   // StiffNodeRodRunsTenTimesAboveTheExplicitLimit, where RK4 above its stability
   // limit blows the rod up and the joint reports it.)
-  fm::QuickReturnOptions o;
-  o.rod = fm::RodDescription::paper(6);
+  fm::QuickReturnOptions o = fm::paper::quickReturnOptions(6);
   Scene sc(o);
   SimTK::State bad = sc.state;
   for (int n = 1; n < sc.mech->getRod().getNumNodes(); ++n)

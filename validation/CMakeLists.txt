@@ -7,9 +7,10 @@ add_library(flexmech_validation_support INTERFACE)
 target_include_directories(flexmech_validation_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexmech_validation_support INTERFACE flexmech flexmech_analytic)
 
-# The paper's geared rotor (its data, assembled from flexmech parts): not part of the
-# installed library; used by the tests, the geared_rotor_modes example and the studies.
-add_library(flexmech_paper STATIC paper/PaperGearedRotor.cpp)
+# The paper's machine (its data, assembled from flexmech parts): the geared rotor and
+# the quick-return mechanism's rod and geometry. Not part of the installed library;
+# used by the tests, the examples that reproduce the paper and the studies.
+add_library(flexmech_paper STATIC paper/PaperGearedRotor.cpp paper/PaperQuickReturn.cpp)
 target_include_directories(flexmech_paper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexmech_paper PUBLIC flexmech)
 target_compile_options(flexmech_paper PRIVATE -Wall -Wextra -Wpedantic)
@@ -62,6 +63,6 @@ endif()
 if(FLEXMECH_BUILD_VALIDATION AND benchmark_FOUND)
   # Cost of one evaluation and one step against element count (fit: work_precision/fit_bench.py).
   add_executable(bench_step bench/bench_step.cpp)
-  target_link_libraries(bench_step PRIVATE flexmech flexmech_scene benchmark::benchmark)
+  target_link_libraries(bench_step PRIVATE flexmech_paper flexmech_scene benchmark::benchmark)
   target_compile_definitions(bench_step PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()

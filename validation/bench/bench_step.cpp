@@ -10,9 +10,9 @@
 //          step is 5 evaluations plus the bookkeeping), including the
 //          interpolation-free return of stepTo
 //
-//   Rod    the paper's rod (RodDescription::paper(n): 1 m, 5 coordinates per
+//   Rod    the paper's rod (paper::rodDescription(n): 1 m, 5 coordinates per
 //          node, FunctionBased mobilizers) on a Pin to Ground, swinging at 100 rad/s
-//   Shaft  a steel shaft, 0.284 m, r = 18.5 mm, Paper5 nodes (FunctionBased),
+//   Shaft  a steel shaft, 0.284 m, r = 18.5 mm, lateral-torsion nodes (FunctionBased),
 //          bearings 1e6 N/m at both ends, spinning at 100 rad/s
 //   ModalRod, ModalShaft (issue 13)  the same rod and shaft as modal bodies
 //          (BeamRepresentation.h) on a 40-element basis, against the number of
@@ -30,6 +30,7 @@
 #include "flexmech/scene/SceneModel.h"
 #include "flexmech/forces/Bearing.h"
 #include "flexmech/bodies/FlexibleShaft.h"
+#include "paper/PaperQuickReturn.h"
 
 namespace {
 
@@ -44,7 +45,7 @@ struct Model {
 
 std::unique_ptr<Model> makeRod(int n) {
   auto m = std::make_unique<Model>();
-  m->rod = std::make_unique<flexmech::FlexibleRod>(m->matter, m->forces, flexmech::RodDescription::paper(n),
+  m->rod = std::make_unique<flexmech::FlexibleRod>(m->matter, m->forces, flexmech::paper::rodDescription(n),
                                                    m->matter.Ground(), SimTK::Transform());
   m->state = m->system.realizeTopology();
   m->rod->setRootRate(m->state, 100);
@@ -55,7 +56,7 @@ std::unique_ptr<Model> makeRod(int n) {
 
 std::unique_ptr<Model> makeModalRod(int modes) {
   auto m = std::make_unique<Model>();
-  flexmech::RodDescription d = flexmech::RodDescription::paper(6);
+  flexmech::RodDescription d = flexmech::paper::rodDescription(6);
   d.representation = flexmech::BeamRepresentation::Modal;
   d.modal.modes = modes;
   m->rod = std::make_unique<flexmech::FlexibleRod>(m->matter, m->forces, d, m->matter.Ground(), SimTK::Transform());

@@ -7,8 +7,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "flexmech/element/CrossSection.h"
-#include "flexmech/element/Material.h"
 #include "flexmech/element/ModalSolver.h"
 #include "flexmech/element/TimoshenkoElement.h"
 
@@ -85,16 +83,6 @@ RodDescription RodDescription::uniform(double length, int n, const BeamPropertie
   d.elements.assign(static_cast<size_t>(n), p);
   return d;
 }
-
-BeamProperties RodDescription::paperRodProperties() {
-  const double d = 0.05, A = d * d, I = 0.5208e-6;
-  const Material m = Material::fromModuli(70e9, 80e9, 7.15 / A, "rod (paper)");
-  // Torsion constant of a square, 0.1406 d^4 (not used: the rod carries no torsion).
-  const CrossSection c = CrossSection::general(A, I, I, 0.1406 * d * d * d * d, 0.886, "rod (paper)");
-  return BeamProperties::from(m, c, BeamTheory::Timoshenko);
-}
-
-RodDescription RodDescription::paper(int n) { return uniform(1.0, n, paperRodProperties(), "rod"); }
 
 void RodDescription::validate() const {
   const std::string w = "rod '" + name + "'";

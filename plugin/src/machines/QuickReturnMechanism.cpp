@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <sstream>
+#include <string>
 #include <stdexcept>
 
 namespace flexmech {
@@ -30,7 +31,56 @@ double kineticEnergy(const SimTK::MobilizedBody& b, const SimTK::State& s) {
   return 0.5 * mp.getMass() * v.normSqr() + 0.5 * (~w * (I * w));
 }
 
+// A required length or mass: unset (NaN, the default) or not positive and finite.
+void checkRequired(double value, const char* field, const char* what, const char* unit) {
+  const std::string w = std::string("QuickReturnOptions: ") + field + " (" + what + ")";
+  if (std::isnan(value))
+    throw std::invalid_argument(w + " is not set: the library has no default mechanism, give the machine's value [" +
+                                unit + "]");
+  if (!(value > 0 && std::isfinite(value))) {
+    std::ostringstream o;
+    o << w << " must be positive and finite (got " << value << " " << unit << ")";
+    throw std::invalid_argument(o.str());
+  }
+}
+
+// Checked before any member is built from the options (the geometry, the crank).
+const QuickReturnOptions& checked(const QuickReturnOptions& o) {
+  o.validate();
+  return o;
+}
+
 }  // namespace
+
+void QuickReturnOptions::validate() const {
+  checkRequired(pivotDistance, "pivotDistance", "l_g, from the crank centre O to the rod's pivot A", "m");
+  checkRequired(crankLength, "crankLength", "l_c, the crank's length", "m");
+  checkRequired(crankMass, "crankMass", "m_c, the crank's mass", "kg");
+  if (!(crankLength < pivotDistance)) {
+    std::ostringstream o;
+    o << "QuickReturnOptions: crankLength l_c = " << crankLength
+      << " m must be shorter than the pivot distance l_g = " << pivotDistance
+      << " m (else the rod turns full revolutions: no quick return)";
+    throw std::invalid_argument(o.str());
+  }
+  if (rod.stations.empty())
+    throw std::invalid_argument(
+        "QuickReturnOptions: rod is not set (no stations): give the rod's stations from the pivot A (0) to its tip "
+        "and one element's properties per span, e.g. RodDescription::uniform(length, elements, properties)");
+  rod.validate();
+  if (!(pivotDistance + crankLength < rod.getLength())) {
+    std::ostringstream o;
+    o << "QuickReturnOptions: the joint must stay on the rod: l_g + l_c = " << pivotDistance + crankLength
+      << " m is not below the length " << rod.getLength() << " m of rod '" << rod.name << "'";
+    throw std::invalid_argument(o.str());
+  }
+  if (!std::isfinite(crankSpeed) || !std::isfinite(initialCrankAngle)) {
+    std::ostringstream o;
+    o << "QuickReturnOptions: crankSpeed and initialCrankAngle must be finite (got " << crankSpeed << " rad/s, "
+      << initialCrankAngle << " rad)";
+    throw std::invalid_argument(o.str());
+  }
+}
 
 // ---------------------------------------------------------------- Crank
 SimTK::MassProperties Crank::calcMassProperties(double l, double m) {
@@ -97,7 +147,7 @@ double Crank::calcDrivePower(const SimTK::State& s) const {
 // ------------------------------------------------------ QuickReturnMechanism
 QuickReturnMechanism::QuickReturnMechanism(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
                                            const QuickReturnOptions& o, const SimTK::Transform& X_GO)
-    : options_(o), geometry_(o.pivotDistance, o.crankLength, o.formula), X_GO_(X_GO) {
+    : options_(checked(o)), geometry_(o.pivotDistance, o.crankLength, o.formula), X_GO_(X_GO) {
   crank_ = Crank::driven(matter, matter.Ground(), X_GO_ * SimTK::Transform(R_OCrank()), o.crankLength, o.crankMass,
                          o.crankSpeed);
   build(matter, forces);
@@ -106,7 +156,7 @@ QuickReturnMechanism::QuickReturnMechanism(SimTK::SimbodyMatterSubsystem& matter
 QuickReturnMechanism::QuickReturnMechanism(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
                                            const SimTK::MobilizedBody& parent, const SimTK::Transform& X_BC,
                                            const QuickReturnOptions& o, const SimTK::Transform& X_GO)
-    : options_(o), geometry_(o.pivotDistance, o.crankLength, o.formula), X_GO_(X_GO) {
+    : options_(checked(o)), geometry_(o.pivotDistance, o.crankLength, o.formula), X_GO_(X_GO) {
   crank_ = Crank::welded(matter, parent, X_BC, o.crankLength, o.crankMass);
   build(matter, forces);
 }
@@ -114,7 +164,7 @@ QuickReturnMechanism::QuickReturnMechanism(SimTK::SimbodyMatterSubsystem& matter
 QuickReturnMechanism::QuickReturnMechanism(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
                                            const FlexibleShaft& shaft, int node, const SimTK::Rotation& R_BC,
                                            const QuickReturnOptions& o, const SimTK::Transform& X_GO)
-    : options_(o), geometry_(o.pivotDistance, o.crankLength, o.formula), X_GO_(X_GO) {
+    : options_(checked(o)), geometry_(o.pivotDistance, o.crankLength, o.formula), X_GO_(X_GO) {
   if (!shaft.isModal())
     throw std::invalid_argument(
         "QuickReturnMechanism: the station constructor is for a modal shaft; weld the crank "
@@ -126,11 +176,7 @@ QuickReturnMechanism::QuickReturnMechanism(SimTK::SimbodyMatterSubsystem& matter
 
 void QuickReturnMechanism::build(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
                                  const FlexibleShaft* shaft, int node, const SimTK::Rotation& R_BC) {
-  const double L = options_.rod.getLength();
-  if (!(options_.pivotDistance + options_.crankLength < L))
-    throw std::invalid_argument("QuickReturnMechanism: the joint must stay on the rod: l_g + l_c = " +
-                                std::to_string(options_.pivotDistance + options_.crankLength) +
-                                " m is not below the rod length " + std::to_string(L) + " m");
+  // options_ were validated by the constructor (QuickReturnOptions::validate).
   const SimTK::Transform X_GA = X_GO_ * SimTK::Transform(R_ORod(), SimTK::Vec3(0, 0, options_.pivotDistance));
   // A modal rod's in-plane basis is supported where the joint sits on average.
   if (options_.rod.representation == BeamRepresentation::Modal && options_.rod.modalSupportStation == 0)

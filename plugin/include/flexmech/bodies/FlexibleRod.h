@@ -113,10 +113,6 @@ struct RodDescription {
 
   static RodDescription uniform(double length, int numElements, const BeamProperties& properties,
                                 std::string name = "rod");
-  /// The paper's rod: L = 1 m, E = 70 GPa, G = 80 GPa, K' = 0.886,
-  /// I = 0.5208e-6 m^4, rhoA = 7.15 kg/m (square d = 0.05 m), numElements equal elements.
-  static BeamProperties paperRodProperties();
-  static RodDescription paper(int numElements);
   int getNumNodes() const { return static_cast<int>(stations.size()); }
   double getLength() const { return stations.back(); }
   /// Throws std::invalid_argument naming the rod and the offending value.

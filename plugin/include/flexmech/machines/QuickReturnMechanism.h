@@ -32,6 +32,7 @@ Probes
  - Energy: kinetic of the mechanism's bodies, rod strain energy, drive work
    (integrated drive power, uncoupled), dissipation (integrated damping power).
 */
+#include <limits>
 #include <memory>
 
 #include "flexmech/SimbodyHeaders.h"
@@ -45,16 +46,27 @@ Probes
 
 namespace flexmech {
 
+/// The machine's data and the model's choices. There is no default machine: the
+/// geometry (pivotDistance, crankLength), the crank's mass and the rod describe a
+/// particular mechanism, so they start unset (NaN, no rod stations) and validate()
+/// (called by every constructor) refuses options that leave one of them out,
+/// naming it. The model's choices have neutral defaults: the exact triangle for
+/// the rod angle, the rotational condition on, a crank at rest and at angle 0.
 struct QuickReturnOptions {
-  double pivotDistance = 0.59997;                         ///< l_g [m]
-  double crankLength = 0.01 * 0.59997;                    ///< l_c [m] (0.01 l_g; Fig. 10 also 0.1 l_g)
-  double crankMass = 0.0429;                              ///< m_c [kg]
+  static constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
+  double pivotDistance = kUnset;                          ///< l_g [m], required
+  double crankLength = kUnset;                            ///< l_c [m], required, below l_g
+  double crankMass = kUnset;                              ///< m_c [kg], required
+  RodDescription rod;                                     ///< required: stations from A to beyond l_g + l_c
   RodAngleFormula formula = RodAngleFormula::LawOfSines;  ///< for the paper frame and the start
-  RodDescription rod = RodDescription::paper(6);
-  bool rotationalCondition = true;  ///< Eq. (33)
-  double smoothing = 0.25;          ///< SlidingJoint.h
-  double crankSpeed = 100;          ///< [rad/s]: driven speed (uncoupled), start rate
-  double initialCrankAngle = 0;     ///< [rad] (uncoupled start)
+  bool rotationalCondition = true;                        ///< Eq. (33): the rod's slope follows the crank's tilt
+  double smoothing = 0.25;                                ///< SlidingJoint.h
+  double crankSpeed = 0;                                  ///< [rad/s]: driven speed (uncoupled), start rate
+  double initialCrankAngle = 0;                           ///< [rad] (uncoupled start)
+
+  /// Throws std::invalid_argument naming the first field that is unset or out of
+  /// range (and the rod's own problems, RodDescription::validate).
+  void validate() const;
 };
 
 struct TipDeflection {

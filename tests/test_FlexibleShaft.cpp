@@ -64,19 +64,19 @@ Eigen::MatrixXd reorder(const flexmech::SystemMatrices& s, const Eigen::MatrixXd
 TEST(FlexibleShaft, NodeKinematicsFollowThePapersRotationSequence) {
   struct Case {
     NodeCoordinates c;
-    flexmech::Paper5Mobilizer m;
+    flexmech::LateralTorsionMobilizer m;
   };
-  const Case cases[] = {{NodeCoordinates::Full6, flexmech::Paper5Mobilizer::FunctionBased},
-                        {NodeCoordinates::Paper5, flexmech::Paper5Mobilizer::FunctionBased},
-                        {NodeCoordinates::Paper5, flexmech::Paper5Mobilizer::BushingWithLockedAxial},
-                        {NodeCoordinates::LateralOnly, flexmech::Paper5Mobilizer::FunctionBased},
-                        {NodeCoordinates::TorsionOnly, flexmech::Paper5Mobilizer::FunctionBased},
-                        {NodeCoordinates::Pinned, flexmech::Paper5Mobilizer::FunctionBased}};
+  const Case cases[] = {{NodeCoordinates::Full6, flexmech::LateralTorsionMobilizer::FunctionBased},
+                        {NodeCoordinates::LateralTorsion, flexmech::LateralTorsionMobilizer::FunctionBased},
+                        {NodeCoordinates::LateralTorsion, flexmech::LateralTorsionMobilizer::BushingWithLockedAxial},
+                        {NodeCoordinates::LateralOnly, flexmech::LateralTorsionMobilizer::FunctionBased},
+                        {NodeCoordinates::TorsionOnly, flexmech::LateralTorsionMobilizer::FunctionBased},
+                        {NodeCoordinates::Pinned, flexmech::LateralTorsionMobilizer::FunctionBased}};
   for (const Case& k : cases) {
     Rig rig;
     ShaftDescription d = ShaftDescription::uniform(0.4, 2, steel(0.02));
     d.coordinates = k.c;
-    d.paper5Mobilizer = k.m;
+    d.lateralTorsionMobilizer = k.m;
     const SimTK::Transform X_GS(SimTK::Rotation(0.3, SimTK::YAxis) * SimTK::Rotation(-0.2, SimTK::XAxis),
                                 SimTK::Vec3(0.1, 0.2, 0.3));
     FlexibleShaft shaft(rig.matter, rig.forces, d, X_GS);
@@ -106,14 +106,14 @@ TEST(FlexibleShaft, NodeKinematicsFollowThePapersRotationSequence) {
 // Linearized Simbody matrices equal BeamModel's (same lumping): M exactly, K
 // and C (with the spinning gyroscopic term) to finite-difference precision,
 // with cross-coupled anisotropic bearings and a disk; both linearization
-// routes; Paper5 and Full6 nodes; two lumpings. Damped modes agree too.
+// routes; LateralTorsion and Full6 nodes; two lumpings. Damped modes agree too.
 TEST(FlexibleShaft, LinearizationEqualsBeamModelWithSameLumping) {
   Eigen::Matrix2d Kb, Cb;
   Kb << 2e6, 3e5, -1e5, 1e6;
   Cb << 300, 20, 20, 100;
   const flexmech::RigidDisk disk{3.0, 0.02, 0.011};
   for (MassRepresentation rep : {MassRepresentation::RigidHalfElements, MassRepresentation::RowSum}) {
-    for (NodeCoordinates nc : {NodeCoordinates::Paper5, NodeCoordinates::Full6}) {
+    for (NodeCoordinates nc : {NodeCoordinates::LateralTorsion, NodeCoordinates::Full6}) {
       Rig rig;
       ShaftDescription d = ShaftDescription::uniform(0.6, 6, steel(0.02));
       d.mass = rep;

@@ -88,8 +88,8 @@ void expectSame(const std::array<bool, 6>& carried) {
 
 }  // namespace
 
-// The three subsets flexmech uses: the shaft's paper5 and lateral-only nodes and the rod's nodes.
-TEST(NodeMobilizer, ShaftPaper5EqualsFunctionBased) { expectSame({true, true, true, true, true, false}); }
+// The three subsets flexmech uses: the shaft's lateral-torsion and lateral-only nodes and the rod's nodes.
+TEST(NodeMobilizer, ShaftLateralTorsionEqualsFunctionBased) { expectSame({true, true, true, true, true, false}); }
 TEST(NodeMobilizer, ShaftLateralOnlyEqualsFunctionBased) { expectSame({true, true, false, true, true, false}); }
 TEST(NodeMobilizer, RodNodeEqualsFunctionBased) { expectSame({true, true, false, true, true, true}); }
 TEST(NodeMobilizer, AllSixEqualFunctionBased) { expectSame({true, true, true, true, true, true}); }

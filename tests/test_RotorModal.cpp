@@ -153,7 +153,7 @@ TEST(RotorModal, OverhungDiskMatchesElementLayerStateSpace) {
   flexmech::BeamModel beam = d.toBeamModel();
   beam.addBearing(0, 5e6 * Eigen::Matrix2d::Identity(), 200 * Eigen::Matrix2d::Identity());
   beam.addBearing(7, 5e6 * Eigen::Matrix2d::Identity(), 200 * Eigen::Matrix2d::Identity());
-  beam.setCarriedDofs(flexmech::carriedDofs(NodeCoordinates::Paper5));
+  beam.setCarriedDofs(flexmech::carriedDofs(NodeCoordinates::LateralTorsion));
   const auto ref = beam.assemble(d.mass);
   for (double spin : {1000.0, 3000.0}) {
     const auto simbody = oscillating(model.calcModes(spin));

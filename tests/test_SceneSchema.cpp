@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <optional>
 #include <iomanip>
@@ -536,4 +537,32 @@ TEST(SceneSchema, EveryDocumentedDefaultIsTheSimbodyReadersOwn) {
     }
   }
   EXPECT_GT(compared, 30);
+}
+
+TEST(SceneSchema, Paper5IsASynonymOfLateralTorsionInBothReaders) {
+  // The coupled scene names its shafts' coordinates "paper5"; with "lateral-torsion"
+  // instead it builds the same model, to the last bit, and the reference reads both.
+  std::ifstream in(kExamples + "/paper_coupled.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string old = text.str(), from = "coordinates = \"paper5\"", to = "coordinates = \"lateral-torsion\"";
+  std::string renamed = old;
+  int replaced = 0;
+  for (size_t at = renamed.find(from); at != std::string::npos; at = renamed.find(from, at + to.size()), ++replaced)
+    renamed.replace(at, from.size(), to);
+  ASSERT_EQ(replaced, 2) << "the scene's two shafts name their coordinates \"paper5\"";
+  const SceneDocument a = SceneDocument::parse(old, "paper5.toml");
+  const SceneDocument b = SceneDocument::parse(renamed, "lateral_torsion.toml");
+  const Built x = build(a), y = build(b);
+  EXPECT_EQ(x.probes, y.probes);
+  EXPECT_EQ(x.y, y.y);
+  EXPECT_EQ(x.ydot, y.ydot);
+  EXPECT_GT(x.y.size(), 100u);
+  EXPECT_NO_THROW(flexmech_reference::readReferenceScene(a));
+  EXPECT_NO_THROW(flexmech_reference::readReferenceScene(b));
+  // And the schema documents the synonym next to the new name.
+  const KeySpec* k = getSceneSchema().getVariants("shafts[]").front()->findKey("coordinates");
+  ASSERT_NE(k, nullptr);
+  EXPECT_EQ(k->defaultValue, "\"lateral-torsion\"");
+  EXPECT_NE(k->meaning.find("\"paper5\" (the paper's five) is a synonym of \"lateral-torsion\""), std::string::npos);
 }

@@ -356,7 +356,7 @@ void checkShaftsCanSpin(const SceneModel& model, double omega, const std::string
                        "shaft '" + model.getShaft(i).getName() +
                            "' has coordinates 'lateral' (no spin): its modes at " + formatNumber(omega) +
                            " rad/s would lack the gyroscopic "
-                           "terms; use 'paper5' or 'full6', or speed 0");
+                           "terms; use 'lateral-torsion' or 'full6', or speed 0");
 }
 
 void checkModesOptions(std::optional<double> speed, std::optional<double> crankAngleDeg) {
@@ -618,7 +618,7 @@ int campbellCommand(const Common& c, const std::string& spec, int count, const s
 
 std::vector<double> parseCampbellSpeeds(const std::string& spec) { return parseSpeeds(spec); }
 
-// `flexmech response` (issue 17): the steady-state unbalance response of the
+// `flexmech response`: the steady-state unbalance response of the
 // scene's [[unbalances]] over a speed range at one station, from the linearized
 // rotor (calcUnbalanceResponse, UnbalanceResponse.h).
 int responseCommand(const Common& c, const std::string& spec, const std::string& shaftName, double station) {

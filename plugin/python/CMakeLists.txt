@@ -1,4 +1,4 @@
-# The Python module (issue 18): the extension `_flexmech` (pybind11, Debian
+# The Python module: the extension `_flexmech` (pybind11, Debian
 # pybind11-dev) inside the pure-Python package `flexmech`, both put together in
 # the build tree at ${FLEXMECH_PYTHON_DIR}/flexmech so that
 #   PYTHONPATH=build/python python3 -c 'import flexmech'

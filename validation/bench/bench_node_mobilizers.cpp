@@ -8,8 +8,8 @@
 //
 // Measured (Debian Simbody 3.7, 2-core machine, 1000 repetitions, 13 Dec 2026):
 //   Full6 (Bushing, axial kept)          nu = 66  rhs  65 us  sim 3043 ms (7401 steps, 411 us/step)
-//   Paper5 FunctionBased                 nu = 55  rhs  88 us  sim 4829 ms (7537 steps, 641 us/step)
-//   Paper5 Bushing + ConstantCoordinate  nu = 66  rhs 210 us  sim 13168 ms (7406 steps, 1778 us/step)
+//   LateralTorsion FunctionBased         nu = 55  rhs  88 us  sim 4829 ms (7537 steps, 641 us/step)
+//   LateralTorsion Bushing + ConstantCoordinate nu = 66  rhs 210 us  sim 13168 ms (7406 steps, 1778 us/step)
 //   LateralOnly FunctionBased            nu = 44  rhs  72 us  sim 3837 ms (7495 steps, 512 us/step)
 //   TorsionOnly Pin                      nu = 11  rhs  17 us  sim  212 ms (1816 steps, 117 us/step)
 //   Pinned Gimbal                        nu = 33  rhs  25 us  sim  267 ms (1625 steps, 164 us/step)
@@ -28,7 +28,7 @@ namespace {
 struct Option {
   const char* name;
   flexmech::NodeCoordinates coordinates;
-  flexmech::Paper5Mobilizer paper5;
+  flexmech::LateralTorsionMobilizer mobilizer;
 };
 
 void run(const Option& o, int reps) {
@@ -39,7 +39,7 @@ void run(const Option& o, int reps) {
                                                     flexmech::CrossSection::solidCircle(0.0185, 0.3));
   flexmech::ShaftDescription d = flexmech::ShaftDescription::uniform(0.254, 10, props);
   d.coordinates = o.coordinates;
-  d.paper5Mobilizer = o.paper5;
+  d.lateralTorsionMobilizer = o.mobilizer;
   flexmech::FlexibleShaft shaft(matter, forces, d);
   const bool lateral = shaft.carries(0, flexmech::Uy);
   if (lateral) {
@@ -77,14 +77,17 @@ void run(const Option& o, int reps) {
 int main(int argc, char** argv) {
   const int reps = argc > 1 ? std::atoi(argv[1]) : 2000;
   const Option options[] = {
-      {"Full6 (Bushing, axial kept)", flexmech::NodeCoordinates::Full6, flexmech::Paper5Mobilizer::FunctionBased},
-      {"Paper5 Custom (default)", flexmech::NodeCoordinates::Paper5, flexmech::Paper5Mobilizer::Custom},
-      {"Paper5 FunctionBased", flexmech::NodeCoordinates::Paper5, flexmech::Paper5Mobilizer::FunctionBased},
-      {"Paper5 Bushing + ConstantCoordinate", flexmech::NodeCoordinates::Paper5,
-       flexmech::Paper5Mobilizer::BushingWithLockedAxial},
-      {"LateralOnly Custom", flexmech::NodeCoordinates::LateralOnly, flexmech::Paper5Mobilizer::FunctionBased},
-      {"TorsionOnly Pin", flexmech::NodeCoordinates::TorsionOnly, flexmech::Paper5Mobilizer::FunctionBased},
-      {"Pinned Gimbal", flexmech::NodeCoordinates::Pinned, flexmech::Paper5Mobilizer::FunctionBased},
+      {"Full6 (Bushing, axial kept)", flexmech::NodeCoordinates::Full6,
+       flexmech::LateralTorsionMobilizer::FunctionBased},
+      {"LateralTorsion Custom (default)", flexmech::NodeCoordinates::LateralTorsion,
+       flexmech::LateralTorsionMobilizer::Custom},
+      {"LateralTorsion FunctionBased", flexmech::NodeCoordinates::LateralTorsion,
+       flexmech::LateralTorsionMobilizer::FunctionBased},
+      {"LateralTorsion Bushing + ConstantCoordinate", flexmech::NodeCoordinates::LateralTorsion,
+       flexmech::LateralTorsionMobilizer::BushingWithLockedAxial},
+      {"LateralOnly Custom", flexmech::NodeCoordinates::LateralOnly, flexmech::LateralTorsionMobilizer::FunctionBased},
+      {"TorsionOnly Pin", flexmech::NodeCoordinates::TorsionOnly, flexmech::LateralTorsionMobilizer::FunctionBased},
+      {"Pinned Gimbal", flexmech::NodeCoordinates::Pinned, flexmech::LateralTorsionMobilizer::FunctionBased},
   };
   for (const Option& o : options) run(o, reps);
 }

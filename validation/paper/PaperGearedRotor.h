@@ -59,7 +59,7 @@ struct GearedRotorParameters {
   Drive::Kind drive = Drive::Kind::PrescribedSpeed;
   double driveTorque = 0;  ///< for Drive::Kind::ConstantTorque [N m]
   MassRepresentation mass = MassRepresentation::RigidHalfElements;
-  NodeCoordinates coordinates = NodeCoordinates::Paper5;
+  NodeCoordinates coordinates = NodeCoordinates::LateralTorsion;
 
   static GearMeshParameters defaultMesh();
 };

@@ -30,7 +30,7 @@ SimTK::Function* zero() { return detail::makeZeroFunction(); }
 
 const char* toString(NodeCoordinates c) {
   switch (c) {
-    case NodeCoordinates::Paper5: return "paper5";
+    case NodeCoordinates::LateralTorsion: return "lateral-torsion";
     case NodeCoordinates::Full6: return "full6";
     case NodeCoordinates::LateralOnly: return "lateral-only";
     case NodeCoordinates::TorsionOnly: return "torsion-only";
@@ -41,7 +41,7 @@ const char* toString(NodeCoordinates c) {
 
 std::vector<int> carriedDofs(NodeCoordinates c) {
   switch (c) {
-    case NodeCoordinates::Paper5: return {Uy, Uz, Rx, Ry, Rz};
+    case NodeCoordinates::LateralTorsion: return {Uy, Uz, Rx, Ry, Rz};
     case NodeCoordinates::Full6: return {Ux, Uy, Uz, Rx, Ry, Rz};
     case NodeCoordinates::LateralOnly: return {Uy, Uz, Ry, Rz};
     case NodeCoordinates::TorsionOnly: return {Rx};
@@ -120,7 +120,7 @@ void ShaftDescription::validate() const {
     modal.validate(where);
     if (!nodeCoordinates.empty() || coordinates == NodeCoordinates::Full6 || coordinates == NodeCoordinates::Pinned)
       throw std::invalid_argument(where +
-                                  ": a modal shaft carries paper5, lateral or torsion coordinates, the same "
+                                  ": a modal shaft carries lateral-torsion, lateral or torsion coordinates, the same "
                                   "at every node (got " +
                                   std::string(toString(coordinates)) +
                                   (nodeCoordinates.empty() ? "" : " with per-node overrides") + ")");
@@ -219,13 +219,13 @@ void FlexibleShaft::build(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralF
         set(Uy, 4, -1);
         set(Ux, 5, 1);
         break;
-      case NodeCoordinates::Paper5:
-        if (description_.paper5Mobilizer == Paper5Mobilizer::BushingWithLockedAxial) {
+      case NodeCoordinates::LateralTorsion:
+        if (description_.lateralTorsionMobilizer == LateralTorsionMobilizer::BushingWithLockedAxial) {
           SimTK::MobilizedBody::Bushing b(parent, X_PF, body, X_BM);
           SimTK::Constraint::ConstantCoordinate(b, SimTK::MobilizerQIndex(5), 0.0);
           locked_.push_back({b.getMobilizedBodyIndex(), 5, 1});
           link.body = b;
-        } else if (description_.paper5Mobilizer == Paper5Mobilizer::FunctionBased) {
+        } else if (description_.lateralTorsionMobilizer == LateralTorsionMobilizer::FunctionBased) {
           std::vector<const SimTK::Function*> f{identity(), identity(), identity(), identity(), identity(), zero()};
           std::vector<std::vector<int>> args{{0}, {1}, {2}, {3}, {4}, {}};
           link.body = SimTK::MobilizedBody::FunctionBased(parent, X_PF, body, X_BM, 5, f, args);

@@ -4,7 +4,7 @@
 //
 // Bushing kinematics (Simbody's MobilizedBody::Bushing, body-fixed X-Y-Z):
 //     R_FM = Rx(a0) Ry(a1) Rz(a2),    p_FM = (t0, t1, t2) in F,   qdot = u.
-// A node carries a subset of (a0 a1 a2 t0 t1 t2) (paper5: a0 a1 a2 t0 t1; the
+// A node carries a subset of (a0 a1 a2 t0 t1 t2) (lateral-torsion: a0 a1 a2 t0 t1; the
 // rod: a0 a1 t0 t1 t2; lateral-only: a0 a1 t0 t1); the others are zero. The
 // carried coordinates keep the Bushing's order, so q has the same meaning as
 // with the FunctionBased mobilizer this replaces (identity functions of the

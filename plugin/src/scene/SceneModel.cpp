@@ -394,11 +394,12 @@ void SceneModel::buildShafts(const SceneTable& root) {
       d.elements.push_back(
           withContext(sections.getTable(sn), "shape", [&] { return BeamProperties::from(material, cs, theory); }));
     }
-    const std::string coords = t.getChoice("coordinates", choicesOf("shafts[]", "coordinates"), "paper5");
-    d.coordinates = coords == "paper5"    ? NodeCoordinates::Paper5
-                    : coords == "full6"   ? NodeCoordinates::Full6
-                    : coords == "lateral" ? NodeCoordinates::LateralOnly
-                                          : NodeCoordinates::TorsionOnly;
+    const std::string coords = t.getChoice("coordinates", choicesOf("shafts[]", "coordinates"), "lateral-torsion");
+    // "paper5", the name the first scenes used, is a synonym (SceneSchema.cpp documents it).
+    d.coordinates = coords == "lateral-torsion" || coords == "paper5" ? NodeCoordinates::LateralTorsion
+                    : coords == "full6"                               ? NodeCoordinates::Full6
+                    : coords == "lateral"                             ? NodeCoordinates::LateralOnly
+                                                                      : NodeCoordinates::TorsionOnly;
     d.mass =
         massRepresentationFromString(t.getChoice("mass", choicesOf("shafts[]", "mass"), toString(kDefaultNodeMass)));
     readRepresentation(t, d.representation, d.modal);
@@ -550,7 +551,7 @@ void SceneModel::checkLateralShaftsDoNotSpin(const SceneTable& root) const {
     if (shafts_[i].shaft->getDescription().coordinates == NodeCoordinates::LateralOnly && spin != 0)
       throw tables[i].makeError("coordinates", "'lateral' carries no spin, so shaft '" + shafts_[i].name +
                                                    "' would have no gyroscopic terms at its " + format(spin) +
-                                                   " rad/s; use 'paper5' or 'full6' for a spinning shaft, or "
+                                                   " rad/s; use 'lateral-torsion' or 'full6' for a spinning shaft, or "
                                                    "drive.speed = 0");
   }
 }
@@ -784,7 +785,7 @@ void SceneModel::buildMechanism(const SceneTable& root) {
   }
 }
 
-// [[unbalances]] (issue 17): flexmech::Unbalance at a node that carries V, W and
+// [[unbalances]]: flexmech::Unbalance at a node that carries V, W and
 // the spin. Its force m e phi.^2 follows the node's own spin angle and rate, so it
 // holds at a steady speed (the phi.. term and the point mass's inertia are left
 // out, Unbalance.h).
@@ -798,19 +799,19 @@ void SceneModel::buildUnbalances(const SceneTable& root) {
     const FlexibleShaft& s = *shafts_[shaft].shaft;
     for (const int dof : {Uy, Uz, Rx})
       if (!s.carries(node, dof))
-        throw t.makeError("station", "node " + std::to_string(node) + " of shaft '" + shafts_[shaft].name +
-                                         "' does not carry " +
-                                         (dof == Uy   ? "V (uy)"
-                                          : dof == Uz ? "W (uz)"
-                                                      : "the spin (rx)") +
-                                         " (an unbalance needs V, W and the spin: coordinates 'paper5' or 'full6')");
+        throw t.makeError("station",
+                          "node " + std::to_string(node) + " of shaft '" + shafts_[shaft].name + "' does not carry " +
+                              (dof == Uy   ? "V (uy)"
+                               : dof == Uz ? "W (uz)"
+                                           : "the spin (rx)") +
+                              " (an unbalance needs V, W and the spin: coordinates 'lateral-torsion' or 'full6')");
     unbalances_.push_back(
         withContext(t, "station", [&] { return Unbalance(forces_, s, node, mass, eccentricity, phase); }));
     unbalanceLoads_.push_back({shaft, node, mass * eccentricity, phase});
   }
 }
 
-// [gravity] (issue 17): Simbody's Force::Gravity, which pulls on each body's own
+// [gravity]: Simbody's Force::Gravity, which pulls on each body's own
 // mass at its mass centre. Node bodies carry the beam's lumped mass (NodeMass.h),
 // so a node shaft or rod takes the lumped gravity load; a modal body's carriers
 // are unit-mass stand-ins (ModalCarriers.h), on which Force::Gravity would put a

@@ -195,8 +195,9 @@ std::vector<TableSpec> makeTables() {
       text("section", "required unless sections is given", "a section of [sections] for every element", "\"shaft\""),
       strings("sections", "see section", "one section name per element (instead of section)",
               "[\"shaft\", \"shaft\", \"shaft\", \"shaft\"]"),
-      choice("coordinates", {"paper5", "full6", "lateral", "torsion"}, "\"paper5\"",
-             "node coordinates: the paper's V W B Gamma and spin, all six, lateral only (no spin) or torsion only"),
+      choice("coordinates", {"lateral-torsion", "full6", "lateral", "torsion", "paper5"}, "\"lateral-torsion\"",
+             "node coordinates: V W B Gamma and the spin (no axial u), all six, lateral only (no spin) or torsion "
+             "only; \"paper5\" (the paper's five) is a synonym of \"lateral-torsion\""),
       choice("theory", {"timoshenko", "rayleigh", "euler-bernoulli"}, "\"timoshenko\"", "beam theory of the elements"),
       choice("mass", kNodeMass, "\"rigid-half-elements\"", "node inertia of the node bodies (NodeMass.h)"),
       numbers("origin", "m", magnitude(1e3), "placed by a gear pair (the first shaft: [0, 0, 0])",
@@ -242,15 +243,15 @@ std::vector<TableSpec> makeTables() {
              number("station", "m", any(), "required unless free", "a node of the shaft (carrying the spin)", "0.0"),
              number("speed", "rad/s", magnitude(1e6), "0", "the nominal speed (every type: the initial spin)", "100.0"),
              number("torque", "N m", any(), "required for constant-torque", "the constant torque", "1.0")}));
-  // Issue 17: unbalance and gravity (SceneModel::buildUnbalances, buildGravity).
+  // Unbalance and gravity (SceneModel::buildUnbalances, buildGravity).
   t.push_back(table(
       "unbalances[]",
       "A static unbalance at a shaft node (Unbalance.h): a point mass at an eccentricity from the axis, turning "
       "with the node's spin; its force on the node is m e phi.^2 along the mass's direction (the phi.. term and the "
       "mass's own inertia are left out: use it at a steady speed, with m small against the node's mass).",
       {text("shaft", "required", "the shaft's name", "\"driven\""),
-       number("station", "m", any(), "required", "a node of the shaft that carries V, W and the spin (paper5 or full6)",
-              "0.127"),
+       number("station", "m", any(), "required",
+              "a node of the shaft that carries V, W and the spin (lateral-torsion or full6)", "0.127"),
        number("mass", "kg", nonNegative(), "required", "the unbalance mass m", "0.001"),
        number("eccentricity", "m", nonNegative(), "required",
               "its distance e from the axis (m e: the unbalance [kg m])", "0.01"),

@@ -149,8 +149,13 @@ void readShaftsAndRotor(const SceneTable& root, const SceneTable& crank, Referen
   for (int k = 0; k < 2; ++k) {
     const ShaftData& s = data[k == 0 ? driving : driven];
     const SceneTable& t = s.table;
-    if (t.getChoice("coordinates", choicesOf("shafts[]", "coordinates"), "paper5") != "paper5")
-      throw t.makeError("coordinates", "must be \"paper5\" (the paper's V W B Gamma alpha per node): " + kWhy);
+    // "paper5" is the schema's synonym of "lateral-torsion".
+    if (const std::string c = t.getChoice("coordinates", choicesOf("shafts[]", "coordinates"), "lateral-torsion");
+        c != "lateral-torsion" && c != "paper5")
+      throw t.makeError("coordinates",
+                        "must be \"lateral-torsion\" (or its synonym \"paper5\": the paper's V W B Gamma alpha per "
+                        "node): " +
+                            kWhy);
     if (t.getChoice("theory", choicesOf("shafts[]", "theory"), "timoshenko") != "timoshenko")
       throw t.makeError("theory", "must be \"timoshenko\" (Eq. (5)): " + kWhy);
     requireNodes(t, "shafts[]");

@@ -33,25 +33,35 @@ NodeCoordinates choice uses the cheapest correct mobilizer we measured
 bearings; one realize(Acceleration) after a q change, and RK-Merson at
 accuracy 1e-6 over 5 ms; Debian Simbody 3.7, this machine):
 
-    kind        coordinates      mobilizer                         nu   rhs [us]  per step [us]
-    Full6       V W B Gamma phi u  MobilizedBody::Bushing            66     65       411
-    Paper5      V W B Gamma phi  FunctionBased, 5 coordinates      55     88       641
-      (alternative)              Bushing + ConstantCoordinate(u)   66    210      1778
-    LateralOnly V W B Gamma      FunctionBased, 4 coordinates      44     72       512
-    TorsionOnly phi              MobilizedBody::Pin about S_x      11     17       117
-    Pinned      B Gamma phi      MobilizedBody::Gimbal             33     25       164
+    kind           coordinates        mobilizer                         nu   rhs [us]  per step [us]
+    Full6          V W B Gamma phi u  MobilizedBody::Bushing            66     65       411
+    LateralTorsion V W B Gamma phi    FunctionBased, 5 coordinates      55     88       641
+      (alternative)                   Bushing + ConstantCoordinate(u)   66    210      1778
+    LateralOnly    V W B Gamma        FunctionBased, 4 coordinates      44     72       512
+    TorsionOnly    phi                MobilizedBody::Pin about S_x      11     17       117
+    Pinned         B Gamma phi        MobilizedBody::Gimbal             33     25       164
 
-Paper5 (the paper's five, the default) is a FunctionBased mobilizer with the
-Bushing's frames, signs and angle sequence minus u: 1.35x a Bushing per
-evaluation, 2.4x cheaper than locking the Bushing's u with a constraint (which
-also costs projections). Full6 is the cheapest per step but adds a free axial
-rigid mode unless something holds u; it is there for scenes that want axial
-motion. LateralOnly nodes do not rotate (non-rotating lateral analyses);
+(The rows were measured with the FunctionBased LateralTorsion mobilizer; the
+default Custom one, LateralTorsionMobilizer below, is cheaper still.)
+
+LateralTorsion, the default: the lateral motion (V, W, B, Gamma) and the spin
+with its torsion (phi), without the axial u. It is the usual node of rotor
+dynamics (the paper's five coordinates too): bending, gyroscopics and torsion
+couple through gears and bearings, while a shaft's axial modes lie far above
+its bending ones and spur gears on radial bearings put no axial load on it
+(a helical gear or a thrust bearing would: use Full6), so dropping u leaves
+out nothing that is excited and no free axial rigid mode to hold. It is a mobilizer
+with the Bushing's frames, signs and angle sequence minus u: the FunctionBased
+one costs 1.35x a Bushing per evaluation, 2.4x less than locking the Bushing's
+u with a constraint (which also costs projections). Full6 is the cheapest per
+step but adds a free axial rigid mode unless something holds u; it is there
+for scenes that want axial motion. LateralOnly nodes do not rotate (non-rotating lateral analyses);
 Pinned nodes are a simple support (no translation) that still spins.
 
 Inertia. Node body i carries the inertia of the elements next to it by the
-chosen MassRepresentation (NodeMass.h; default RigidHalfElements until the
-lead's measurements fix the default) plus the rigid disks and gears at the
+chosen MassRepresentation (NodeMass.h; default RigidHalfElements, the
+smallest first-mode error and the lowest highest frequency of the three node
+lumpings, kDefaultNodeMass) plus the rigid disks and gears at the
 node (mass, polar I_P about S_x, diametral I_D). Simbody's rigid-body dynamics
 of these spinning bodies gives the gyroscopic terms of Eqs. (3) and (4) by
 itself; no gyroscopic force is added.
@@ -131,17 +141,17 @@ getNodeBody throws for them.
 
 namespace flexmech {
 
-enum class NodeCoordinates { Paper5, Full6, LateralOnly, TorsionOnly, Pinned };
+enum class NodeCoordinates { LateralTorsion, Full6, LateralOnly, TorsionOnly, Pinned };
 const char* toString(NodeCoordinates coordinates);
 /// Element-layer dofs (Dofs.h) a node of this kind carries, in Dofs.h order.
 std::vector<int> carriedDofs(NodeCoordinates coordinates);
 
-/// How a Paper5 node removes the Bushing's axial coordinate: Custom (default) is
+/// How a LateralTorsion node removes the Bushing's axial coordinate: Custom (default) is
 /// the Bushing's kinematics without it, written out (bodies/NodeMobilizer.h in the
 /// sources); FunctionBased the same kinematics from Simbody's generic function-based
 /// mobilizer (about 1.5x dearer per node, kept for comparison); BushingWithLockedAxial
 /// a Bushing whose axial coordinate a constraint holds at zero (about 3x dearer).
-enum class Paper5Mobilizer { Custom, FunctionBased, BushingWithLockedAxial };
+enum class LateralTorsionMobilizer { Custom, FunctionBased, BushingWithLockedAxial };
 
 struct ShaftDisk {
   int node = 0;
@@ -150,14 +160,14 @@ struct ShaftDisk {
 
 /// Everything needed to build a shaft: data only, checked by validate().
 struct ShaftDescription {
-  std::string name = "shaft";                                    ///< used in error messages
-  std::vector<double> stations;                                  ///< node stations x_i along S_x [m], increasing
-  std::vector<BeamProperties> elements;                          ///< one per element (stations.size() - 1)
-  std::vector<ShaftDisk> disks;                                  ///< disks and gears at nodes
-  NodeCoordinates coordinates = NodeCoordinates::Paper5;         ///< every node's default
-  std::vector<std::pair<int, NodeCoordinates>> nodeCoordinates;  ///< per-node overrides
+  std::string name = "shaft";                                     ///< used in error messages
+  std::vector<double> stations;                                   ///< node stations x_i along S_x [m], increasing
+  std::vector<BeamProperties> elements;                           ///< one per element (stations.size() - 1)
+  std::vector<ShaftDisk> disks;                                   ///< disks and gears at nodes
+  NodeCoordinates coordinates = NodeCoordinates::LateralTorsion;  ///< every node's default
+  std::vector<std::pair<int, NodeCoordinates>> nodeCoordinates;   ///< per-node overrides
   MassRepresentation mass = MassRepresentation::RigidHalfElements;
-  Paper5Mobilizer paper5Mobilizer = Paper5Mobilizer::Custom;
+  LateralTorsionMobilizer lateralTorsionMobilizer = LateralTorsionMobilizer::Custom;
   BeamRepresentation representation = BeamRepresentation::Nodes;
   ModalOptions modal;                    ///< Modal only
   std::vector<int> modalInterfaceNodes;  ///< Modal: nodes where forces act (static corrections)
@@ -216,7 +226,7 @@ class FlexibleShaft : public FlexibleBeam {
   /// The node's mobility carrying `dof` and its sign (dof = sign * q).
   /// Throws std::invalid_argument if the node does not carry it.
   MobilityRef getMobility(int node, int dof) const;
-  /// Mobilities held by constraints (the axial coordinate of a Paper5 node
+  /// Mobilities held by constraints (the axial coordinate of a LateralTorsion node
   /// built as BushingWithLockedAxial): not free coordinates.
   std::vector<MobilityRef> getLockedMobilities() const;
 

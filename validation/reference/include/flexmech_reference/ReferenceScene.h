@@ -15,7 +15,7 @@ The reference is the paper's specific machine, so a scene must have its layout:
       (bearings at the 1st and 5th, the gear at the 3rd, the drive at the 1st),
       the driven one with 6 (bearings at the 1st and 5th, the gear at the 3rd,
       the crank at the 6th); both of one material and one solid-circle section,
-      coordinates "paper5", Timoshenko theory; two equal disks at the gears; four
+      coordinates "lateral-torsion" (or "paper5"), Timoshenko theory; two equal disks at the gears; four
       equal isotropic bearings (kyy = kzz, no cross terms, cyy = czz); one gear
       pair with centre_line_angle_deg = 0 and at most one transmission-error
       harmonic of order 1 and phase 0; drive "prescribed-speed" or "free";

@@ -45,12 +45,22 @@ if(FLEXMECH_BUILD_EXAMPLES)
                        LABELS "install;examples;no-sanitize" TIMEOUT 900)
 endif()
 
-# The element layer's promise, no Simbody, checked on the built library (issue 16).
+# The element layer's promise, no Simbody, checked on the built library.
 add_test(NAME ElementLayer.BuiltLibraryHasNoSimbody
          COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:flexmech_element>
                  "-DLINKS=$<JOIN:$<TARGET_PROPERTY:flexmech_element,INTERFACE_LINK_LIBRARIES>,|>"
                  -DNM=${CMAKE_NM} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_simbody.cmake)
 set_tests_properties(ElementLayer.BuiltLibraryHasNoSimbody PROPERTIES LABELS "element;install")
+# The library holds no data of the paper's machine (validation/paper/ does) and no
+# reference a user cannot follow (private notes, issue numbers): every file under plugin/,
+# and the rules themselves on a fixture whose lines say whether they must be flagged.
+add_test(NAME LibrarySources.HoldNoPaperDataOrPrivateReferences
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_library_sources.py ${PROJECT_SOURCE_DIR}/plugin)
+add_test(NAME LibrarySources.RulesFlagExactlyTheFixturesBadLines
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_library_sources.py --self-test
+                 ${CMAKE_CURRENT_SOURCE_DIR}/library_sources_fixture)
+set_tests_properties(LibrarySources.HoldNoPaperDataOrPrivateReferences LibrarySources.RulesFlagExactlyTheFixturesBadLines
+                     PROPERTIES LABELS "install;python;no-sanitize" TIMEOUT 60)
 
 flexmech_add_simbody_test(test_FlexibleShaft)
 flexmech_add_simbody_test(test_EnergyAccount flexmech_paper)

@@ -1,5 +1,5 @@
-// The paper's geared rotor-bearing system (section 2.1; data of NOTES.md with
-// E = 207 GPa) built from the flexmech Simbody parts, linearized about steady
+// The paper's geared rotor-bearing system (section 2.1; the data of its section 3,
+// validation/paper/PaperGearedRotor.h, with E = 207 GPa for the misprinted 20.7 GPa) built from the flexmech Simbody parts, linearized about steady
 // spin: its first ten natural frequencies at 100 rad/s, a Campbell diagram and
 // the critical speeds for 1x (unbalance) and 28x (tooth passing).
 //
@@ -8,7 +8,7 @@
 //
 // Drive: prescribed constant speed at station 1 (node 0 of the driving shaft),
 // the default for the paper's scenes (the paper does not say what holds the
-// speed; NOTES.md "Gaps"). --printed-modulus uses the misprinted E = 20.7 GPa.
+// speed: an assumption). --printed-modulus uses the misprinted E = 20.7 GPa.
 //
 // Two sets of frequencies are written, because the paper's bearings are
 // overdamped for the rigid-shaft modes (c = 3000 N s/m against k = 1e6 N/m

@@ -7,7 +7,7 @@
 // The paper's rod (L = 1 m, E = 70 GPa, G = 80 GPa, K' = 0.886, I = 0.5208e-6 m^4,
 // rhoA = 7.15 kg/m) with the crank held still at the pivot distance l_g = 0.59997 m:
 // in-plane it is pinned at A, simply supported at the joint and free at B.
-// Assumption (NOTES.md: the split is not given): elements are shared between the two
+// Assumption (the paper does not give the split): elements are shared between the two
 // regions in proportion to their lengths, with a node on the joint.
 //
 // Writes OUTDIR/frequencies.csv, OUTDIR/shapes.csv and OUTDIR/record.json.

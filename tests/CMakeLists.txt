@@ -46,12 +46,22 @@ if(FLEXMECH_BUILD_EXAMPLES)
                        LABELS "install;examples;no-sanitize" TIMEOUT 900)
 endif()
 
-# The element layer's promise, no Simbody, checked on the built library (issue 16).
+# The element layer's promise, no Simbody, checked on the built library.
 add_test(NAME ElementLayer.BuiltLibraryHasNoSimbody
          COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:flexmech_element>
                  "-DLINKS=$<JOIN:$<TARGET_PROPERTY:flexmech_element,INTERFACE_LINK_LIBRARIES>,|>"
                  -DNM=${CMAKE_NM} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_simbody.cmake)
 set_tests_properties(ElementLayer.BuiltLibraryHasNoSimbody PROPERTIES LABELS "element;install")
+# The library holds no data of the paper's machine (validation/paper/ does) and no
+# reference a user cannot follow (private notes, issue numbers): every file under plugin/,
+# and the rules themselves on a fixture whose lines say whether they must be flagged.
+add_test(NAME LibrarySources.HoldNoPaperDataOrPrivateReferences
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_library_sources.py ${PROJECT_SOURCE_DIR}/plugin)
+add_test(NAME LibrarySources.RulesFlagExactlyTheFixturesBadLines
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_library_sources.py --self-test
+                 ${CMAKE_CURRENT_SOURCE_DIR}/library_sources_fixture)
+set_tests_properties(LibrarySources.HoldNoPaperDataOrPrivateReferences LibrarySources.RulesFlagExactlyTheFixturesBadLines
+                     PROPERTIES LABELS "install;python;no-sanitize" TIMEOUT 60)
 
 flexmech_add_simbody_test(test_FlexibleShaft)
 flexmech_add_simbody_test(test_EnergyAccount flexmech_paper)
@@ -72,8 +82,8 @@ flexmech_add_test(test_GeneralizedAlphaStepper flexmech_scene)
 target_compile_definitions(test_GeneralizedAlphaStepper PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 flexmech_add_test(test_QuickReturnGeometry)
 flexmech_add_test(test_RodCenterline)
-flexmech_add_simbody_test(test_FlexibleRod)
-flexmech_add_simbody_test(test_SlidingJoint flexmech_validation_support)
+flexmech_add_simbody_test(test_FlexibleRod flexmech_paper)
+flexmech_add_simbody_test(test_SlidingJoint flexmech_validation_support flexmech_paper)
 flexmech_add_test(test_ReferenceFormulation flexmech_reference)
 flexmech_add_test(test_SceneModel flexmech_scene flexmech_paper)
 # Issue 17 analyses: statics, frequency response, log decrement and stability.
@@ -120,14 +130,14 @@ add_test(NAME FlexmechCli.FaultsKeepRowsAndRecords
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_flexmech_faults.py
                  $<TARGET_FILE:flexmech_cli> ${PROJECT_SOURCE_DIR}/examples/scenes)
 set_tests_properties(FlexmechCli.FaultsKeepRowsAndRecords PROPERTIES LABELS "python;cli" TIMEOUT 300)
-flexmech_add_simbody_test(test_QuickReturnMechanism flexmech_analytic flexmech_validation_support)
+flexmech_add_simbody_test(test_QuickReturnMechanism flexmech_analytic flexmech_validation_support flexmech_paper)
 
 # Sweeps on local cores and under mpirun (2 ranks), resume and failed points.
 add_test(NAME FlexmechSweep.LocalMpiResumeAndFailures
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_flexmech_sweep.py
                  $<TARGET_FILE:flexmech_cli> ${PROJECT_SOURCE_DIR}/examples/scenes)
 set_tests_properties(FlexmechSweep.LocalMpiResumeAndFailures PROPERTIES LABELS "python;cli;mpi;no-sanitize" TIMEOUT 600)
-flexmech_add_simbody_test(test_PolylineDecorations flexmech_scene)
+flexmech_add_simbody_test(test_PolylineDecorations flexmech_scene flexmech_paper)
 target_compile_definitions(test_PolylineDecorations PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 
 # run --visualize without a display, with a broken one, and on Xvfb.
@@ -177,7 +187,7 @@ if(FLEXMECH_BUILD_VALIDATION)
   set_tests_properties(ReferenceComparison.RefinementStudyReduced PROPERTIES LABELS "study;no-sanitize" TIMEOUT 300)
 endif()
 # Rod momentum balance against the reactions at A and at the joint.
-flexmech_add_simbody_test(test_MechanismReactions flexmech_scene flexmech_validation_support)
+flexmech_add_simbody_test(test_MechanismReactions flexmech_scene flexmech_validation_support flexmech_paper)
 target_compile_definitions(test_MechanismReactions PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 # Reduced coupled convergence study (validation/mechanism_convergence.cpp): numerical, not
 # a memory check, so the sanitizer pass skips it.

@@ -1,4 +1,4 @@
-// `flexmech static` and `flexmech response --force` (issue 17): the static
+// `flexmech static` and `flexmech response --force`: the static
 // deflection with its bearing reactions (StaticAnalysis.h) and frequency
 // response functions of the linearized rotor (FrequencyResponse.h).
 #include "SceneAnalyses.h"  // first: Simbody's headers under flexmech's NDEBUG rule

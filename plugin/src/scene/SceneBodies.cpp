@@ -1,5 +1,5 @@
 // Rigid bodies, loop constraints, couplings, housing poses and body probes of a
-// scene (issue 17; SceneModel.h states the format's rules, SceneSchema.cpp its keys).
+// scene (SceneModel.h states the format's rules, SceneSchema.cpp its keys).
 //
 // Modelling choices made here:
 // - A body's joint is its mobilizer: the bodies form a tree in file order, each
@@ -216,7 +216,7 @@ void SceneModel::buildBodies(const SceneTable& root) {
     if (joint == "universal") entry.body = SimTK::MobilizedBody::Universal(*parent, X_PF, info, X_BM);
     if (joint == "bushing") {
       // x-y-z body-fixed angles: singular at a middle angle of 90 deg; a bushing
-      // stays near its zero (simbody-pitfalls.md).
+      // stays near its zero, so the singular pose is far from any motion it allows.
       entry.body = SimTK::MobilizedBody::Bushing(*parent, X_PF, info, X_BM);
       const SimTK::Vec3 kr = getNonNegativeVec3(t, "rotational_stiffness", true),
                         kt = getNonNegativeVec3(t, "translational_stiffness", true);

@@ -1,5 +1,5 @@
 // Several drives and loads on shaft stations, and the integrated-work probes
-// (issue 17): [[drives]], [[loads]] and probes of kind "work". The back-compatible
+// ([[drives]], [[loads]] and probes of kind "work"). The back-compatible
 // [drive] table stays in SceneModel.cpp (buildDrive); it is drive 0 when it is not
 // free, and the [[drives]] follow it.
 //

@@ -258,7 +258,7 @@ std::vector<TableSpec> makeTables() {
              number("station", "m", any(), "required unless free", "a node of the shaft (carrying the spin)", "0.0"),
              number("speed", "rad/s", magnitude(1e6), "0", "the nominal speed (every type: the initial spin)", "100.0"),
              number("torque", "N m", any(), "required for constant-torque", "the constant torque", "1.0")}));
-  // Issue 17: several drives and loads (SceneLoads.cpp), one variant per type.
+  // Several drives and loads (SceneLoads.cpp), one variant per type.
   auto driveType = [](const std::string& type) {
     KeySpec s = choice("type", {"prescribed-speed", "constant-torque", "torque-speed"}, "required",
                        "what holds or drives the spin (selects the other keys)");
@@ -334,7 +334,7 @@ std::vector<TableSpec> makeTables() {
             "modal shaft or rod: their carrier bodies are unit-mass stand-ins, not the body's mass (ModalCarriers.h).",
             {numbers("g", "m/s^2", any(), "required", "[gx, gy, gz] in Ground (the shafts' axis is Ground x)",
                      "[0.0, -9.81, 0.0]")}));
-  // Issue 17: constant point loads (SceneStaticLoads.cpp, StaticAnalysis.h).
+  // Constant point loads (SceneStaticLoads.cpp, StaticAnalysis.h).
   t.push_back(table(
       "static_loads[]",
       "A constant point load at a shaft node, fixed in Ground (Simbody's Force::ConstantForce and ConstantTorque on "
@@ -345,7 +345,7 @@ std::vector<TableSpec> makeTables() {
        numbers("force", "N", any(), "[0, 0, 0]", "[Fx, Fy, Fz] in Ground (the shafts' axis is Ground x)",
                "[0.0, -1000.0, 0.0]"),
        numbers("moment", "N m", any(), "[0, 0, 0]", "[Mx, My, Mz] in Ground", "[0.0, 0.0, 0.0]")}));
-  // Issue 17: rigid bodies, loops and couplings (SceneBodies.cpp).
+  // Rigid bodies, loops and couplings (SceneBodies.cpp).
   const std::vector<std::string> joints{"weld", "pin", "slider", "ball", "universal", "bushing"};
   auto bodyKeys = [&](const std::string& joint) {
     KeySpec j = choice("joint", joints, "required", "the joint to the parent (selects the other keys)");
@@ -515,8 +515,8 @@ std::vector<TableSpec> makeTables() {
                             "[[static_loads]] at rest (StaticAnalysis.h), then spin as usual (rotor scenes without "
                             "a mechanism)")}));
   auto kind = [](const std::string& k) {
-    KeySpec s = choice("kind", {"node", "energy", "drive", "mesh", "tip", "joint", "work", "body", "reaction"}, "required",
-                       "what the probe measures (selects the other keys)");
+    KeySpec s = choice("kind", {"node", "energy", "drive", "mesh", "tip", "joint", "work", "body", "reaction"},
+                       "required", "what the probe measures (selects the other keys)");
     s.example = "\"" + k + "\"";
     return s;
   };

@@ -1,4 +1,4 @@
-// [[static_loads]] and [run] initial_deflection (issue 17): constant point loads
+// [[static_loads]] and [run] initial_deflection: constant point loads
 // at shaft nodes, and a time run that starts from the static deflection.
 // Kept apart from SceneModel.cpp; SceneModel calls buildStaticLoads after
 // buildGravity and applyInitialDeflection from makeInitialState.

@@ -1,6 +1,6 @@
 #pragma once
 /** @file
-Frequency response functions of the linearized rotor (issue 17, `flexmech
+Frequency response functions of the linearized rotor (`flexmech
 response --force`).
 
 About the steady spin Omega (RotorModel.h) the linearized equations

@@ -1,6 +1,6 @@
 #pragma once
 /** @file
-Logarithmic decrement and the stability map over speed (issue 17). Pure Eigen,
+Logarithmic decrement and the stability map over speed. Pure Eigen,
 like Campbell.h.
 
 A mode of eigenvalue lambda = -zeta omega_n + i omega_d decays by the factor

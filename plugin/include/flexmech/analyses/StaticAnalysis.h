@@ -1,7 +1,7 @@
 #pragma once
 /** @file
 Static deflection of a rotor under its steady loads (gravity, constant point
-loads), and the bearing reactions it produces (issue 17, `flexmech static`).
+loads), and the bearing reactions it produces (`flexmech static`).
 
 About the reference state of RotorModel at zero speed (every coordinate at its
 default value, at rest) the linearized equations hold at rest with

@@ -1,7 +1,7 @@
 #pragma once
 /** @file
-What a shaft drives: a load torque or a rotary damper on one node's spin phi
-(issue 17). With phi. the node's spin rate [rad/s] (NodeLink: on a modal shaft it
+What a shaft drives: a load torque or a rotary damper on one node's spin phi.
+With phi. the node's spin rate [rad/s] (NodeLink: on a modal shaft it
 includes the torsional modes there), the generalized torque on the spin is
 
     ConstantTorque   tau = -T_L                      [N m]  (T_L > 0 resists a positive spin;

@@ -219,7 +219,7 @@ class SceneModel {
   void buildBearings(const SceneTable& root);
   void buildGearPairs(const SceneTable& root);
   void buildDrive(const SceneTable& root);
-  // SceneLoads.cpp (issue 17): [[drives]], [[loads]] and the work probes.
+  // SceneLoads.cpp: [[drives]], [[loads]] and the work probes.
   struct SpinTarget {
     int shaft = -1;
     int node = -1;

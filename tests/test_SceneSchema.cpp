@@ -347,13 +347,26 @@ TEST(SceneSchema, EveryDocumentedKeyIsAcceptedByTheReferenceOrRefusedAsNotSuppor
   }
   // Exactly the keys the reference documents as unsupported (ReferenceScene.h).
   EXPECT_EQ(refused, referenceUnsupported());
-  EXPECT_EQ(refused,
-            (std::set<std::string>{"shafts[].modes", "shafts[].cutoff_hz", "shafts[].basis_elements",
-                                   "shafts[].static_corrections", "shafts[].static_correction_hz",
-                                   "mechanism.rod.modes", "mechanism.rod.cutoff_hz", "mechanism.rod.basis_elements",
-                                   "mechanism.rod.static_corrections", "mechanism.rod.static_correction_hz",
-                                   ".unbalances", ".gravity", ".drives", ".loads", ".static_loads",
-                                   "run.initial_deflection", ".bodies", ".loops", ".couplings", "bearings[].housing"}));
+  EXPECT_EQ(refused, (std::set<std::string>{"shafts[].modes",
+                                            "shafts[].cutoff_hz",
+                                            "shafts[].basis_elements",
+                                            "shafts[].static_corrections",
+                                            "shafts[].static_correction_hz",
+                                            "mechanism.rod.modes",
+                                            "mechanism.rod.cutoff_hz",
+                                            "mechanism.rod.basis_elements",
+                                            "mechanism.rod.static_corrections",
+                                            "mechanism.rod.static_correction_hz",
+                                            ".unbalances",
+                                            ".gravity",
+                                            ".drives",
+                                            ".loads",
+                                            ".static_loads",
+                                            "run.initial_deflection",
+                                            ".bodies",
+                                            ".loops",
+                                            ".couplings",
+                                            "bearings[].housing"}));
 }
 
 TEST(SceneSchema, ReferenceExceptionsNameSchemaKeys) {

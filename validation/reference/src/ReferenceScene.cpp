@@ -421,9 +421,9 @@ const std::vector<ReferenceKeyException>& getReferenceKeyExceptions() {
       k.push_back({"integrator", key, U::Noted, integrator});
     k.push_back({"run", "cpu_limit", U::Noted, "the Simbody run's CPU limit; the reference runs to the end"});
     for (const char* key : {"kind", "shaft", "station", "dof", "rate", "name", "quantity", "frame", "pair", "index"})
-    for (const char* key : {"kind", "shaft", "station", "dof", "rate", "name", "quantity", "frame", "pair", "body",
-                            "component", "point", "index"})
-      k.push_back({"probes[]", key, U::Noted, probe});
+      for (const char* key : {"kind", "shaft", "station", "dof", "rate", "name", "quantity", "frame", "pair", "body",
+                              "component", "point", "index"})
+        k.push_back({"probes[]", key, U::Noted, probe});
     return k;
   }();
   return keys;

@@ -107,8 +107,8 @@ class Drive : public EnergyAccount {
   NodeLink node_;
   SimTK::Constraint::ConstantSpeed constraint_;  ///< PrescribedSpeed on node shafts
   SimTK::Motion::Steady motion_;                 ///< PrescribedSpeed on modal shafts: the reference Pin's spin
-  SimTK::Constraint profileConstraint_;  ///< SpeedProfile
-  SimTK::Force force_;                   ///< ConstantTorque, TorqueSpeed
+  SimTK::Constraint profileConstraint_;          ///< SpeedProfile
+  SimTK::Force force_;                           ///< ConstantTorque, TorqueSpeed
   PiecewiseLinear table_;
 };
 

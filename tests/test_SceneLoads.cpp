@@ -334,6 +334,44 @@ c = 0.2
   EXPECT_NEAR(model.getDrive(0).calcTorque(s), -model.getLoad(0).calcTorque(s), 1e-4 * 20);
 }
 
+TEST(SceneLoads, APrescribedSpeedOnAModalShaftIsAMotionWhoseTorqueCarriesTheLoads) {
+  // The Jeffcott shaft made modal: its [drive] (120 rad/s at station 0) holds the
+  // reference Pin's spin with a Motion, not a constraint (Drive.h), and a load
+  // torque T_L and a damper c at the disk (station 0.5) load it. Once the
+  // torsional transient of the sudden load has died out in the damper
+  // (J / c = 5 ms with the disk's polar inertia 1e-3 kg m^2), the motor torque
+  // equals T_L + c Omega, and the disk turns at Omega.
+  std::ifstream in(std::string(FLEXMECH_TEST_SCENES_DIR) + "/jeffcott_unbalance.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string scene = text.str() + R"(
+[[loads]]
+type = "torque"
+shaft = "rotor"
+station = 0.5
+torque = 5.0
+[[loads]]
+type = "damper"
+shaft = "rotor"
+station = 0.5
+c = 0.2
+)";
+  SceneDocument doc = SceneDocument::parse(scene, "modal_motion_drive.toml");
+  doc.applyOverride("shafts[0].representation=\"modal\"");
+  doc.applyOverride("shafts[0].modes=4");
+  doc.applyOverride("disks[0].polar_inertia=1e-3");
+  const SceneModel model(doc);
+  ASSERT_TRUE(model.getShaft(0).isModal());
+  EXPECT_EQ(model.getSystem().getMatterSubsystem().getNumConstraints(), 0);
+  EXPECT_TRUE(model.getShaft(0).getReferenceBody().hasMotion());
+  const SimTK::State s = runTo(model, 0.08, 1e-8);
+  const double omega = 120, expected = 5 + 0.2 * omega;
+  EXPECT_NEAR(model.getShaft(0).getNodeVelocity(s, 0, flexmech::Rx), omega, 1e-12 * omega);
+  EXPECT_NEAR(model.getShaft(0).getNodeVelocity(s, 8, flexmech::Rx), omega, 1e-4 * omega);
+  EXPECT_NEAR(model.getDrive(0).calcTorque(s), expected, 1e-4 * expected);
+  EXPECT_NEAR(model.getDrive(0).calcPower(s), expected * omega, 1e-4 * expected * omega);
+}
+
 // The Jeffcott rotor of tests/scenes/jeffcott_unbalance.toml (20 kg disk at
 // mid-span, w_n about 173.5 rad/s), run up from 60 to 400 rad/s at a constant rate
 // alpha by a prescribed speed profile at the disk's node, with three changes that

@@ -38,6 +38,16 @@ const double kNodeJ = kDisk + kDensity * kPolarArea * kLength / 2;
 const double kJ = 2 * kNodeJ;
 const double kTorsion = kShear * kPolarArea / kLength;
 
+// The text of tests/scenes/jeffcott_unbalance.toml (20 kg disk at mid-span of an
+// eight-element shaft on two stiff bearings, a damper at the disk, prescribed speed
+// at station 0).
+std::string jeffcottScene() {
+  std::ifstream in(std::string(FLEXMECH_TEST_SCENES_DIR) + "/jeffcott_unbalance.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 std::string torsionShaft(const std::string& rest) {
   return R"(
 [materials.steel]
@@ -302,9 +312,8 @@ TEST(SceneLoads, OnAModalShaftTheCurveAndTheDamperActThroughTheNodesModalSpin) {
   // damper at station 0.5, whose spin is a combination of modal coordinates
   // (NodeLink). The disk's polar inertia 1e-3 kg m^2 makes the approach fast
   // (J / (c + k) about 4 ms); the steady speed is T0 / (c + k) whatever J.
-  std::ifstream in(std::string(FLEXMECH_TEST_SCENES_DIR) + "/jeffcott_unbalance.toml");
   std::stringstream text;
-  text << in.rdbuf();
+  text << jeffcottScene();
   std::string scene = text.str();
   const std::string drive = "[drive]\ntype = \"prescribed-speed\"\nshaft = \"rotor\"\nstation = 0.0\nspeed = 120.0\n";
   ASSERT_NE(scene.find(drive), std::string::npos);
@@ -341,9 +350,8 @@ TEST(SceneLoads, APrescribedSpeedOnAModalShaftIsAMotionWhoseTorqueCarriesTheLoad
   // torsional transient of the sudden load has died out in the damper
   // (J / c = 5 ms with the disk's polar inertia 1e-3 kg m^2), the motor torque
   // equals T_L + c Omega, and the disk turns at Omega.
-  std::ifstream in(std::string(FLEXMECH_TEST_SCENES_DIR) + "/jeffcott_unbalance.toml");
   std::stringstream text;
-  text << in.rdbuf();
+  text << jeffcottScene();
   const std::string scene = text.str() + R"(
 [[loads]]
 type = "torque"
@@ -390,9 +398,8 @@ c = 0.2
 // critical speed, at right angles to it. The classic analyses of passage through
 // resonance (Lewis 1932) keep only the radial term as well.
 std::string jeffcottRunUp(double alpha) {
-  std::ifstream in(std::string(FLEXMECH_TEST_SCENES_DIR) + "/jeffcott_unbalance.toml");
   std::stringstream text;
-  text << in.rdbuf();
+  text << jeffcottScene();
   std::string scene = text.str();
   const std::string drive = "[drive]\ntype = \"prescribed-speed\"\nshaft = \"rotor\"\nstation = 0.0\nspeed = 120.0\n";
   const size_t at = scene.find(drive);

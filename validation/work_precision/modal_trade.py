@@ -63,9 +63,11 @@ def grid():
            + INTEGRATORS[1][1], {"rod_modes": 6, "shaft_modes": 1, "integrator": "rk-merson 1e-5", "static_corrections": True})
     # The fast end: generalized-alpha (implicit, second order) at steps above the
     # explicit methods' stability limit (the 2.4 kHz gear-mesh mode holds them near
-    # 2e-4 s); its Newton tolerance loose (accuracy 1e-4), rows at every step.
+    # 2e-4 s); its Newton tolerance loose (accuracy 1e-4), rows at every step. At
+    # 1e-3 s (five steps per period of the rod's 200 Hz content) it is the quick
+    # look: percent-level error for a fifth of the explicit cost.
     for rod in (3, 4):
-        for h in (5e-4, 3e-4):
+        for h in (1e-3, 5e-4, 3e-4):
             yield (f"rod {rod} modes, shafts 0 modes, generalized-alpha h {h:g}",
                    [f"mechanism.rod.modes={rod}", "shafts[0].modes=0", "shafts[1].modes=0",
                     'integrator.type="generalized-alpha"', f"integrator.fixed_step={h}", "integrator.accuracy=1e-4",

@@ -50,13 +50,18 @@ class NodeMobilizerImpl : public SimTK::MobilizedBody::Custom::Implementation {
     const double all[6] = {~a.x * F[0], ~a.y1 * F[0], ~a.z2 * F[0], F[1][0], F[1][1], F[1][2]};
     compress(all, f);
   }
-  // H dot at the State's velocities.
+  // H dot at the State's velocities. The angular rates come from the mobilizer's
+  // angular velocity w = x r0 + y1 r1 + z2 r2 (already computed by Simbody), with
+  // y1 = (0, c0, s0) and z2 = (s1, -s0 c1, c0 c1):
+  //   r1 = c0 w_y + s0 w_z,   r2 = (c0 w_z - s0 w_y) / c1,   r0 = w_x - s1 r2
+  // (r2 = 0 when a2 is not carried), which saves copying the speeds out of the State.
   Axes axesDot(const SimTK::State& s) const {
     const Axes a = axes(s);
-    const SimTK::Vector u = getU(s);
-    double r[6];
-    expand(&u[0], r);
-    const SimTK::Vec3 w1 = a.x * r[0], w12 = w1 + a.y1 * r[1];
+    const SimTK::Vec3 w = getMobilizerVelocity(s)[0];
+    const double c0 = a.y1[1], s0 = a.y1[2], c1 = std::sqrt(a.z2[1] * a.z2[1] + a.z2[2] * a.z2[2]);
+    const double r2 = carried_[2] ? (c0 * w[2] - s0 * w[1]) / c1 : 0.0;
+    const double r1 = c0 * w[1] + s0 * w[2], r0 = w[0] - a.z2[0] * r2;
+    const SimTK::Vec3 w1 = a.x * r0, w12 = w1 + a.y1 * r1;
     return {SimTK::Vec3(0), w1 % a.y1, w12 % a.z2};
   }
   SimTK::SpatialVec multiplyByHDotMatrix(const SimTK::State& s, int nu, const SimTK::Real* u) const override {

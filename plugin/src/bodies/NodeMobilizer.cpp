@@ -58,7 +58,7 @@ class NodeMobilizerImpl : public SimTK::MobilizedBody::Custom::Implementation {
   Axes axesDot(const SimTK::State& s) const {
     const Axes a = axes(s);
     const SimTK::Vec3 w = getMobilizerVelocity(s)[0];
-    const double c0 = a.y1[1], s0 = a.y1[2], c1 = std::sqrt(a.z2[1] * a.z2[1] + a.z2[2] * a.z2[2]);
+    const double c0 = a.y1[1], s0 = a.y1[2], c1 = c0 * a.z2[2] - s0 * a.z2[1];  // cos a1, signed
     const double r2 = carried_[2] ? (c0 * w[2] - s0 * w[1]) / c1 : 0.0;
     const double r1 = c0 * w[1] + s0 * w[2], r0 = w[0] - a.z2[0] * r2;
     const SimTK::Vec3 w1 = a.x * r0, w12 = w1 + a.y1 * r1;

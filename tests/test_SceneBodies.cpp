@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -386,6 +387,171 @@ TEST(SceneBodies, FindBodyNamesTheSceneBodiesAndRefusesOthers) {
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("no body named 'flywheel' (bodies: 'crank', 'rod', 'slider')"),
               std::string::npos)
+        << e.what();
+  }
+}
+
+// Drives and loads on bodies ([[drives]] and [[loads]] with `body`, SceneLoads.cpp).
+
+namespace {
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+TEST(SceneBodies, SliderCrankDrivenByAScenePrescribedSpeedFollowsTheExactKinematicsAndItsWorkIsTheKineticEnergy) {
+  // As SliderCrankFollowsTheExactKinematicsAtConstantCrankSpeed, with the crank held
+  // by the scene's own prescribed-speed drive on the crank body instead of a C++
+  // constraint; no other force acts, so the drive's work is the kinetic energy's change.
+  const std::string text = readFile(kExamples / "slider_crank.toml") + R"(
+[[drives]]
+type = "prescribed-speed"
+body = "crank"
+speed = 10.0
+[[probes]]
+kind = "work"
+quantity = "drives"
+)";
+  SceneModel scene(SceneDocument::parse(text, "slider_crank_driven.toml"));
+  const double r = 0.1, l = 0.3, w = 10, theta0 = 30 * kPi / 180;
+  ASSERT_EQ(scene.getNumDrives(), 1);
+  EXPECT_EQ(scene.getDriveShaft(0), -1);
+  const SimTK::State& s0 = scene.getInitialState();
+  EXPECT_NEAR(scene.findBody("crank").getOneU(s0, SimTK::MobilizerUIndex(0)), w, 1e-12);
+  const double KE0 = scene.getSystem().calcKineticEnergy(s0);
+  int rows = 0;
+  double worstX = 0, worstW = 0, workScale = 0;
+  run(scene, 1.0, 1e-2, [&](const SimTK::State& s) {
+    const double theta = theta0 + w * s.getTime();
+    const double root = std::sqrt(l * l - r * r * std::sin(theta) * std::sin(theta));
+    worstX = std::max(worstX, std::abs(probe(scene, "slider_x_m", s) - (r * std::cos(theta) + root)));
+    EXPECT_NEAR(scene.findBody("crank").getOneU(s, SimTK::MobilizerUIndex(0)), w, 1e-8);
+    const double dKE = scene.getSystem().calcKineticEnergy(s) - KE0;
+    worstW = std::max(worstW, std::abs(probe(scene, "work_drives_J", s) - dKE));
+    workScale = std::max(workScale, std::abs(dKE));
+    ++rows;
+  });
+  std::cout << "  scene-driven slider-crank: worst |x - x(theta)| " << worstX << " m, |W_drive - dKE| " << worstW
+            << " J (|dKE| up to " << workScale << " J)\n";
+  EXPECT_EQ(rows, 101);
+  EXPECT_LT(worstX, 1e-8 * (r + l));
+  EXPECT_GT(workScale, 0.1);  // the kinetic energy does change: the balance is not 0 = 0
+  EXPECT_LT(worstW, 1e-6 * workScale);
+}
+
+TEST(SceneBodies, MotorBodyWithATorqueAgainstALoadAndADamperApproachesTheirBalanceSpeed) {
+  // A rotor body on a pin (J = Izz = 0.02 kg m^2 about its axis) from rest, a motor
+  // torque T = 2 N m, a load torque T_L = 0.5 N m and a damper c = 0.1 N m s/rad:
+  //   J w. = T - T_L - c w  =>  w = w_inf (1 - exp(-t / tau)), w_inf = (T - T_L)/c, tau = J/c,
+  // and the work probes close the balance W_drive = KE + W_load + W_damper, with
+  // W_drive = T theta, W_load = T_L theta, theta = w_inf (t - tau (1 - exp(-t / tau))).
+  const std::string text = R"(
+[[bodies]]
+name = "motor"
+joint = "pin"
+mass = 3.0
+inertia = [0.01, 0.01, 0.02]
+[[drives]]
+type = "constant-torque"
+body = "motor"
+torque = 2.0
+[[loads]]
+type = "torque"
+body = "motor"
+torque = 0.5
+[[loads]]
+type = "damper"
+body = "motor"
+c = 0.1
+[integrator]
+type = "rk-merson"
+accuracy = 1e-10
+[run]
+duration = 1.0
+output_interval = 0.05
+[[probes]]
+kind = "work"
+quantity = "drives"
+[[probes]]
+kind = "work"
+quantity = "loads"
+[[probes]]
+kind = "work"
+quantity = "loads"
+index = 1
+[[probes]]
+kind = "work"
+quantity = "dissipation"
+)";
+  const SceneModel scene(SceneDocument::parse(text, "motor.toml"));
+  const double J = 0.02, T = 2, TL = 0.5, c = 0.1, wInf = (T - TL) / c, tau = J / c;
+  const SimTK::MobilizedBody& motor = scene.findBody("motor");
+  double worstW = 0, worstBalance = 0, worstWork = 0;
+  run(scene, 1.0, 0.05, [&](const SimTK::State& s) {
+    const double t = s.getTime(), e = std::exp(-t / tau);
+    const double theta = wInf * (t - tau * (1 - e));
+    worstW = std::max(worstW, std::abs(motor.getOneU(s, SimTK::MobilizerUIndex(0)) - wInf * (1 - e)));
+    worstWork = std::max(worstWork, std::abs(probe(scene, "work_drives_J", s) - T * theta));
+    worstWork = std::max(worstWork, std::abs(probe(scene, "work_loads_J", s) - TL * theta));
+    const double KE = scene.getSystem().calcKineticEnergy(s);
+    worstBalance = std::max(worstBalance, std::abs(probe(scene, "work_drives_J", s) - KE -
+                                                   probe(scene, "work_loads_J", s) - probe(scene, "work_loads1_J", s)));
+    // The damper's work is the scene's whole dissipation.
+    EXPECT_NEAR(probe(scene, "work_loads1_J", s), probe(scene, "work_dissipation_J", s), 1e-9);
+  });
+  std::cout << "  motor body: worst |w - w(t)| " << worstW << " rad/s, |W - T theta| " << worstWork
+            << " J, balance residual " << worstBalance << " J\n";
+  EXPECT_LT(worstW, 1e-6 * wInf);
+  EXPECT_LT(worstWork, 1e-6 * T * wInf);
+  EXPECT_LT(worstBalance, 1e-6 * T * wInf);
+}
+
+TEST(SceneBodies, ModalAnalysesRefuseADriveOnABody) {
+  // A shaft scene (it has a rotor) whose motor body is driven: the rotor's steady-spin
+  // reference does not hold the body's coordinate, so getRotor says so, naming the key.
+  const std::string text = R"(
+[materials.steel]
+E = 207e9
+G = 79.5e9
+density = 7800
+[sections.round]
+shape = "solid-circle"
+radius = 0.01
+[[shafts]]
+name = "s"
+stations = [0.0, 0.5]
+material = "steel"
+section = "round"
+coordinates = "torsion"
+[[bodies]]
+name = "motor"
+joint = "pin"
+mass = 1.0
+inertia = [0.01, 0.01, 0.01]
+[[loads]]
+type = "damper"
+body = "motor"
+c = 0.1
+[integrator]
+type = "rk-merson"
+[run]
+duration = 0.1
+output_interval = 0.01
+[[probes]]
+kind = "energy"
+)";
+  const SceneModel scene(SceneDocument::parse(text, "motor_modes.toml"));
+  try {
+    scene.getRotor();
+    ADD_FAILURE() << "accepted";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.getKey(), "loads[0].body") << e.what();
+    EXPECT_NE(std::string(e.what()).find("modal analyses do not take drives or loads on bodies"), std::string::npos)
         << e.what();
   }
 }

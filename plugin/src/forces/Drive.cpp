@@ -76,7 +76,68 @@ class TorqueSpeedImpl : public SimTK::Force::Custom::Implementation {
   PiecewiseLinear curve_;
 };
 
+// A body's joint coordinate as the driven "spin": the NodeLink's Rx slot holds it
+// (one coordinate, sign +1), so that calcTorque and calcPower read it as they read
+// a node's spin.
+void linkBody(const SimTK::MobilizedBody& body, int mobility, const std::string& what, MobilityRef& spin,
+              NodeLink& link) {
+  if (mobility < 0 || mobility > 5)
+    throw std::invalid_argument(what + ": no mobility " + std::to_string(mobility) + " (a joint has 0 to 5)");
+  spin = {body.getMobilizedBodyIndex(), mobility, 1.0};
+  link = NodeLink();
+  link.body = body;
+  link.mobility[Rx] = mobility;
+}
+
 }  // namespace
+
+Drive Drive::prescribedSpeed(SimTK::SimbodyMatterSubsystem&, const SimTK::MobilizedBody& body, int mobility,
+                             double speed, const std::string& what) {
+  requireFinite(speed, "speed", what);
+  Drive d;
+  d.kind_ = Kind::PrescribedSpeed;
+  d.value_ = speed;
+  linkBody(body, mobility, what, d.spin_, d.node_);
+  // A constraint, not a Motion: a Motion would prescribe every mobility of the body.
+  SimTK::MobilizedBody handle = body;  // Simbody's constructor takes a non-const handle
+  d.constraint_ = SimTK::Constraint::ConstantSpeed(handle, SimTK::MobilizerUIndex(mobility), speed);
+  return d;
+}
+
+Drive Drive::speedProfile(SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody& body, int mobility,
+                          const PiecewiseLinear& profile, const std::string& what) {
+  if (profile.getNumRows() < 2) throw std::invalid_argument(what + ": the speed profile is empty");
+  Drive d;
+  d.kind_ = Kind::SpeedProfile;
+  d.value_ = profile.calcValue(0);
+  d.table_ = profile;
+  linkBody(body, mobility, what, d.spin_, d.node_);
+  d.profileConstraint_ = SimTK::Constraint::Custom(new SpeedProfileImpl(matter, body, mobility, 1.0, profile));
+  return d;
+}
+
+Drive Drive::constantTorque(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& body, int mobility,
+                            double torque, const std::string& what) {
+  requireFinite(torque, "torque", what);
+  Drive d;
+  d.kind_ = Kind::ConstantTorque;
+  d.value_ = torque;
+  linkBody(body, mobility, what, d.spin_, d.node_);
+  d.force_ = SimTK::Force::MobilityConstantForce(forces, body, SimTK::MobilizerUIndex(mobility), torque);
+  return d;
+}
+
+Drive Drive::torqueSpeed(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& body, int mobility,
+                         const PiecewiseLinear& curve, const std::string& what) {
+  if (curve.getNumRows() < 2) throw std::invalid_argument(what + ": the torque-speed curve is empty");
+  Drive d;
+  d.kind_ = Kind::TorqueSpeed;
+  d.value_ = curve.calcValue(0);
+  d.table_ = curve;
+  linkBody(body, mobility, what, d.spin_, d.node_);
+  d.force_ = SimTK::Force::Custom(forces, new TorqueSpeedImpl(d.node_, curve));
+  return d;
+}
 
 Drive Drive::speedProfile(SimTK::SimbodyMatterSubsystem& matter, const FlexibleShaft& shaft, int node,
                           const PiecewiseLinear& profile) {

@@ -28,7 +28,41 @@ std::string where(const FlexibleShaft& shaft, int node) {
   return "load at node " + std::to_string(node) + " of shaft '" + shaft.getName() + "'";
 }
 
+// A body's joint coordinate in the NodeLink's Rx slot (one coordinate, sign +1):
+// the force and the powers read it as a node's spin.
+NodeLink linkBody(const SimTK::MobilizedBody& body, int mobility, const std::string& what) {
+  if (mobility < 0 || mobility > 5)
+    throw std::invalid_argument(what + ": no mobility " + std::to_string(mobility) + " (a joint has 0 to 5)");
+  NodeLink link;
+  link.body = body;
+  link.mobility[Rx] = mobility;
+  return link;
+}
+
 }  // namespace
+
+RotaryLoad RotaryLoad::constantTorque(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& body,
+                                      int mobility, double loadTorque, const std::string& what) {
+  if (!std::isfinite(loadTorque)) throw std::invalid_argument(what + ": the load torque must be finite");
+  RotaryLoad l;
+  l.kind_ = Kind::ConstantTorque;
+  l.value_ = loadTorque;
+  l.node_ = linkBody(body, mobility, what);
+  l.force_ = SimTK::Force::Custom(forces, new RotaryLoadImpl(l.node_, loadTorque, 0));
+  return l;
+}
+
+RotaryLoad RotaryLoad::damper(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& body, int mobility,
+                              double damping, const std::string& what) {
+  if (!(damping >= 0) || !std::isfinite(damping))
+    throw std::invalid_argument(what + ": the damping c must be finite and >= 0 (got " + std::to_string(damping) + ")");
+  RotaryLoad l;
+  l.kind_ = Kind::Damper;
+  l.value_ = damping;
+  l.node_ = linkBody(body, mobility, what);
+  l.force_ = SimTK::Force::Custom(forces, new RotaryLoadImpl(l.node_, 0, damping));
+  return l;
+}
 
 RotaryLoad RotaryLoad::constantTorque(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node,
                                       double loadTorque) {

@@ -4,10 +4,14 @@
 // free, and the [[drives]] follow it.
 //
 // Targets: every drive and load acts on a spin, found by resolveSpinTarget from the
-// table's `shaft` and `station` (a node that carries the spin). That is the one
-// place a drive or a load learns what it turns: a rigid scene body (looked up by
-// name, e.g. a `body` key instead of shaft + station) would be one more branch
-// there, giving a spin mobility in place of a shaft node.
+// table's `shaft` and `station` (a node that carries the spin), or from `body`
+// instead: a [[bodies]] entry on a pin or a slider, whose joint's one mobility is
+// the coordinate (a slider's "torque" is then a force [N], its speed [m/s], a
+// damper's c [N s/m]). A body's initial rate is its own (the [[bodies]] rate key),
+// not the nominal speed: a prescribed speed on a body sets it when the body gives
+// none and must agree with it when it does. Modal analyses refuse scenes with a
+// drive or load on a body (SceneModel::getRotor): the rotor's reference state is a
+// steady spin of its shafts, and a body's coordinate is not one of the rotor's.
 //
 // Nominal speed (the initial spin of every shaft, times its gear ratio, and the
 // reference speed of modal analyses): [drive].speed when there is a [drive], else
@@ -119,6 +123,19 @@ InitialSpeed readInitialSpeed(const SceneTable& t) {
 
 SceneModel::SpinTarget SceneModel::resolveSpinTarget(const SceneTable& t) const {
   SpinTarget target;
+  if (t.has("body")) {
+    for (const char* key : {"shaft", "station"})
+      if (t.has(key))
+        throw t.makeError(
+            key, "give either body or shaft and station, not both (body '" + t.getString("body") + "' is the target)");
+    target.body = findBodyIndex(t, "body");
+    if (target.body < 0) throw t.makeError("body", "names Ground, which does not move");
+    const BodyEntry& b = bodies_[target.body];
+    if (b.joint != "pin" && b.joint != "slider")
+      throw t.makeError("body", "body '" + b.name + "' has a " + b.joint +
+                                    " joint: drives and loads act on the one coordinate of a pin or a slider");
+    return target;
+  }
   target.shaft = findShaft(t, "shaft");
   target.node = findNode(t, target.shaft, "station");
   if (!shafts_[target.shaft].shaft->carries(target.node, Rx))
@@ -127,10 +144,18 @@ SceneModel::SpinTarget SceneModel::resolveSpinTarget(const SceneTable& t) const 
   return target;
 }
 
+// The first [[drives]] entry on a shaft (a body's drive has its own initial rate).
+static const SceneTable* findFirstShaftDrive(const std::vector<SceneTable>& drives) {
+  for (const SceneTable& t : drives)
+    if (!t.has("body")) return &t;
+  return nullptr;
+}
+
 int SceneModel::findReferenceShaft(const SceneTable& root) const {
   if (const auto drive = root.findTable("drive")) return drive->has("shaft") ? findShaft(*drive, "shaft") : 0;
   const auto drives = root.getTableArray("drives");
-  return drives.empty() ? 0 : findShaft(drives.front(), "shaft");
+  const SceneTable* first = findFirstShaftDrive(drives);
+  return first ? findShaft(*first, "shaft") : 0;
 }
 
 double SceneModel::readNominalSpeed(const SceneTable& root) const {
@@ -142,7 +167,54 @@ double SceneModel::readNominalSpeed(const SceneTable& root) const {
     return w;
   }
   const auto drives = root.getTableArray("drives");
-  return drives.empty() ? 0 : readInitialSpeed(drives.front()).value;
+  const SceneTable* first = findFirstShaftDrive(drives);
+  return first ? readInitialSpeed(*first).value : 0;
+}
+
+Drive SceneModel::buildBodyDrive(const SceneTable& t, const std::string& type, int index) {
+  BodyEntry& b = bodies_[index];
+  const InitialSpeed initial = readInitialSpeed(t);
+  if (initial.given) {
+    if (b.hasInitialU && std::abs(initial.value - b.u0) > 1e-9 * (1 + std::abs(b.u0)))
+      throw t.makeError(initial.key, "asks for an initial rate of " + format(initial.value) + ", but body '" + b.name +
+                                         "' starts at rate " + format(b.u0) +
+                                         " ([[bodies]] rate or velocity): give one of the two, or equal values");
+    // The drive's initial speed is the body's initial rate, held while the other
+    // speeds are projected onto the loops (setBodyInitialConditions).
+    b.hasInitialU = true;
+    b.u0 = initial.value;
+  }
+  const std::string what = "drive on body '" + b.name + "'";
+  try {
+    if (type == "prescribed-speed") {
+      for (const DriveEntry& e : drives_)
+        if (e.body == index && e.drive.prescribesSpeed())
+          throw t.makeError("body", "a second prescribed speed on body '" + b.name +
+                                        "': one coordinate takes one prescribed speed (the other would be redundant "
+                                        "or contradict it)");
+      return t.has("speed") ? Drive::prescribedSpeed(matter_, b.body, 0, readProfile(t).calcValue(0), what)
+                            : Drive::speedProfile(matter_, b.body, 0, readProfile(t), what);
+    }
+    if (type == "constant-torque") return Drive::constantTorque(forces_, b.body, 0, t.getNumber("torque"), what);
+    const std::vector<double> w = getSpeeds(t, "curve_speeds");
+    const PiecewiseLinear curve =
+        readTable(t, "curve_speeds", w, "curve_torques", t.getNumbers("curve_torques"), "torque-speed curve");
+    return Drive::torqueSpeed(forces_, b.body, 0, curve, what);
+  } catch (const std::invalid_argument& e) {
+    throw t.makeError("body", e.what());
+  }
+}
+
+RotaryLoad SceneModel::buildBodyLoad(const SceneTable& t, const std::string& type, int index) {
+  const BodyEntry& b = bodies_[index];
+  const double value = type == "torque" ? t.getNumber("torque") : t.getNonNegative("c");
+  const std::string what = "load on body '" + b.name + "'";
+  try {
+    return type == "torque" ? RotaryLoad::constantTorque(forces_, b.body, 0, value, what)
+                            : RotaryLoad::damper(forces_, b.body, 0, value, what);
+  } catch (const std::invalid_argument& e) {
+    throw t.makeError(type == "torque" ? "torque" : "c", e.what());
+  }
 }
 
 void SceneModel::buildDrives(const SceneTable& root) {
@@ -155,6 +227,14 @@ void SceneModel::buildDrives(const SceneTable& root) {
     const std::string type = t.getChoice("type", choicesOf("drives[]", "type"));
     t.requireOnly(keysOf("drives[]", type));
     const SpinTarget target = resolveSpinTarget(t);
+    if (target.body >= 0) {
+      drives_.push_back({buildBodyDrive(t, type, target.body), -1, -1, target.body});
+      if (!bodyDriveOrLoad_)
+        bodyDriveOrLoad_ = t.makeError("body",
+                                       "modal analyses do not take drives or loads on bodies (the rotor's "
+                                       "reference is a steady spin of its shafts): use a time run");
+      continue;
+    }
     const FlexibleShaft& shaft = *shafts_[target.shaft].shaft;
     const InitialSpeed initial = readInitialSpeed(t);
     const double expected = speed_ * shafts_[target.shaft].speedRatio;
@@ -201,6 +281,16 @@ void SceneModel::buildLoads(const SceneTable& root) {
     const std::string type = t.getChoice("type", choicesOf("loads[]", "type"));
     t.requireOnly(keysOf("loads[]", type));
     const SpinTarget target = resolveSpinTarget(t);
+    if (target.body >= 0) {
+      loads_.push_back(buildBodyLoad(t, type, target.body));
+      loadOnBody_.push_back(true);
+      if (!bodyDriveOrLoad_)
+        bodyDriveOrLoad_ = t.makeError("body",
+                                       "modal analyses do not take drives or loads on bodies (the rotor's "
+                                       "reference is a steady spin of its shafts): use a time run");
+      continue;
+    }
+    loadOnBody_.push_back(false);
     const FlexibleShaft& shaft = *shafts_[target.shaft].shaft;
     const double value = type == "torque" ? t.getNumber("torque") : t.getNonNegative("c");
     try {

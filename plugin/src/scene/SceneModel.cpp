@@ -298,9 +298,11 @@ SceneModel::SceneModel(const SceneDocument& document, ScenePurpose purpose)
     for (const Bearing& b : bearings_) rotor_->addBearing(b);
     for (const GearMesh& m : meshes_) rotor_->addGearMesh(m);
     if (driveShaft_ >= 0) rotor_->setDrive(drive_, shafts_[driveShaft_].speedRatio);
+    // Drives and loads on bodies are left out: getRotor refuses such scenes.
     for (size_t i = driveShaft_ >= 0 ? 1 : 0; i < drives_.size(); ++i)
-      rotor_->addDrive(drives_[i].drive, shafts_[drives_[i].shaft].speedRatio);
-    for (const RotaryLoad& l : loads_) rotor_->addDifferencedForce(l.getForce());
+      if (drives_[i].shaft >= 0) rotor_->addDrive(drives_[i].drive, shafts_[drives_[i].shaft].speedRatio);
+    for (size_t i = 0; i < loads_.size(); ++i)
+      if (!loadOnBody_[i]) rotor_->addDifferencedForce(loads_[i].getForce());
     addRotatingBodies(*rotor_);  // SceneBodies.cpp
     // A modal crank's unbalance is an excitation about the steady spin, not a stiffness.
     for (const Unbalance& u : unbalances_) rotor_->addExcitation(u);
@@ -698,6 +700,9 @@ const RotorModel& SceneModel::getRotor() const {
                      "the rotor carries the mechanism: 'modes --crank-angle' gives the coupled modes at a crank "
                      "angle; Campbell diagrams of the coupled system are not available (remove [mechanism] to "
                      "analyse the rotor alone)");
+  // The rotor's reference is a steady spin of its shafts; a body's drive or load is
+  // not part of that linearization (its rigid coordinate is not a rotor coordinate).
+  if (bodyDriveOrLoad_) throw *bodyDriveOrLoad_;
   return *rotor_;
 }
 

@@ -265,9 +265,16 @@ std::vector<TableSpec> makeTables() {
     s.example = "\"" + type + "\"";
     return s;
   };
-  const KeySpec driveShaft = text("shaft", "required", "the shaft's name", "\"driving\"");
+  const KeySpec driveShaft = text("shaft", "required unless body", "the shaft's name", "\"driving\"");
   const KeySpec driveStation =
-      number("station", "m", any(), "required", "a node of the shaft that carries the spin", "0.254");
+      number("station", "m", any(), "required unless body", "a node of the shaft that carries the spin", "0.254");
+  // A rigid body's joint instead of a shaft node (SceneLoads.cpp).
+  const KeySpec driveBody = text("body", "unset",
+                                 "instead of shaft and station: a [[bodies]] entry on a pin or a slider, whose one "
+                                 "coordinate is driven (on a slider torque is a force [N], speed [m/s], c [N s/m]; "
+                                 "the body's initial rate is its own: a prescribed speed sets it, or must agree with "
+                                 "its rate key). Modal analyses refuse scenes with drives or loads on bodies",
+                                 "\"crank\"");
   const KeySpec initialSpeed = number("speed", "rad/s", magnitude(1e6), "the nominal speed",
                                       "the initial spin; on the first entry without a [drive], the nominal speed "
                                       "(every other must agree with it times the gear ratio)",
@@ -278,7 +285,7 @@ std::vector<TableSpec> makeTables() {
       "interpolated linearly and held beyond its ends (a run-up or coast-down: two rows make a ramp). Its work is "
       "the constraint torque's. In modes, Campbell diagrams and responses the spin is held (removed), as for "
       "[drive]. At most one prescribed speed per spin (one per modal shaft).",
-      {driveType("prescribed-speed"), driveShaft, driveStation,
+      {driveType("prescribed-speed"), driveShaft, driveStation, driveBody,
        number("speed", "rad/s", magnitude(1e6), "see meaning",
               "a constant prescribed speed (give speed, or times and speeds)", "100.0"),
        numbers("times", "s", any(), "see meaning", "the profile's times, strictly increasing, at least two",
@@ -288,14 +295,14 @@ std::vector<TableSpec> makeTables() {
   t.push_back(variant(
       "drives[]", equals("type", "constant-torque"),
       "A constant torque on a node's spin (Drive.h); in modal analyses it adds nothing.",
-      {driveType("constant-torque"), driveShaft, driveStation,
+      {driveType("constant-torque"), driveShaft, driveStation, driveBody,
        number("torque", "N m", any(), "required", "the torque (positive: along the spin axis)", "1.0"), initialSpeed}));
   t.push_back(variant(
       "drives[]", equals("type", "torque-speed"),
       "A motor's torque-speed curve T(phi.) on a node's spin (Drive.h), interpolated linearly and held beyond its "
       "ends. In modal analyses its slope -dT/dOmega at the reference speed is a damping on the spin (negative where "
       "the torque rises with speed; a central difference across a row of the curve).",
-      {driveType("torque-speed"), driveShaft, driveStation,
+      {driveType("torque-speed"), driveShaft, driveStation, driveBody,
        numbers("curve_speeds", "rad/s", magnitude(1e6), "required",
                "the curve's speeds, strictly increasing, at least two", "[0.0, 200.0]"),
        numbers("curve_torques", "N m", any(), "required", "the torque at each speed", "[1.0, 0.0]"), initialSpeed}));
@@ -307,12 +314,12 @@ std::vector<TableSpec> makeTables() {
   t.push_back(variant("loads[]", equals("type", "torque"),
                       "A constant load torque T_L on a node's spin (RotaryLoad.h): -T_L on the spin, resisting a "
                       "positive spin, not reversing with it; its work leaves the model (the \"loads\" work probe).",
-                      {loadType("torque"), driveShaft, driveStation,
+                      {loadType("torque"), driveShaft, driveStation, driveBody,
                        number("torque", "N m", any(), "required", "the load torque T_L", "1.0")}));
   t.push_back(variant("loads[]", equals("type", "damper"),
                       "A rotary damper to ground on a node's spin (RotaryLoad.h): -c phi.; it dissipates c phi.^2 "
                       "and adds c to the spin's damping in modal analyses.",
-                      {loadType("damper"), driveShaft, driveStation,
+                      {loadType("damper"), driveShaft, driveStation, driveBody,
                        number("c", "N m s/rad", nonNegative(), "required", "the damping coefficient c", "0.01")}));
   // Unbalance and gravity (SceneModel::buildUnbalances, buildGravity).
   t.push_back(table(

@@ -33,12 +33,20 @@ What holds a shaft's speed (the paper does not say).
                      spin (negative damping where T rises with speed).
     Free             nothing: the drive train keeps a rigid torsional mode.
 
+On a scene body's joint (a pin's angle or a slider's position: the body's
+mobility `mobility`, its sign +1) the same four kinds act on that one
+coordinate: "torque" is then the generalized force on it (a force [N] on a
+slider) and "speed" its rate ([m/s] on a slider). A prescribed speed there is a
+Constraint::ConstantSpeed (or the profile's Constraint::Custom) on the mobility,
+as on a node shaft: the body's other mobilities, if any, stay free.
+
 In modal analysis the prescribed spin's coordinate (PrescribedSpeed and
 SpeedProfile alike: the reference is a steady spin) is not free: its
 perturbation is zero, so its row and column are removed (RotorModel.h).
 
 Units: rad/s, N m, W.
 */
+#include <string>
 #include <vector>
 
 #include "flexmech/SimbodyHeaders.h"
@@ -69,6 +77,18 @@ class Drive : public EnergyAccount {
   /// T = curve(phi.) on the node's spin [N m].
   static Drive torqueSpeed(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node,
                            const PiecewiseLinear& curve);
+
+  /// The same drives on mobility `mobility` of a body's mobilizer (a rigid body's
+  /// pin or slider). Throw std::invalid_argument if the body has no such mobility
+  /// or a value is not finite; `what` names the body in the message.
+  static Drive prescribedSpeed(SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody& body, int mobility,
+                               double speed, const std::string& what);
+  static Drive speedProfile(SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody& body, int mobility,
+                            const PiecewiseLinear& profile, const std::string& what);
+  static Drive constantTorque(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& body, int mobility,
+                              double torque, const std::string& what);
+  static Drive torqueSpeed(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& body, int mobility,
+                           const PiecewiseLinear& curve, const std::string& what);
 
   Kind getKind() const { return kind_; }
   /// Default speed (prescribed) [rad/s] or torque (constant torque) [N m]; for

@@ -16,10 +16,16 @@ input, P_in = -T_L phi. [W] (its work leaves to whatever the load is, it is not
 dissipated in the model). calcAbsorbedPower gives either as the power the load
 takes [W] (the scene's "loads" work probe).
 
+On a scene body's joint (bodyTorque, bodyDamper: one mobility of a pin or a
+slider, sign +1) phi. is that coordinate's rate and tau the generalized force on
+it (on a slider a force [N] and c in [N s/m]).
+
 In modal analysis (RotorModel) the force is linearized by differencing
 (addDifferencedForce): a damper adds c on the spin's damping, a constant torque
 adds nothing.
 */
+#include <string>
+
 #include "flexmech/SimbodyHeaders.h"
 #include "flexmech/bodies/FlexibleShaft.h"
 #include "flexmech/forces/EnergyAccount.h"
@@ -35,6 +41,14 @@ class RotaryLoad : public EnergyAccount {
                                    double loadTorque);
   /// Throws std::invalid_argument if the node carries no spin or c is negative or not finite.
   static RotaryLoad damper(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node, double damping);
+
+  /// The same on mobility `mobility` of a body's mobilizer; throws
+  /// std::invalid_argument as above or if the body has no such mobility (`what`
+  /// names the body in the message).
+  static RotaryLoad constantTorque(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& body, int mobility,
+                                   double loadTorque, const std::string& what);
+  static RotaryLoad damper(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& body, int mobility,
+                           double damping, const std::string& what);
 
   Kind getKind() const { return kind_; }
   /// T_L [N m] or c [N m s/rad].

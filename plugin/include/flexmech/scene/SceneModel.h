@@ -24,7 +24,8 @@ bodies). A scene with gravity still starts undeformed: it sags from there.
 Drives and loads (SceneLoads.cpp): [drive] (one, back-compatible) and any number
 of [[drives]] (prescribed speed, constant or a profile of (t, speed); constant
 torque; torque-speed curve) and [[loads]] (load torque, rotary damper) on shaft
-nodes that carry the spin. The nominal speed is [drive].speed, else the first
+nodes that carry the spin, or (`body` instead of shaft and station) on the one
+mobility of a [[bodies]] entry's pin or slider joint. The nominal speed is [drive].speed, else the first
 [[drives]] entry's initial speed; every other drive must start at its shaft's
 share of it. Probes of kind "work" integrate the drives' and loads' work, the
 excitation and the dissipation (PowerMeter z states), so that the energy balance
@@ -142,7 +143,8 @@ class SceneModel {
   /// calcUnbalanceResponse (UnbalanceResponse.h).
   const std::vector<UnbalanceLoad>& getUnbalanceLoads() const { return unbalanceLoads_; }
   /// Every drive: [drive] first when it is not free, then [[drives]] in order
-  /// (SceneLoads.cpp); getDriveShaft(i) is the index of its shaft.
+  /// (SceneLoads.cpp); getDriveShaft(i) is the index of its shaft, -1 for a drive
+  /// on a body's joint.
   int getNumDrives() const { return static_cast<int>(drives_.size()); }
   const Drive& getDrive(int i) const { return drives_.at(i).drive; }
   int getDriveShaft(int i) const { return drives_.at(i).shaft; }
@@ -220,10 +222,16 @@ class SceneModel {
   void buildGearPairs(const SceneTable& root);
   void buildDrive(const SceneTable& root);
   // SceneLoads.cpp: [[drives]], [[loads]] and the work probes.
+  // A drive's or load's target: a shaft node's spin (shaft, node), or the one
+  // mobility of a pin or slider body (body, shaft = -1).
   struct SpinTarget {
     int shaft = -1;
     int node = -1;
+    int body = -1;
   };
+  // [[drives]] and [[loads]] on bodies: Drive and RotaryLoad on the body's mobility.
+  Drive buildBodyDrive(const SceneTable& t, const std::string& type, int body);
+  RotaryLoad buildBodyLoad(const SceneTable& t, const std::string& type, int body);
   SpinTarget resolveSpinTarget(const SceneTable& table) const;
   int findReferenceShaft(const SceneTable& root) const;
   double readNominalSpeed(const SceneTable& root) const;
@@ -263,9 +271,13 @@ class SceneModel {
     Drive drive;
     int shaft = -1;
     int node = -1;
+    int body = -1;  ///< a [[bodies]] index when the drive acts on a body's joint (shaft = -1)
   };
   std::vector<DriveEntry> drives_;  ///< [drive] (when not free), then [[drives]]
   std::vector<RotaryLoad> loads_;
+  std::vector<bool> loadOnBody_;  ///< per entry of loads_
+  /// The first drive or load on a body, for the modal analyses' refusal (getRotor).
+  std::optional<SceneError> bodyDriveOrLoad_;
   std::map<int, PowerMeter> workMeters_;  ///< by index in [[probes]] (kind = "work")
   double speed_ = 0;
   RunSettings run_;

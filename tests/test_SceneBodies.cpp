@@ -2,7 +2,9 @@
 // files (issue 17; SceneBodies.cpp), each against a closed form or a conservation
 // law: the slider-crank's exact kinematics, the compound pendulum's energy, period
 // and pin reaction, the coupling's and the shaft's twist under a torque, and the
-// momentum a housing bearing exchanges with its housing.
+// momentum a housing bearing exchanges with its housing; and drives and loads on
+// bodies: the slider-crank driven by a scene drive on its crank, a motor body's
+// and a slider body's first-order approach to their balance speed, the work balance.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -554,4 +556,42 @@ kind = "energy"
     EXPECT_NE(std::string(e.what()).find("modal analyses do not take drives or loads on bodies"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(SceneBodies, SliderBodyDrivenByAForceAgainstADamperApproachesFOverC) {
+  // On a slider the drive's "torque" is a force along the slide and the damper's c is
+  // in N s/m: m v. = F - c v from rest gives v = (F/c) (1 - exp(-c t / m)).
+  const std::string text = R"(
+[[bodies]]
+name = "carriage"
+joint = "slider"
+mass = 2.0
+inertia = [0.01, 0.01, 0.01]
+[[drives]]
+type = "constant-torque"
+body = "carriage"
+torque = 3.0
+[[loads]]
+type = "damper"
+body = "carriage"
+c = 4.0
+[integrator]
+type = "rk-merson"
+accuracy = 1e-10
+[run]
+duration = 1.0
+output_interval = 0.05
+[[probes]]
+kind = "energy"
+)";
+  const SceneModel scene(SceneDocument::parse(text, "carriage.toml"));
+  const double m = 2, F = 3, c = 4;
+  const SimTK::MobilizedBody& carriage = scene.findBody("carriage");
+  double worst = 0;
+  run(scene, 1.0, 0.05, [&](const SimTK::State& s) {
+    const double v = F / c * (1 - std::exp(-c * s.getTime() / m));
+    worst = std::max(worst, std::abs(carriage.getOneU(s, SimTK::MobilizerUIndex(0)) - v));
+  });
+  std::cout << "  slider body: worst |v - v(t)| " << worst << " m/s\n";
+  EXPECT_LT(worst, 1e-6 * F / c);
 }

@@ -110,13 +110,23 @@ toml::value baseFor(const TableSpec& spec, bool reference) {
     }
   }
   // [[drives]] and [[loads]] (SceneLoads.cpp): one entry of the variant's required
-  // keys; a prescribed speed with a profile (its `speed` replaces both arrays).
+  // keys (shaft and station: "required unless body"); a prescribed speed with a
+  // profile (its `speed` replaces both arrays). A pin body "crank" for the `body`
+  // key's example (the reference refuses drives and loads as a whole).
   if (spec.path == "drives[]" || spec.path == "loads[]") {
     toml::value table(toml::table{});
     for (const KeySpec& k : spec.keys)
-      if (k.defaultValue == "required" || k.name == "times" || k.name == "speeds")
+      if (k.defaultValue.rfind("required", 0) == 0 || k.name == "times" || k.name == "speeds")
         table.as_table()[k.name] = parseValue(k.example);
     root.as_table()[spec.path.substr(0, spec.path.size() - 2)] = toml::value(toml::array{table});
+    if (!reference) {
+      toml::value body(toml::table{});
+      body.as_table()["name"] = toml::value("crank");
+      body.as_table()["joint"] = toml::value("pin");
+      body.as_table()["mass"] = toml::value(1.0);
+      body.as_table()["inertia"] = toml::value(toml::array{0.01, 0.01, 0.01});
+      root.as_table()["bodies"] = toml::value(toml::array{body});
+    }
   }
   // A work probe (the base scenes have none).
   if (spec.path == "probes[]" && spec.selector.value == "work") {
@@ -195,7 +205,10 @@ void makeRoomFor(toml::value& table, const std::string& key) {
       {"shaft2", "body2"},
       {"station2", "body2"},
       {"speed", "times"},
-      {"speed", "speeds"}};
+      {"speed", "speeds"},
+      // A drive's or load's target: a body, or a shaft node.
+      {"body", "shaft"},
+      {"body", "station"}};
   for (const auto& [inserted, removed] : exclusive)
     if (key == inserted) table.as_table().erase(removed);
   // A shaft node needs both its keys (a coupling's side 2 on another node of the crank's shaft).

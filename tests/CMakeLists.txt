@@ -98,6 +98,9 @@ flexmech_add_simbody_test(test_RotaryLoad)
 flexmech_add_test(test_SceneLoads flexmech_scene)
 target_compile_definitions(test_SceneLoads PRIVATE FLEXMECH_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 flexmech_add_simbody_test(test_SceneBodies flexmech_scene)
+# Shafts along any axis ([[shafts]] axis).
+flexmech_add_simbody_test(test_ShaftAxis flexmech_scene)
+target_compile_definitions(test_ShaftAxis PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 target_compile_definitions(test_SceneBodies PRIVATE FLEXMECH_EXAMPLE_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 
 # The flexmech command end to end (exit codes, records, reruns from a record).

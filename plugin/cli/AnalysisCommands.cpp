@@ -189,21 +189,35 @@ int staticCommand(const Common& c) {
     applied += mass * Eigen::Vector3d(gv[0], gv[1], gv[2]);
   }
   for (const auto& l : model.getStaticLoads()) applied += Eigen::Vector3d(l.force_G[0], l.force_G[1], l.force_G[2]);
+  // The reactions are in the shaft frame's y and z, so the lateral balance is the
+  // applied load in that frame (a shaft's axis key turns it). Shafts with
+  // different orientations have no common lateral plane: no balance is stated.
+  const SimTK::Rotation R_GS = model.getShaft(0).getX_PS().R();
+  bool commonFrame = true;
+  for (int s = 1; s < model.getNumShafts(); ++s)
+    commonFrame = commonFrame && (model.getShaft(s).getX_PS().R().asMat33() - R_GS.asMat33()).norm() < 1e-12;
+  const SimTK::Vec3 applied_S = ~R_GS * SimTK::Vec3(applied(0), applied(1), applied(2));
   nlohmann::json record = baseRecord("static", c, doc);
   record["assumptions"] =
       "linear statics about the undeformed configuration at rest (StaticAnalysis.h): loads in the undeformed "
       "configuration, no spin";
   record["applied_load_N"] = {applied(0), applied(1), applied(2)};
   record["sum_of_bearing_reactions_N"] = {total(0), total(1)};
-  record["lateral_balance_N"] = {applied(1) + total(0), applied(2) + total(1)};
+  if (commonFrame)
+    record["lateral_balance_N"] = {applied_S[1] + total(0), applied_S[2] + total(1)};
+  else
+    record["lateral_balance_N"] = nullptr;
   record["bearing_reactions"] = reactions;
   record["largest_lateral_deflection_m"] = largest;
   record["largest_lateral_deflection_at"] = largestAt;
   record["equilibrium_residual"] = d.residualNorm;
   writeJson(fs::path(c.outDir) / "static_record.json", record);
   std::cout << "flexmech static: largest lateral deflection " << largest << " m (" << largestAt << "); bearing "
-            << "reactions sum to (" << total(0) << ", " << total(1) << ") N against applied lateral load ("
-            << applied(1) << ", " << applied(2) << ") N -> " << csvPath.string() << "\n";
+            << "reactions sum to (" << total(0) << ", " << total(1) << ") N in the shaft frame's y, z against "
+            << (commonFrame
+                    ? "applied lateral load (" + formatNumber(applied_S[1]) + ", " + formatNumber(applied_S[2]) + ") N"
+                    : std::string("an applied load in no common lateral plane (shafts along different axes)"))
+            << " -> " << csvPath.string() << "\n";
   return 0;
 }
 

@@ -4,7 +4,7 @@
 # (found for consumers by flexmechConfig.cmake).
 find_package(toml11 3 REQUIRED)
 add_library(flexmech_scene SceneReader.cpp SceneSchema.cpp SceneSchemaWalk.cpp SceneSchemaMarkdown.cpp SceneModel.cpp SceneLoads.cpp
-            SceneStaticLoads.cpp SceneBodies.cpp)
+            SceneStaticLoads.cpp SceneBodies.cpp SceneShaftAxis.cpp)
 add_library(flexmech::scene ALIAS flexmech_scene)
 target_link_libraries(flexmech_scene PUBLIC flexmech toml11::toml11)
 target_compile_options(flexmech_scene PRIVATE -Wall -Wextra)

@@ -426,6 +426,12 @@ void SceneModel::buildShafts(const SceneTable& root) {
       entry.origin = SimTK::Vec3(o[0], o[1], o[2]);
       entry.placed = true;
     }
+    if (t.has("axis")) {
+      const std::vector<double> a = t.getNumbers("axis");
+      if (a.size() != 3)
+        throw t.makeError("axis", "must be [ax, ay, az] (got " + std::to_string(a.size()) + " numbers)");
+      entry.R_GS = withContext(t, "axis", [&] { return calcShaftAxisRotation(SimTK::Vec3(a[0], a[1], a[2])); });
+    }
     shafts_.push_back(std::move(entry));
     descriptions.push_back(std::move(d));
   }
@@ -473,15 +479,27 @@ void SceneModel::buildShafts(const SceneTable& root) {
     if (!(phiP >= 0 && phiP < kPi / 2)) throw g.makeError("pressure_angle_deg", "must lie in [0, 90) degrees");
     const double theta = g.getNumber("centre_line_angle_deg", 0) * kDeg;
     const double distance = (g1.getPositive("base_radius") + g2.getPositive("base_radius")) / std::cos(phiP);
-    const SimTK::Vec3 offset(0, distance * std::cos(theta), distance * std::sin(theta));
     if (!shafts_[a].placed)
       throw g1.makeError("shaft", "shaft '" + shafts_[a].name + "' must be placed before its partner");
+    // The mesh acts in the shafts' common frame orientation (GearMesh.h), so the
+    // axes must be the same direction (not merely parallel: an antiparallel axis
+    // flips S_y or S_z); the centre line lies in S's y-z plane at theta from S_y.
+    const SimTK::Vec3 xa = shafts_[a].R_GS.x(), xb = shafts_[b].R_GS.x();
+    if ((xa - xb).norm() > 1e-9)
+      throw shafts[b].makeError("axis", "shaft '" + shafts_[b].name + "' is geared to '" + shafts_[a].name +
+                                            "', so its axis must be the same direction (its axis in ground: [" +
+                                            format(xb[0]) + ", " + format(xb[1]) + ", " + format(xb[2]) + "], '" +
+                                            shafts_[a].name + "': [" + format(xa[0]) + ", " + format(xa[1]) + ", " +
+                                            format(xa[2]) + "])");
+    // Equal to 1e-9: the same frame, so that GearMesh's exact check holds.
+    shafts_[b].R_GS = shafts_[a].R_GS;
+    const SimTK::Vec3 offset = shafts_[a].R_GS * SimTK::Vec3(0, distance * std::cos(theta), distance * std::sin(theta));
     if (!shafts_[b].placed) {
       shafts_[b].origin = shafts_[a].origin + offset;
       shafts_[b].placed = true;
     } else {
-      const SimTK::Vec3 actual = shafts_[b].origin - shafts_[a].origin;
-      if ((actual - offset).norm() > 1e-6 * distance)
+      const SimTK::Vec3 actual = ~shafts_[a].R_GS * (shafts_[b].origin - shafts_[a].origin);  // in S
+      if ((shafts_[a].R_GS * actual - offset).norm() > 1e-6 * distance)
         throw g.makeError("gear2", "the gears do not fit their centre distance: shaft '" + shafts_[b].name + "' sits " +
                                        format(std::hypot(actual[1], actual[2])) + " m from '" + shafts_[a].name +
                                        "' but the base radii and pressure angle need " + format(distance) +
@@ -495,7 +513,8 @@ void SceneModel::buildShafts(const SceneTable& root) {
       // The node bodies' inertias are checked there (e.g. hrz on a short element);
       // the message belongs to the shaft's mass key.
       shafts_[i].shaft = withContext(shafts[i], "mass", [&] {
-        return std::make_unique<FlexibleShaft>(matter_, forces_, descriptions[i], SimTK::Transform(shafts_[i].origin));
+        return std::make_unique<FlexibleShaft>(matter_, forces_, descriptions[i],
+                                               SimTK::Transform(shafts_[i].R_GS, shafts_[i].origin));
       });
     } catch (const ModalOptionError& e) {
       throw shafts[i].makeError(modalKey(e), e.what());
@@ -776,6 +795,12 @@ void SceneModel::buildMechanism(const SceneTable& root) {
     // Crank frame C: z along the shaft axis (node x), x along the crank = node y
     // at zero spin angle, so the crank angle is measured from +Y towards +Z.
     const SimTK::Rotation R_BC(SimTK::Mat33(0, 0, 1, 1, 0, 0, 0, 1, 0), true);
+    // The mechanism's frame is laid out for a shaft along Ground x (QuickReturnMechanism.h);
+    // turning it with a rotated shaft is not modelled, so such scenes are refused.
+    if ((s.getX_PS().R().x() - SimTK::Vec3(1, 0, 0)).norm() > 1e-12)
+      throw crank.makeError("shaft", "shaft '" + shafts_[shaft].name +
+                                         "' has an axis other than [1, 0, 0]; a mechanism couples to a shaft along "
+                                         "ground x only");
     const SimTK::Transform X_GO(SimTK::Vec3(shafts_[shaft].origin) + SimTK::Vec3(s.getStation(node), 0, 0));
     try {
       mechanism_ = withContext(crank, "length", [&] {

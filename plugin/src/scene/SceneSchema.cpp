@@ -212,7 +212,14 @@ std::vector<TableSpec> makeTables() {
       choice("theory", {"timoshenko", "rayleigh", "euler-bernoulli"}, "\"timoshenko\"", "beam theory of the elements"),
       choice("mass", kNodeMass, "\"rigid-half-elements\"", "node inertia of the node bodies (NodeMass.h)"),
       numbers("origin", "m", magnitude(1e3), "placed by a gear pair (the first shaft: [0, 0, 0])",
-              "[x, y, z] of the shaft frame in ground (axis along ground x)", "[0.0, 0.0, 0.0]"),
+              "[x, y, z] of the shaft frame's origin in ground (station 0 lies there)", "[0.0, 0.0, 0.0]"),
+      numbers("axis", "", any(), "[1.0, 0.0, 0.0]",
+              "the shaft axis S_x in ground, any non-zero length; S is ground turned by the minimal rotation "
+              "from ground x onto it, so a vector normal to both keeps its direction (axis [0, 0, 1]: S_y = "
+              "ground y; [-1, 0, 0]: a half turn about ground z). S_y, S_z are the directions of V, W, kyy, kzz, "
+              "an unbalance's zero phase and a gear pair's centre-line angle. Geared shafts share one axis; "
+              "a mechanism couples to a shaft along ground x only",
+              "[0.0, 0.0, 1.0]"),
   };
   for (KeySpec& k : modalKeys("shaft")) shaft.push_back(std::move(k));
   t.push_back(table("shafts[]", "A rotating flexible shaft (FlexibleShaft.h).", std::move(shaft)));

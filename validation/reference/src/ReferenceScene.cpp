@@ -417,6 +417,9 @@ const std::vector<ReferenceKeyException>& getReferenceKeyExceptions() {
     // Refused where it matters, at drive.type = "constant-torque" (the drive's model).
     k.push_back({"drive", "torque", U::Noted, "used by a constant-torque drive only, which the reference has not"});
     k.push_back({"shafts[]", "origin", U::Noted, "placement only"});
+    // A rotor without gravity has the same dynamics along any axis; the Simbody reader
+    // refuses geared shafts along different axes and a mechanism on a turned shaft.
+    k.push_back({"shafts[]", "axis", U::Noted, "orientation only (no gravity in the reference)"});
     for (const char* key : {"accuracy", "constraint_tolerance", "max_step", "order_limit", "rho_inf"})
       k.push_back({"integrator", key, U::Noted, integrator});
     k.push_back({"run", "cpu_limit", U::Noted, "the Simbody run's CPU limit; the reference runs to the end"});

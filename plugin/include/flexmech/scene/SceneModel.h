@@ -90,6 +90,19 @@ constexpr double kMaxSteps = 1e9;     ///< run.duration / fixed_step (or max_ste
 /// near its limit. Node bodies are built the same either way.
 enum class ScenePurpose { TimeRun, Analysis };
 
+/// The orientation R_GS of a shaft frame S whose x axis is `axis_G` ([[shafts]]
+/// axis, SceneShaftAxis.cpp): the minimal rotation that takes Ground x onto the
+/// axis, i.e. the rotation by acos(x . a) about x cross a. A vector normal to
+/// both x and the axis keeps its direction: an axis in Ground's x-y plane keeps
+/// S_z = G_z, one in the x-z plane keeps S_y = G_y (so an axis along Ground z has
+/// S_y = G_y, S_z = -G_x). The axis -x, where that rotation is not unique, is taken
+/// as a half turn about Ground z (S_y = -G_y, S_z = G_z). S_y and S_z are the
+/// directions of the node coordinates V and W, so of bearings' kyy/kzz, of an
+/// unbalance's zero phase (along S_y) and of a gear pair's centre-line angle
+/// (measured from S_y towards S_z). Throws std::invalid_argument if the axis is
+/// zero or not finite.
+SimTK::Rotation calcShaftAxisRotation(const SimTK::Vec3& axis_G);
+
 class SceneModel {
  public:
   /// Builds everything; throws SceneError naming the file, line and key.
@@ -212,6 +225,7 @@ class SceneModel {
     std::unique_ptr<FlexibleShaft> shaft;
     double speedRatio = 1;
     SimTK::Vec3 origin;
+    SimTK::Rotation R_GS;  // the [[shafts]] axis key (calcShaftAxisRotation)
     bool placed = false;
   };
   void buildShafts(const SceneTable& root);

@@ -29,7 +29,7 @@ are read but do not change the reference (reported in `notes`): the node mass
 representation of shafts and rod (the reference uses the consistent mass, or the
 rigid halves when asked), the sliding joint's smoothing, the integrator's type
 and tolerances (the reference integrates by fixed-step RK4), the shafts' and the
-crank's origin (placement).
+crank's origin (placement), the shafts' axis (orientation: the reference has no gravity).
 
 Keys: every key of every table must be one the scene schema defines there
 (flexmech/scene/SceneSchema.h, `flexmech keys`), or the reader refuses it as the

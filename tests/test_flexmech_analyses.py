@@ -76,6 +76,21 @@ with tempfile.TemporaryDirectory() as d:
     total = sum(float(x["reaction_y_N"]) for x in reactions)
     check(code == 0 and abs(total - (weight - P[0])) < 1e-6 * weight,
           f"static with gravity: the reactions carry weight + load ({total} N, {weight - P[0]} N)")
+    # The same shaft along the oblique axis (1, 1, 1)/sqrt(3): the reactions (in the shaft
+    # frame's y, z) carry the applied load's component normal to the axis, g_n = F - (F . a) a.
+    out = os.path.join(d, "static_oblique")
+    code, text = run("static", os.path.join(TESTS, "static_point_load.toml"), "-o", out, "--set",
+                     "gravity.g=[0.0, -9.81, 0.0]", "--set", "shafts[0].axis=[1.0, 1.0, 1.0]")
+    reactions = table(os.path.join(out, "bearing_reactions.csv")) if code == 0 else []
+    total = [sum(float(x[f"reaction_{c}_N"]) for x in reactions) for c in ("y", "z")]
+    F = (0.0, P[0] - weight, P[1])
+    along = sum(F) / 3
+    normal = math.sqrt(sum((f - along) ** 2 for f in F))
+    record = json.load(open(os.path.join(out, "static_record.json"))) if code == 0 else {}
+    balance = record.get("lateral_balance_N") or [1e9, 1e9]
+    check(code == 0 and abs(math.hypot(*total) - normal) < 1e-6 * weight and max(map(abs, balance)) < 1e-6 * weight,
+          f"static, oblique shaft: the reactions carry the load normal to the axis ({math.hypot(*total)} N, "
+          f"{normal} N; balance {balance}) ({text.strip()[-160:]})")
     code, text = run("static", os.path.join(SCENES, "paper_coupled.toml"), "-o", os.path.join(d, "no"))
     check(code == 2 and "mechanism" in text and not os.path.exists(os.path.join(d, "no")),
           "static on a mechanism scene exits 2, naming the mechanism, and writes nothing")

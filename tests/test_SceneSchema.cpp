@@ -302,7 +302,11 @@ TEST(SceneSchema, EveryDocumentedKeyIsAcceptedByTheSimbodyReader) {
     for (const KeySpec& k : spec.keys) {
       if (isSubTable(k.type)) continue;  // their tables' keys are checked one by one
       SCOPED_TRACE(label(spec, k.name));
-      const Placed p = withKey(baseFor(spec, false), spec, k.name, k.example, "schema_key.toml");
+      // A turned shaft cannot carry the coupled scene's crank (refused, SceneModel.cpp):
+      // the axis is placed in the rotor alone.
+      const bool axis = spec.path == "shafts[]" && k.name == "axis";
+      const Placed p = withKey(axis ? load("paper_geared_rotor.toml") : baseFor(spec, false), spec, k.name, k.example,
+                               "schema_key.toml");
       EXPECT_NO_THROW({ SceneModel model(p.document); }) << [&] {
         try {
           SceneModel model(p.document);

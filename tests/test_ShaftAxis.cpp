@@ -220,4 +220,10 @@ TEST(ShaftAxis, GearedPairAlongARotatedAxisKeepsItsModesAndItsCentreLine) {
   EXPECT_NEAR(~offset * X_G1.R().z(), distance * std::sin(30 * kPi / 180), 1e-12);
   EXPECT_LT((X_G2.R().asMat33() - X_G1.R().asMat33()).norm(), 1e-15);
   expectSameModes(turned.getRotor().calcModes(100.0), alongX.getRotor().calcModes(100.0), 12, "geared pair");
+  // The axis on the driving shaft only: the driven shaft (gear2's) takes it.
+  std::string firstOnly = text;
+  ASSERT_EQ(replace(firstOnly, "origin = [0.0, 0.0, 0.0]", "origin = [0.0, 0.0, 0.0]\naxis = " + vec(axis)), 1u);
+  const SceneModel inherited(SceneDocument::parse(firstOnly, "first.toml"), ScenePurpose::Analysis);
+  EXPECT_LT((inherited.getShaft(1).getX_PS().R().asMat33() - X_G2.R().asMat33()).norm(), 1e-15);
+  EXPECT_LT((inherited.getShaft(1).getX_PS().p() - X_G2.p()).norm(), 1e-15);
 }

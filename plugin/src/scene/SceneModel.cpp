@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <sstream>
+#include <set>
 
 #include "flexmech/element/BeamProperties.h"
 #include "flexmech/scene/SceneMaterials.h"
@@ -352,6 +353,7 @@ void SceneModel::buildShafts(const SceneTable& root) {
 
   // Read every description first: the gear pairs decide where unplaced shafts go.
   std::vector<ShaftDescription> descriptions;
+  std::set<size_t> axisGiven;  // shafts with an axis key
   for (const SceneTable& t : shafts) {
     t.requireOnly(keysOf("shafts[]"));
     ShaftEntry entry;
@@ -431,6 +433,7 @@ void SceneModel::buildShafts(const SceneTable& root) {
       if (a.size() != 3)
         throw t.makeError("axis", "must be [ax, ay, az] (got " + std::to_string(a.size()) + " numbers)");
       entry.R_GS = withContext(t, "axis", [&] { return calcShaftAxisRotation(SimTK::Vec3(a[0], a[1], a[2])); });
+      axisGiven.insert(shafts_.size());
     }
     shafts_.push_back(std::move(entry));
     descriptions.push_back(std::move(d));
@@ -484,6 +487,8 @@ void SceneModel::buildShafts(const SceneTable& root) {
     // The mesh acts in the shafts' common frame orientation (GearMesh.h), so the
     // axes must be the same direction (not merely parallel: an antiparallel axis
     // flips S_y or S_z); the centre line lies in S's y-z plane at theta from S_y.
+    // A partner without an axis key takes gear1's, as an unplaced one takes its place.
+    if (!axisGiven.count(b)) shafts_[b].R_GS = shafts_[a].R_GS;
     const SimTK::Vec3 xa = shafts_[a].R_GS.x(), xb = shafts_[b].R_GS.x();
     if ((xa - xb).norm() > 1e-9)
       throw shafts[b].makeError("axis", "shaft '" + shafts_[b].name + "' is geared to '" + shafts_[a].name +

@@ -217,8 +217,8 @@ std::vector<TableSpec> makeTables() {
               "the shaft axis S_x in ground, any non-zero length; S is ground turned by the minimal rotation "
               "from ground x onto it, so a vector normal to both keeps its direction (axis [0, 0, 1]: S_y = "
               "ground y; [-1, 0, 0]: a half turn about ground z). S_y, S_z are the directions of V, W, kyy, kzz, "
-              "an unbalance's zero phase and a gear pair's centre-line angle. Geared shafts share one axis; "
-              "a mechanism couples to a shaft along ground x only",
+              "an unbalance's zero phase and a gear pair's centre-line angle. Geared shafts share one axis "
+              "(gear2's shaft without the key takes gear1's); a mechanism couples to a shaft along ground x only",
               "[0.0, 0.0, 1.0]"),
   };
   for (KeySpec& k : modalKeys("shaft")) shaft.push_back(std::move(k));

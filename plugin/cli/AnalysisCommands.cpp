@@ -4,9 +4,7 @@
 #include "SceneAnalyses.h"  // first: Simbody's headers under flexmech's NDEBUG rule
 #include "Commands.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -26,18 +24,6 @@ using scene::SceneModel;
 namespace {
 constexpr double kDegPerRad = 180 / 3.14159265358979323846;
 constexpr long kMaxFrequencies = 100000;
-
-std::string formatNumber(double v) {
-  std::ostringstream out;
-  out.precision(6);
-  out << v;
-  return out.str();
-}
-
-void checkWritten(std::ofstream& out, const fs::path& path) {
-  out.flush();
-  if (!out) throw OutputError("cannot write " + path.string() + ": " + std::strerror(errno));
-}
 
 // A rotor scene: the static solve and the FRF are the rotor's (RotorModel.h).
 void requireRotorScene(const SceneModel& model, const SceneDocument& doc, const std::string& command) {

@@ -34,19 +34,6 @@ using scene::SceneModel;
 namespace {
 volatile std::sig_atomic_t gInterruptSignal = 0;
 
-std::string formatNumber(double v) {
-  std::ostringstream out;
-  out.precision(6);
-  out << v;
-  return out.str();
-}
-
-// A table written in full, or OutputError naming it.
-void checkWritten(std::ofstream& out, const fs::path& path) {
-  out.flush();
-  if (!out) throw OutputError("cannot write " + path.string() + ": " + std::strerror(errno));
-}
-
 // Only sets the flag (async-signal-safe); the runner looks at it between output
 // intervals. The default action comes back, so a second signal ends at once.
 extern "C" void onInterrupt(int signal) {
@@ -54,6 +41,18 @@ extern "C" void onInterrupt(int signal) {
   std::signal(signal, SIG_DFL);
 }
 }  // namespace
+
+std::string formatNumber(double v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << v;
+  return out.str();
+}
+
+void checkWritten(std::ofstream& out, const fs::path& path) {
+  out.flush();
+  if (!out) throw OutputError("cannot write " + path.string() + ": " + std::strerror(errno));
+}
 
 const volatile std::sig_atomic_t* getInterruptFlag() { return &gInterruptSignal; }
 int getInterruptSignal() { return gInterruptSignal; }

@@ -2,6 +2,7 @@
 // The flexmech command's subcommands (flexmech_main.cpp parses the command line).
 #include <csignal>
 #include <filesystem>
+#include <iosfwd>
 #include <stdexcept>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -50,6 +51,10 @@ int getInterruptSignal();
 void setInterruptSignal(int signal);
 /// Installs the SIGINT/SIGTERM handlers (a second signal ends the process at once).
 void installInterruptHandlers();
+/// A number in a message: six significant digits.
+std::string formatNumber(double v);
+/// A table written in full, or OutputError naming it (flushes first).
+void checkWritten(std::ofstream& out, const std::filesystem::path& path);
 /// Parses a command-line number of `option` ("--orders"): finite, or SceneError.
 double parseOptionNumber(const std::string& option, const std::string& text);
 

@@ -14,7 +14,11 @@ explicit integrators for comparison are the cheapest ones of goal.md/goal_modal.
 e = max_t |v(t) - v_ref(t)| / max_t |v_ref(t)| over the 1e-4 s rows (2e-4 s for the
 modal scenes, their own output interval), v = tip_v_m.
 
-usage: alpha_study.py FLEXMECH SCENE_DIR WORKDIR REPORTDIR [--scenes a,b] [--steps h1,h2] [--rho r]
+--refine N (node scenes only): every element of the rod and of both shafts split into N
+equal ones (the goal's "4x refined mesh" is --refine 4: rod 24 elements, shafts 16 and 20);
+the reference is then the refined mesh's own converged solution.
+
+usage: alpha_study.py FLEXMECH SCENE_DIR WORKDIR REPORTDIR [--scenes a,b] [--steps h1,h2] [--rho r] [--refine N]
 """
 import json
 import math
@@ -39,6 +43,21 @@ EXPLICIT = {  # (label, overrides): the explicit runs to stand beside
 }
 
 
+# The node scenes' stations (examples/scenes/paper_coupled.toml, paper_uncoupled.toml)
+# and rod elements, for --refine.
+SHAFT_STATIONS = [[0.0, 0.0635, 0.127, 0.1905, 0.254], [0.0, 0.0635, 0.127, 0.1905, 0.254, 0.284]]
+ROD_ELEMENTS = 6
+
+
+def refined(n):
+    """Overrides that split every rod and shaft element into n."""
+    def split(st):
+        out = [a + (b - a) * k / n for a, b in zip(st[:-1], st[1:]) for k in range(n)] + [st[-1]]
+        return "[" + ",".join(f"{x:.10g}" for x in out) + "]"
+    return [f"mechanism.rod.elements={ROD_ELEMENTS * n}"] + \
+        [f"shafts[{i}].stations={split(st)}" for i, st in enumerate(SHAFT_STATIONS)]
+
+
 def record(out):
     try:
         return json.load(open(os.path.join(out, "record.json")))["integrator"]
@@ -55,17 +74,24 @@ def main(argv):
     scenes = opts["scenes"].split(",") if "scenes" in opts else SCENES
     steps = [float(x) for x in opts["steps"].split(",")] if "steps" in opts else STEPS
     rho = float(opts.get("rho", 0.9))
+    refine = int(opts.get("refine", 1))
+    mesh = refined(refine) if refine > 1 else []
     wp.CPU_LIMIT = 600.0
     os.makedirs(report, exist_ok=True)
     rows = []
     t0 = time.time()
     for scene in scenes:
         path = os.path.join(scene_dir, f"paper_{scene}.toml")
-        ref = wp.run_flexmech(flexmech, path, os.path.join(work, f"{scene}_ref"),
-                              [f"integrator.accuracy={REF_ACCURACY}"], DURATION, 900.0)
+        if mesh and scene.endswith("modal"):
+            raise SystemExit("--refine applies to the node scenes (coupled, uncoupled)")
+        tag = scene + (f"_refine{refine}" if mesh else "")
+        ref = wp.run_flexmech(flexmech, path, os.path.join(work, f"{tag}_ref"),
+                              mesh + [f"integrator.accuracy={REF_ACCURACY}"], DURATION, 3600.0)
         peak = max(abs(v) for v in ref["v"]) if ref["v"] else math.nan
         print(f"{scene}: reference cpu {ref['cpu']:.3g} s, {ref['steps']} steps, peak {peak:.6g} m", flush=True)
-        runs = [(lab, ov, None) for lab, ov in EXPLICIT.get(scene, [])]
+        # (the explicit rows stand beside the paper mesh only: on a refined mesh the
+        # reference is the explicit run)
+        runs = [] if mesh else [(lab, ov, None) for lab, ov in EXPLICIT.get(scene, [])]
         runs += [(f"generalized-alpha rho {rho:g} h {h:g}",
                   ['integrator.type="generalized-alpha"', f"integrator.fixed_step={h}", f"integrator.rho_inf={rho}"]
                   # every output time ends a step: rows no closer than the step
@@ -80,11 +106,11 @@ def main(argv):
                          base + [f"integrator.rho_inf={rho}", "integrator.accuracy=1e-4"], h))
             runs.append((f"generalized-alpha rho 1 h {h:g}", base + ["integrator.rho_inf=1.0"], h))
         for label, ov, h in runs:
-            out = os.path.join(work, f"{scene}_" + label.replace(" ", "_"))
-            r = wp.run_flexmech(flexmech, path, out, ov, DURATION)
+            out = os.path.join(work, f"{tag}_" + label.replace(" ", "_"))
+            r = wp.run_flexmech(flexmech, path, out, mesh + ov, DURATION)
             e = wp.rel_error(r, ref, DURATION)
             integ = record(out)
-            row = {"scene": scene, "label": label, "fixed_step": h, "status": r["status"], "cpu": r["cpu"],
+            row = {"scene": tag, "label": label, "fixed_step": h, "status": r["status"], "cpu": r["cpu"],
                    "cpu_over_simulated": r["cpu"] / DURATION if math.isfinite(r["cpu"]) else math.nan,
                    "steps": r["steps"], "realizations": r["realizations"],
                    "newton_iterations": integ.get("newton_iterations", 0),
@@ -94,9 +120,10 @@ def main(argv):
             print(f"  {label:36s} {r['status']:9s} cpu {r['cpu']:7.2f} s  steps {r['steps']:6d}  "
                   f"realizations {r['realizations']:7d}  newton {row['newton_iterations']:6d}  "
                   f"J {row['jacobian_evaluations']:4d}  e {wp.fmt(e)}", flush=True)
-        rows.append({"scene": scene, "label": "reference", "cpu": ref["cpu"], "steps": ref["steps"],
+        rows.append({"scene": tag, "label": "reference", "cpu": ref["cpu"], "steps": ref["steps"],
                      "realizations": ref["realizations"], "peak": peak})
-    json.dump({"duration_s": DURATION, "reference_accuracy": REF_ACCURACY, "rho_inf": rho, "rows": rows,
+    json.dump({"duration_s": DURATION, "reference_accuracy": REF_ACCURACY, "rho_inf": rho, "refine": refine,
+               "mesh_overrides": mesh, "rows": rows,
                "wall_s": time.time() - t0}, open(os.path.join(report, "generalized_alpha.json"), "w"), indent=1,
               default=str)
     md = ["# Generalized-alpha over the full 0.2 s (alpha_study.py)", "",
@@ -114,7 +141,7 @@ def main(argv):
         md.append(f"| {r['scene']} | {r['label']} | {r['status']} | {wp.fmt(r['cpu'])} | "
                   f"{wp.fmt(r['cpu_over_simulated'])} | {r['steps']} | {r['realizations']} | "
                   f"{r['newton_iterations']} | {r['jacobian_evaluations']} | {wp.fmt(r['e_time'])} |")
-    for scene in scenes:
+    for scene in sorted({r["scene"] for r in rows}, key=[r["scene"] for r in rows].index):
         ok = [r for r in rows if r["scene"] == scene and r["label"].startswith("generalized-alpha")
               and math.isfinite(r.get("e_time", math.nan)) and r["e_time"] <= TARGET]
         best = min(ok, key=lambda r: r["cpu"]) if ok else None

@@ -9,7 +9,8 @@ interval (each output point ends a step) and the integrator and its tolerance. I
 compared with two converged solutions computed in the same run of this script:
 
   e_modal  against the modal model itself, converged: rod 12 modes, shafts 6
-           modes each (to beyond 10 kHz), 80-element bases, rk-merson at 1e-9;
+           modes each (to beyond 10 kHz), 80-element bases, rk-merson at 1e-10 (a
+           decade below the tightest point, so each point's e is its own error);
   e_nodes  against the node-body model with 12 rod elements at rk-merson 1e-9
            (the lumped-mass mesh of paper_coupled.toml refined; the shafts keep
            the paper's 9 elements).
@@ -33,7 +34,7 @@ import work_precision as wp  # noqa: E402
 DURATION = 0.2
 CONVERGED_MODAL = ["mechanism.rod.modes=12", "shafts[0].modes=6", "shafts[1].modes=6",
                    "mechanism.rod.basis_elements=80", "shafts[0].basis_elements=80", "shafts[1].basis_elements=80",
-                   "integrator.accuracy=1e-9", "run.output_interval=1e-4"]
+                   "integrator.accuracy=1e-10", "run.output_interval=1e-4"]
 CONVERGED_NODES = ["mechanism.rod.elements=12", "integrator.accuracy=1e-9"]
 INTEGRATORS = [
     ("rk-merson 1e-3", ['integrator.type="rk-merson"', "integrator.accuracy=1e-3"]),
@@ -74,8 +75,9 @@ def grid():
                     f"run.output_interval={h}"],
                    {"rod_modes": rod, "shaft_modes": 0, "integrator": f"generalized-alpha h {h:g}",
                     "static_corrections": True})
-    # The accurate end of the trade: the reference's own coordinates at looser tolerances.
-    for accuracy in (1e-6, 1e-7, 1e-8):
+    # The accurate end of the trade: the reference's own coordinates at looser
+    # tolerances, down to 1e-9 (a user who wants tip v to 1e-7 of its peak).
+    for accuracy in (1e-6, 1e-7, 1e-8, 3e-9, 1e-9):
         yield (f"rod 12 modes, shafts 6 modes, 80-element bases, rk-merson {accuracy:g}",
                CONVERGED_MODAL[:6] + [f"integrator.accuracy={accuracy}"],
                {"rod_modes": 12, "shaft_modes": 6, "integrator": f"rk-merson {accuracy:g}", "static_corrections": True,
@@ -90,6 +92,9 @@ def main(argv):
     nodes = os.path.join(scene_dir, "paper_coupled.toml")
     t0 = time.time()
     ref_modal = wp.run_flexmech(flexmech, modal, os.path.join(work, "ref_modal"), CONVERGED_MODAL, DURATION)
+    # The reference's own error: the same coordinates at a tolerance 3x tighter still.
+    ref_check = wp.run_flexmech(flexmech, modal, os.path.join(work, "ref_modal_check"),
+                                CONVERGED_MODAL[:6] + ["integrator.accuracy=3e-11", "run.output_interval=1e-4"], DURATION)
     ref_nodes = wp.run_flexmech(flexmech, nodes, os.path.join(work, "ref_nodes12"), CONVERGED_NODES, DURATION)
     default_nodes = wp.run_flexmech(flexmech, nodes, os.path.join(work, "nodes_default"), [], DURATION)
     print(f"references: modal {ref_modal['cpu']:.1f} s, nodes-12 {ref_nodes['cpu']:.1f} s; their difference "
@@ -114,7 +119,8 @@ def main(argv):
     result = {"duration_s": DURATION, "references": {
         "modal": {"overrides": CONVERGED_MODAL, "cpu_s": ref_modal["cpu"], "peak_tip_v_m": max(abs(v) for v in ref_modal["v"])},
         "nodes12": {"overrides": CONVERGED_NODES, "cpu_s": ref_nodes["cpu"], "peak_tip_v_m": max(abs(v) for v in ref_nodes["v"])},
-        "modal_vs_nodes12": wp.rel_error(ref_modal, ref_nodes, DURATION)},
+        "modal_vs_nodes12": wp.rel_error(ref_modal, ref_nodes, DURATION),
+        "modal_vs_tighter": wp.rel_error(ref_modal, ref_check, DURATION)},
         "node_default": node_point, "points": points, "front_modal": front("e_modal"), "front_nodes": front("e_nodes"),
         "wall_s": time.time() - t0}
     json.dump(result, open(os.path.join(report, "modal_trade.json"), "w"), indent=1, default=str)
@@ -128,13 +134,20 @@ def main(argv):
              f"Converged modal reference ({', '.join(CONVERGED_MODAL)}): {ref_modal['cpu']:.1f} s CPU, peak tip v "
              f"{result['references']['modal']['peak_tip_v_m']:.6g} m. Converged node reference "
              f"({', '.join(CONVERGED_NODES)}): {ref_nodes['cpu']:.1f} s CPU, peak {result['references']['nodes12']['peak_tip_v_m']:.6g} m. "
-             f"They differ by e = {result['references']['modal_vs_nodes12']:.3g}.", "",
+             f"They differ by e = {result['references']['modal_vs_nodes12']:.3g}. The modal reference differs from the "
+             f"same coordinates at rk-merson 3e-11 by e = {result['references']['modal_vs_tighter']:.3g}: each point's "
+             "e_modal is its own error to about that.", "",
              f"Node bodies at the scene default: {node_point['cpu']:.2f} s CPU, e_modal {wp.fmt(node_point['e_modal'])}, "
              f"e_nodes {wp.fmt(node_point['e_nodes'])}.", "",
              "| run | CPU [s] | CPU / simulated | steps | e_modal | e_nodes |", "|---|---|---|---|---|---|"]
     for p in points:
         lines.append(f"| {p['label']} | {p['cpu']:.2f} | {p['cpu'] / DURATION:.1f} | {p['steps']} | {wp.fmt(p['e_modal'])} | "
                      f"{wp.fmt(p['e_nodes'])} |")
+    by_label = {p["label"]: p for p in points}
+    ends = [by_label[result["front_modal"][0]], by_label[result["front_modal"][-1]]]
+    lines += ["", f"Front against the converged modal model: {len(result['front_modal'])} points from "
+              f"{ends[0]['cpu']:.2f} s (e {wp.fmt(ends[0]['e_modal'])}) to {ends[1]['cpu']:.2f} s "
+              f"(e {wp.fmt(ends[1]['e_modal'])}), a span of {ends[1]['cpu'] / ends[0]['cpu']:.1f} x in CPU."]
     lines += ["", "Pareto front against the converged modal model (cheapest first): " + "; ".join(result["front_modal"]),
               "", "Pareto front against the converged node model: " + "; ".join(result["front_nodes"])]
     open(os.path.join(report, "modal_trade.md"), "w").write("\n".join(lines) + "\n")

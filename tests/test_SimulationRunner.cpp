@@ -119,6 +119,38 @@ TEST(SimulationRunner, HandRolledRk4IsFourthOrder) {
   EXPECT_NEAR(std::log2(errors[0] / errors[1]), 4.0, 0.3) << errors[0] << " " << errors[1];
 }
 
+// A step that starts at a row reuses the row's realization as its first stage:
+// with a row every step, three evaluations per step instead of four, and the same
+// trajectory as rows every ten steps (where nine steps in ten evaluate all four).
+TEST(SimulationRunner, HandRolledRk4TakesItsFirstStageFromTheRowJustWritten) {
+  const double h = 1e-3;
+  auto run = [&](double outputInterval, std::vector<std::vector<double>>& rows) {
+    Pendulum p;
+    RunSettings s = settings("rk4-fixed", 1e-6, h);
+    s.duration = 0.2;
+    s.outputInterval = outputInterval;
+    std::ostringstream csv;
+    const RunResult r = runSimulation(p.system, p.state, p.probes(), s, csv);
+    EXPECT_TRUE(r.completed) << r.failure;
+    rows = parseCsv(csv.str());
+    return r.statistics;
+  };
+  std::vector<std::vector<double>> everyStep, everyTen;
+  const IntegratorStatistics a = run(h, everyStep);
+  const IntegratorStatistics b = run(10 * h, everyTen);
+  ASSERT_EQ(a.stepsTaken, 200);
+  ASSERT_EQ(b.stepsTaken, 200);
+  EXPECT_EQ(a.realizations, 3 * 200);
+  EXPECT_EQ(b.realizations, 4 * 200 - 20);  // the 20 steps that start at a row
+  ASSERT_EQ(everyTen.size(), 21u);
+  for (size_t k = 0; k < everyTen.size(); ++k) {
+    ASSERT_NEAR(everyTen[k][0], everyStep[10 * k][0], 1e-12);
+    // Not bit for bit: the runner splits each output interval into equal steps, so the
+    // two runs' step sizes differ in the last bits. A stale first stage would be off by O(h).
+    EXPECT_NEAR(everyTen[k][1], everyStep[10 * k][1], 1e-13) << "angle at row " << k;
+  }
+}
+
 TEST(SimulationRunner, ThrowingForceStopsWithTimeAndKeepsRows) {
   Pendulum p(0.3);
   std::ostringstream csv;

@@ -54,7 +54,10 @@ std::string writeRow(const SimTK::MultibodySystem& system, const SimTK::State& s
 
 // The paper's method (Eq. 49 solved by classical RK4): four derivative evaluations
 // per step, prescribed motion applied at every stage, constraints projected after
-// the step to the constraint tolerance.
+// the step to the constraint tolerance. A step that starts where a row was just
+// written takes its first stage from that row's realization (writeRow realizes
+// this very State, its y already prescribed and projected): the same derivative,
+// one evaluation fewer, which is a fifth of the cost when rows are every step.
 void stepRk4(const SimTK::MultibodySystem& system, SimTK::State& s, double h, double tolerance,
              IntegratorStatistics& stats) {
   const double t0 = s.getTime();
@@ -68,7 +71,8 @@ void stepRk4(const SimTK::MultibodySystem& system, SimTK::State& s, double h, do
     ++stats.realizations;
     return SimTK::Vector(s.getYDot());
   };
-  const SimTK::Vector k1 = derivative(t0, y0);
+  const bool realized = s.getSystemStage() >= SimTK::Stage::Acceleration;
+  const SimTK::Vector k1 = realized ? SimTK::Vector(s.getYDot()) : derivative(t0, y0);
   const SimTK::Vector k2 = derivative(t0 + h / 2, y0 + (h / 2) * k1);
   const SimTK::Vector k3 = derivative(t0 + h / 2, y0 + (h / 2) * k2);
   const SimTK::Vector k4 = derivative(t0 + h, y0 + h * k3);

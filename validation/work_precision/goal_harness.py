@@ -61,6 +61,12 @@ MODAL_CANDIDATES = [
     ("modal, rod 8 modes, rk4-fixed 1.5e-4", ["mechanism.rod.modes=8", 'integrator.type="rk4-fixed"',
                                               "integrator.fixed_step=1.5e-4", "run.output_interval=1.5e-4"]),
     ("modal, generalized-alpha 2e-4", ['integrator.type="generalized-alpha"', "integrator.fixed_step=2e-4"]),
+    # just inside classical RK4's stability limit on the modal scene's highest mode
+    # (2.7 kHz: 2.83 / 1.71e4 rad/s = 1.65e-4 s; 1.8e-4 s blows up), a row every step so
+    # that each step's first stage is the row's realization
+    ("modal, rod 4 modes, shafts 0 modes, rk4-fixed 1.6e-4",
+     ["mechanism.rod.modes=4", "shafts[0].modes=0", "shafts[1].modes=0", 'integrator.type="rk4-fixed"',
+      "integrator.fixed_step=1.6e-4", "run.output_interval=1.6e-4"]),
 ]
 
 

@@ -380,6 +380,58 @@ c = 0.2
   EXPECT_NEAR(model.getDrive(0).calcPower(s), expected * omega, 1e-4 * expected * omega);
 }
 
+// The work probes' balance on a modal shaft: the Jeffcott rotor made modal, spun
+// at 120 rad/s by its [drive] (a Motion), its unbalance whirling the disk against
+// the bearings' damping and a rotary damper at the disk. The dissipation sums the
+// bearings, the damper and the modal force's own account (zero here: the scene sets
+// no modal damping), so drives + excitation = (E - E0) + dissipation + loads must
+// hold as an identity of the integrated powers, to the integrator's accuracy.
+TEST(SceneLoads, WorkProbesOnAModalShaftCloseTheEnergyBalance) {
+  const std::string scene = jeffcottScene() + R"(
+[[loads]]
+type = "damper"
+shaft = "rotor"
+station = 0.5
+c = 0.2
+[[probes]]
+kind = "work"
+quantity = "drives"
+[[probes]]
+kind = "work"
+quantity = "excitation"
+[[probes]]
+kind = "work"
+quantity = "dissipation"
+[[probes]]
+kind = "work"
+quantity = "loads"
+[[probes]]
+kind = "energy"
+quantity = "total"
+)";
+  SceneDocument doc = SceneDocument::parse(scene, "modal_balance.toml");
+  doc.applyOverride("shafts[0].representation=\"modal\"");
+  doc.applyOverride("shafts[0].modes=4");
+  doc.applyOverride("disks[0].polar_inertia=1e-3");
+  const SceneModel model(doc);
+  ASSERT_TRUE(model.getShaft(0).isModal());
+  EXPECT_EQ(model.getShaft(0).getElasticEnergyAccount().calcDissipatedPower(model.getInitialState()), 0.0);
+  const SimTK::State s0 = model.getInitialState();
+  model.getSystem().realize(s0, SimTK::Stage::Acceleration);
+  const double E0 = probe(model, s0, "total_energy_J");
+  const SimTK::State s = runTo(model, 0.08, 1e-8);
+  const double drives = probe(model, s, "work_drives_J"), excitation = probe(model, s, "work_excitation_J");
+  const double dissipation = probe(model, s, "work_dissipation_J"), loads = probe(model, s, "work_loads_J");
+  const double dE = probe(model, s, "total_energy_J") - E0;
+  std::printf(
+      "modal Jeffcott over 0.08 s: drives %.6e J, excitation %.6e J, dissipation %.6e J, loads %.3e J, "
+      "E - E0 %.6e J\n",
+      drives, excitation, dissipation, loads, dE);
+  // The damper alone dissipates c Omega^2 t (the disk turns at the drive's speed).
+  EXPECT_GT(dissipation, 0.2 * 120 * 120 * 0.08 * 0.99);
+  EXPECT_NEAR(drives + excitation, dE + dissipation + loads, 1e-5 * (drives + std::abs(excitation)));
+}
+
 // The Jeffcott rotor of tests/scenes/jeffcott_unbalance.toml (20 kg disk at
 // mid-span, w_n about 173.5 rad/s), run up from 60 to 400 rad/s at a constant rate
 // alpha by a prescribed speed profile at the disk's node, with three changes that

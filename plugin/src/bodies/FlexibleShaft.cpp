@@ -367,6 +367,11 @@ const ShaftElasticForce& FlexibleShaft::getElasticForce() const {
   return elastic_;
 }
 
+const EnergyAccount& FlexibleShaft::getElasticEnergyAccount() const {
+  if (isModal()) return modalForce_;
+  return elastic_;
+}
+
 LinearForceMatrices FlexibleShaft::calcGyroscopicMatrices() const {
   if (isModal())
     throw std::invalid_argument("shaft '" + getName() +

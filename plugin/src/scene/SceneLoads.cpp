@@ -363,15 +363,12 @@ void SceneModel::buildWorkMeters(const SceneTable& root) {
         return p;
       };
     } else {
-      for (const ShaftEntry& e : shafts_)
-        if (e.shaft->isModal())
-          throw t.makeError("quantity", "\"dissipation\" is not available with modal shaft '" + e.name +
-                                            "' (its modal force's dissipation is not one of the scene's accounts)");
       EnergyBalance parts;
       for (const Bearing& b : bearings_) parts.add(b);
       for (const GearMesh& m : meshes_) parts.add(m);
       for (const RotaryLoad& l : loads_) parts.add(l);
-      for (const ShaftEntry& e : shafts_) parts.add(e.shaft->getElasticForce());
+      // Either representation; the shafts live as long as the scene, and so does this probe.
+      for (const ShaftEntry& e : shafts_) parts.addReference(e.shaft->getElasticEnergyAccount());
       const QuickReturnMechanism* mech = mechanism_.get();
       power = [parts, mech](const SimTK::State& s) {
         return parts.calcDissipatedPower(s) + (mech ? mech->getRod().calcDissipatedPower(s) : 0.0);

@@ -235,6 +235,10 @@ class FlexibleShaft : public FlexibleBeam {
   /// Sets the rigid spin angle of every node that carries phi, no deflection.
   void setSpinAngle(SimTK::State& state, double angle) const;
   const ShaftElasticForce& getElasticForce() const;
+  /// The strain energy and dissipation of either representation (EnergyAccount.h):
+  /// the element force of node bodies, the modal force on the modal coordinates
+  /// (which dissipates only through a modal damping C_r, zero unless one is set).
+  const EnergyAccount& getElasticEnergyAccount() const;
 
   /// Gyroscopic matrix per unit spin rate on all carried Ry, Rz dofs of
   /// spinning nodes: G(B, Gamma) = +I_xx, G(Gamma, B) = -I_xx of the node body

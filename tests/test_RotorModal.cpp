@@ -378,6 +378,85 @@ TEST(RotorModal, BearingToAHousingBodyEqualsBearingToGround) {
   }
 }
 
+// The same on a modal shaft (no node body: the bearing reads the node's (V, W)
+// from the modal coordinates and applies the force as their generalized forces):
+// a pedestal welded to Ground gives the modes of the bearing to Ground; and on a
+// pedestal that moves (on springs, undamped bearings) the energy of the shaft,
+// the pedestal, its springs and the bearing is kept, which holds only if the
+// pedestal takes exactly the reaction the node feels.
+TEST(RotorModal, BearingToAHousingOnAModalShaftEqualsBearingToGroundAndKeepsEnergy) {
+  const BeamProperties p = BeamProperties::from(flexmech::Material::fromModuli(207e9, 79.5e9, 7800),
+                                                flexmech::CrossSection::solidCircle(0.015, 0.3));
+  flexmech::ShaftDescription d = flexmech::ShaftDescription::uniform(0.4, 6, p, "shaft");
+  d.representation = flexmech::BeamRepresentation::Modal;
+  d.modal.modes = 6;
+  d.modal.basisElements = 24;
+  d.modalInterfaceNodes = {0, 6};
+  Eigen::Matrix2d K, C;
+  K << 3e6, 4e5, -2e5, 1e6;
+  C << 150, 10, 10, 80;
+  const SimTK::Body::Rigid heavy(SimTK::MassProperties(50, SimTK::Vec3(0), SimTK::Inertia(1)));
+  const SimTK::Transform X_GP(SimTK::Rotation(0.7, SimTK::XAxis), SimTK::Vec3(0.2, 0.3, -0.1));
+  auto modes = [&](bool housing) {
+    Rig rig;
+    FlexibleShaft shaft(rig.matter, rig.forces, d);
+    flexmech::Bearing b0(rig.forces, shaft, 0, K, C);
+    flexmech::Bearing b6;
+    flexmech::RotorModel model(rig.system);
+    if (housing) {
+      SimTK::MobilizedBody::Weld pedestal(rig.matter.Ground(), X_GP, heavy, SimTK::Transform());
+      const SimTK::Transform X_PH = ~X_GP * SimTK::Transform(SimTK::Vec3(0.4, 0, 0));
+      b6 = flexmech::Bearing(rig.forces, shaft, 6, pedestal, X_PH, K, C);
+    } else {
+      b6 = flexmech::Bearing(rig.forces, shaft, 6, K, C);
+      model.addBearing(b6);
+    }
+    model.addShaft(shaft);
+    model.addBearing(b0);
+    return oscillating(model.calcModes(1500));
+  };
+  const auto a = modes(true), b = modes(false);
+  ASSERT_GE(a.size(), 6u);
+  for (size_t k = 0; k < 6; ++k) {
+    EXPECT_NEAR(a[k].dampedFrequency / b[k].dampedFrequency, 1.0, 1e-7) << k;
+    EXPECT_NEAR(a[k].dampingRatio, b[k].dampingRatio, 1e-7) << k;
+  }
+
+  // A moving pedestal: a 5 kg body on a Translation with springs to Ground, the
+  // bearing at node 6 undamped, the shaft deflected and let go.
+  Rig rig;
+  FlexibleShaft shaft(rig.matter, rig.forces, d);
+  flexmech::Bearing b0(rig.forces, shaft, 0, K.transpose() * 0.5 + K * 0.5, Eigen::Matrix2d::Zero());
+  const SimTK::Body::Rigid light(SimTK::MassProperties(5, SimTK::Vec3(0), SimTK::Inertia(0.1)));
+  SimTK::MobilizedBody::Translation pedestal(rig.matter.Ground(), SimTK::Transform(SimTK::Vec3(0.4, 0, 0)), light,
+                                             SimTK::Transform());
+  for (int k = 0; k < 3; ++k)
+    SimTK::Force::MobilityLinearSpring(rig.forces, pedestal, SimTK::MobilizerUIndex(k), 2e6, 0);
+  const flexmech::Bearing b6(rig.forces, shaft, 6, pedestal, SimTK::Transform(), 2e6 * Eigen::Matrix2d::Identity(),
+                             Eigen::Matrix2d::Zero());
+  SimTK::State s = rig.system.realizeTopology();
+  const flexmech::ModalCarriers& lateral = shaft.getModalBlocks().at(0);
+  Eigen::VectorXd eta = Eigen::VectorXd::Zero(lateral.getNumCoordinates());
+  eta(0) = 1e-3;
+  eta(1) = -5e-4;
+  lateral.setQ(s, eta);
+  pedestal.setOneQ(s, 1, 2e-4);  // about the shaft's own deflection at node 6
+  SimTK::RungeKuttaMersonIntegrator integ(rig.system);
+  integ.setAccuracy(1e-10);
+  SimTK::TimeStepper ts(rig.system, integ);
+  ts.initialize(s);
+  rig.system.realize(integ.getState(), SimTK::Stage::Dynamics);
+  const double E0 = rig.system.calcEnergy(integ.getState());
+  ts.stepTo(0.05);
+  rig.system.realize(integ.getState(), SimTK::Stage::Dynamics);
+  const double E1 = rig.system.calcEnergy(integ.getState());
+  EXPECT_GT(std::abs(b6.calcDeflection(integ.getState())(0)) + std::abs(b6.calcDeflection(integ.getState())(1)), 0);
+  std::printf("modal shaft on a moving pedestal: E0 %.9g J, |E - E0| / E0 after 0.05 s %.2e\n", E0,
+              std::abs(E1 - E0) / E0);
+  // Measured: 7e-11; without the pedestal's reaction -F, 2.3e-4.
+  EXPECT_NEAR(E1, E0, 1e-7 * E0);
+}
+
 // A shaft whose parent is a user body (a frame welded to Ground at an angle),
 // with its bearings to that body, has the modes of the same shaft on Ground.
 TEST(RotorModal, ShaftOnAUserParentBodyEqualsShaftOnGround) {

@@ -31,16 +31,29 @@ class Bearing::Impl : public SimTK::Force::Custom::Implementation {
         C_(C) {}
   void realizeTopology(SimTK::State& s) const override { links_.allocate(s); }
 
+  // The node's origin N in Ground and its velocity: the node body's, or for a
+  // modal shaft (frame S fixed in Ground) the station moved by (V, W) along S_y, S_z.
+  SimTK::Vec3 findNodeLocation(const SimTK::State& s) const {
+    if (!node_.isModal()) return node_.body.getBodyOriginLocation(s);
+    const ResolvedNodeLink& n = links_.resolve(s)[0];
+    return X_GS_ * SimTK::Vec3(station_, n.getQ(s.getQ(), Uy), n.getQ(s.getQ(), Uz));
+  }
+  SimTK::Vec3 findNodeVelocity(const SimTK::State& s) const {
+    if (!node_.isModal()) return node_.body.getBodyOriginVelocity(s);
+    const ResolvedNodeLink& n = links_.resolve(s)[0];
+    return X_GS_.R() * SimTK::Vec3(0, n.getU(s.getU(), Uy), n.getU(s.getU(), Uz));
+  }
+
   // r = p_N - p_Bo in Ground, and the bearing frame's orientation in Ground.
   void kinematics(const SimTK::State& s, Eigen::Vector2d* d, Eigen::Vector2d* ddot, SimTK::Vec3* p_GN) const {
-    if (node_.isModal()) {  // a modal shaft's bearings are to Ground (checked at construction)
+    if (node_.isModal() && toGround_) {  // d = (V, W) exactly (Ground constructor)
       const ResolvedNodeLink& n = links_.resolve(s)[0];
       if (d) *d << n.getQ(s.getQ(), Uy), n.getQ(s.getQ(), Uz);
       if (ddot) *ddot << n.getU(s.getU(), Uy), n.getU(s.getU(), Uz);
       return;
     }
     const SimTK::Transform X_GB = housing_.getBodyTransform(s) * X_HB_;
-    const SimTK::Vec3 pN = node_.body.getBodyOriginLocation(s);
+    const SimTK::Vec3 pN = findNodeLocation(s);
     const SimTK::Vec3 r_G = pN - X_GB.p();
     const SimTK::Vec3 r_B = ~X_GB.R() * r_G;
     if (d) *d << r_B[1], r_B[2];
@@ -49,7 +62,7 @@ class Bearing::Impl : public SimTK::Force::Custom::Implementation {
       // Rate in H: (v_N - v_Bo) - w_GH x r, expressed in H.
       const SimTK::Vec3 vBo = housing_.findStationVelocityInGround(s, X_HB_.p());
       const SimTK::Vec3 w = housing_.getBodyAngularVelocity(s);
-      const SimTK::Vec3 rel = node_.body.getBodyOriginVelocity(s) - vBo - w % r_G;
+      const SimTK::Vec3 rel = findNodeVelocity(s) - vBo - w % r_G;
       const SimTK::Vec3 rel_B = ~X_GB.R() * rel;
       *ddot << rel_B[1], rel_B[2];
     }
@@ -58,7 +71,7 @@ class Bearing::Impl : public SimTK::Force::Custom::Implementation {
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector& mobilityForces) const override {
     Eigen::Vector2d d, dd;
-    if (node_.isModal()) {  // to Ground: d = (V, W), forces on the node's dofs (NodeLink.h)
+    if (node_.isModal() && toGround_) {  // d = (V, W), forces on the node's dofs (NodeLink.h)
       kinematics(s, &d, &dd, nullptr);
       const Eigen::Vector2d F = -(K_ * d + C_ * dd);
       const ResolvedNodeLink& n = links_.resolve(s)[0];
@@ -71,7 +84,18 @@ class Bearing::Impl : public SimTK::Force::Custom::Implementation {
     const Eigen::Vector2d F = -(K_ * d + C_ * dd);
     const SimTK::Rotation R_GB = housing_.getBodyRotation(s) * X_HB_.R();
     const SimTK::Vec3 F_G = R_GB * SimTK::Vec3(0, F(0), F(1));
-    node_.body.applyForceToBodyPoint(s, SimTK::Vec3(0), F_G, bodyForces);
+    if (node_.isModal()) {
+      // On the modal node: the generalized forces conjugate to V and W, F_G along S_y
+      // and S_z. A component along S_x (a housing turned about an axis normal to the
+      // shaft) goes to Ground through the shaft's axial support, as a node body's
+      // locked axial mobility takes it.
+      const SimTK::Vec3 F_S = ~X_GS_.R() * F_G;
+      const ResolvedNodeLink& n = links_.resolve(s)[0];
+      n.addForce(Uy, F_S[1], mobilityForces);
+      n.addForce(Uz, F_S[2], mobilityForces);
+    } else {
+      node_.body.applyForceToBodyPoint(s, SimTK::Vec3(0), F_G, bodyForces);
+    }
     if (!toGround_) housing_.applyForceToBodyPoint(s, housing_.findStationAtGroundPoint(s, pN), -F_G, bodyForces);
   }
 
@@ -94,6 +118,8 @@ class Bearing::Impl : public SimTK::Force::Custom::Implementation {
   bool toGround_;
   Eigen::Matrix2d K_, C_;
   bool onNodeCoordinates_ = false;  // built by the Ground constructor: d = (V, W)
+  SimTK::Transform X_GS_;           // modal shaft to a housing: its frame S in Ground
+  double station_ = 0;              // and the node's station along S_x [m]
 };
 
 Bearing::Bearing(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node, const Eigen::Matrix2d& K,
@@ -127,12 +153,16 @@ Bearing::Bearing(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaf
         if (!shaft.carries(node, Uy) || !shaft.carries(node, Uz))
           throw std::invalid_argument(where + ": the node (" + toString(shaft.getNodeCoordinates(node)) +
                                       ") carries no lateral displacement");
-        if (shaft.isModal())
+        if (shaft.isModal() && shaft.getParentIndex() != SimTK::GroundIndex)
           throw std::invalid_argument(where +
-                                      ": a bearing on a modal shaft acts to Ground (use the Ground "
-                                      "constructor)");
-        return new Impl(shaft.getNodeLink(node), housing, X_HB, housing.getMobilizedBodyIndex() == SimTK::GroundIndex,
-                        K, C);
+                                      ": a bearing to a housing on a modal shaft needs the shaft's parent to be "
+                                      "Ground (parent body index " +
+                                      std::to_string(int(shaft.getParentIndex())) + ")");
+        Impl* impl = new Impl(shaft.getNodeLink(node), housing, X_HB,
+                              housing.getMobilizedBodyIndex() == SimTK::GroundIndex && !shaft.isModal(), K, C);
+        impl->X_GS_ = shaft.getX_PS();
+        impl->station_ = shaft.getStation(node);
+        return impl;
       }()) {}
 
 Bearing Bearing::isotropic(SimTK::GeneralForceSubsystem& forces, const FlexibleShaft& shaft, int node, double k,

@@ -630,8 +630,6 @@ void SceneModel::buildBearings(const SceneTable& root) {
     // A housing body (SceneBodies.cpp) takes the reaction; the bearing frame sits at
     // the node's undeformed station in the default pose, as a bearing to Ground.
     const int housing = t.has("housing") ? findBodyIndex(t, "housing") : -1;
-    if (housing >= 0 && shafts_[shaft].shaft->isModal())
-      throw t.makeError("housing", "a modal shaft's bearings act to Ground only (representation = \"nodes\")");
     bearings_.push_back(withContext(t, housing >= 0 ? "housing" : "station", [&] {
       if (housing < 0) return Bearing(forces_, *shafts_[shaft].shaft, node, K, C);
       const SimTK::Transform X_HB = ~calcDefaultPose(housing) * calcDefaultNodePose(shaft, node);

@@ -24,6 +24,13 @@ power the bearing removes from the mechanical energy is
 so d/dt(T + U_total) = -sum P_d when no other non-conservative force acts.
 P_d can be negative: cross-coupled stiffness can feed energy in.
 
+On a modal shaft (no node body) N is the station moved by the node's (V, W)
+along S_y, S_z, and F goes to the node as the generalized forces conjugate to V
+and W (its component along S_x, nonzero only for a housing turned about an axis
+normal to the shaft, goes to Ground through the shaft's axial support, as a node
+body's locked axial mobility takes it); a housing needs such a shaft's frame S
+fixed in Ground.
+
 Assumptions: lateral only (no axial or tilt stiffness, as in the paper); small
 displacements; for a bearing to Ground the node's shaft must be a child of
 Ground, and then d = (V, W) exactly.

@@ -36,6 +36,7 @@ set_target_properties(flexmech_element PROPERTIES EXPORT_NAME element
 # (include/flexmech/SimbodyHeaders.h).
 add_library(flexmech
   # bodies: flexible beams (node chains or modal), their carriers, the rigid crank
+  src/bodies/BeamDescription.cpp
   src/bodies/FlexibleBeam.cpp
   src/bodies/FlexibleShaft.cpp
   src/bodies/FlexibleRod.cpp

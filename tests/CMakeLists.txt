@@ -64,6 +64,8 @@ set_tests_properties(LibrarySources.HoldNoPaperDataOrPrivateReferences LibrarySo
                      PROPERTIES LABELS "install;python;no-sanitize" TIMEOUT 60)
 
 flexmech_add_simbody_test(test_FlexibleShaft)
+# The description a shaft and a rod share: one set of checks and messages, the node inertias.
+flexmech_add_simbody_test(test_BeamDescription)
 flexmech_add_simbody_test(test_EnergyAccount flexmech_paper)
 flexmech_add_test(test_SceneReader flexmech_scene)
 

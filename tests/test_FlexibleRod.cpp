@@ -1,12 +1,18 @@
 // FlexibleRod: its linearization equals the element layer's model (with and without
 // torsion), the torsion option leaves the planar scene unchanged, and a rod turning
 // through full revolutions carries no spurious strain (only the centrifugal stretch,
-// computed independently with BeamModel).
+// computed independently with BeamModel), and a node or dof that does not exist is
+// refused naming the rod.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "flexmech/element/BeamModel.h"
 #include "flexmech/element/ModalSolver.h"
@@ -116,4 +122,47 @@ TEST(FlexibleRod, FullRevolutionsCarryNoSpuriousStrain) {
   EXPECT_GT(rod.getRootAngle(integ.getState()), 4 * M_PI - 1e-6);
   EXPECT_LT(worstAxial, 1e-5 * u(n - 1)) << "tip stretch " << u(n - 1);
   EXPECT_LT(worstTransverse, 1e-12);
+}
+
+TEST(FlexibleRod, OutOfRangeNodeOrDofThrowsNamingTheRod) {
+  // Every accessor that takes a node or a dof goes through FlexibleBeam's checked
+  // paths: std::out_of_range naming the rod, never an unchecked index.
+  const fm::RodDescription d = fm::RodDescription::uniform(0.5, 4, fm::paper::rodDescription(1).elements[0], "link");
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  const fm::FlexibleRod rod(matter, forces, d, matter.Ground(), SimTK::Transform(), fm::RodRoot::Pin);
+  SimTK::State s = system.realizeTopology();
+  SimTK::Vector mobilityForces(s.getNU(), 0.0);
+  ASSERT_EQ(rod.getNumNodes(), 5);
+  const std::vector<std::pair<std::string, std::function<void()>>> calls{
+      {"getStation(5)", [&] { rod.getStation(5); }},
+      {"getStation(-1)", [&] { rod.getStation(-1); }},
+      {"getNodeBody(5)", [&] { rod.getNodeBody(5); }},
+      {"getNodeInertia(7)", [&] { rod.getNodeInertia(7); }},
+      {"getNodeLink(5)", [&] { rod.getNodeLink(5); }},
+      {"carries(1, 6)", [&] { rod.carries(1, 6); }},
+      {"carries(1, -1)", [&] { rod.carries(1, -1); }},
+      {"getNodeDisplacement(5, Ux)", [&] { rod.getNodeDisplacement(s, 5, fm::Ux); }},
+      {"getNodeDisplacement(1, 6)", [&] { rod.getNodeDisplacement(s, 1, 6); }},
+      {"getNodeVelocity(1, -1)", [&] { rod.getNodeVelocity(s, 1, -1); }},
+      {"setNodeDisplacement(9, Uy)", [&] { rod.setNodeDisplacement(s, 9, fm::Uy, 0); }},
+      {"setNodeVelocity(1, 6)", [&] { rod.setNodeVelocity(s, 1, 6, 0); }},
+      {"addInNodeForce(5, Uy)", [&] { rod.addInNodeForce(s, 5, fm::Uy, 1, mobilityForces); }},
+      {"addInNodeForce(2, 8)", [&] { rod.addInNodeForce(s, 2, 8, 1, mobilityForces); }},
+  };
+  for (const auto& [name, call] : calls) {
+    try {
+      call();
+      ADD_FAILURE() << name << " did not throw";
+    } catch (const std::out_of_range& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("rod 'link': ", 0), 0u) << name << ": " << e.what();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << name << " threw something other than std::out_of_range: " << e.what();
+    }
+  }
+  // The checked paths still answer for the last node and dof.
+  EXPECT_DOUBLE_EQ(rod.getStation(4), 0.5);
+  EXPECT_TRUE(rod.carries(4, fm::Rz));
+  EXPECT_EQ(mobilityForces.normRMS(), 0.0);  // nothing was added by the refused calls
 }

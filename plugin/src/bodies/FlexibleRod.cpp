@@ -73,36 +73,18 @@ std::string num(double v) {
 }  // namespace
 
 RodDescription RodDescription::uniform(double length, int n, const BeamProperties& p, std::string name) {
-  if (!(length > 0) || !std::isfinite(length))
-    throw std::invalid_argument("rod '" + name + "': length must be positive and finite (got " + num(length) + ")");
-  if (n < 1)
-    throw std::invalid_argument("rod '" + name + "': at least one element is needed (got " + std::to_string(n) + ")");
   RodDescription d;
   d.name = std::move(name);
-  for (int i = 0; i <= n; ++i) d.stations.push_back(length * i / n);
-  d.elements.assign(static_cast<size_t>(n), p);
+  d.assignUniform("rod", length, n, p);
   return d;
 }
 
 void RodDescription::validate() const {
-  const std::string w = "rod '" + name + "'";
-  if (stations.size() < 2) throw std::invalid_argument(w + ": at least two stations are needed");
-  if (elements.size() + 1 != stations.size())
-    throw std::invalid_argument(w + ": " + std::to_string(stations.size()) + " stations need " +
-                                std::to_string(stations.size() - 1) + " element properties (got " +
-                                std::to_string(elements.size()) + ")");
+  validateBeam("rod");
+  const std::string w = describe("rod");
   if (stations[0] != 0)
     throw std::invalid_argument(w + ": the first station is the pivot A and must be 0 (got " + num(stations[0]) + ")");
-  for (size_t i = 1; i < stations.size(); ++i)
-    if (!(stations[i] > stations[i - 1]) || !std::isfinite(stations[i]))
-      throw std::invalid_argument(w + ": stations must increase; station " + std::to_string(i) + " (" +
-                                  num(stations[i]) + " m) is not beyond " + num(stations[i - 1]) + " m");
-  if (mass == MassRepresentation::Consistent && representation == BeamRepresentation::Nodes)
-    throw std::invalid_argument(w +
-                                ": the consistent mass matrix cannot be held by node bodies (use the modal "
-                                "representation for a consistent-mass model)");
   if (representation == BeamRepresentation::Modal) {
-    modal.validate(w);
     if (torsion) throw std::invalid_argument(w + ": a modal rod carries no torsion (torsion = true needs node bodies)");
     if (!(modalSupportStation >= 0 && modalSupportStation < stations.back()))
       throw std::invalid_argument(w + ": the modal basis support station must lie on the rod (got " +
@@ -143,18 +125,13 @@ void FlexibleRod::buildNodes(SimTK::GeneralForceSubsystem& forces, const SimTK::
   nodeStations_ = description_.stations;
   nodeElements_ = description_.elements;
   const int n = getNumNodes();
-  inertias_.assign(static_cast<size_t>(n), NodeInertia());
-  for (int e = 0; e + 1 < n; ++e) {
-    const TimoshenkoElement el(description_.stations[e + 1] - description_.stations[e], description_.elements[e]);
-    inertias_[e] += calcNodeInertia(el, 0, description_.mass);
-    inertias_[e + 1] += calcNodeInertia(el, 1, description_.mass);
-    stiffness_.push_back(el.calcStiffness());
-  }
-  for (int i = 0; i < n; ++i)  // Simbody would refuse these with an internal error
-    if (const std::string why = describeNonRigidInertia(inertias_[i]); !why.empty())
-      throw std::invalid_argument("rod '" + description_.name + "': node " + std::to_string(i) + " with mass '" +
-                                  toString(description_.mass) + "': " + why +
-                                  "; use 'rigid-half-elements' (always a rigid body's inertia) or fewer elements");
+  inertias_ = description_.calcNodeInertias();
+  for (int e = 0; e + 1 < n; ++e)
+    stiffness_.push_back(
+        TimoshenkoElement(description_.stations[e + 1] - description_.stations[e], description_.elements[e])
+            .calcStiffness());
+  // Simbody would refuse these with an internal error.
+  for (int i = 0; i < n; ++i) description_.requireRigidNodeInertia("rod", i, inertias_[i]);
   for (int i = 1; i < n; ++i) {
     const NodeInertia& I = inertias_[i];
     if (!(I.mass > 0 && I.inertiaAboutNode(1, 1) > 0 && I.inertiaAboutNode(2, 2) > 0 &&
@@ -303,17 +280,26 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
       ModalElasticForce(forces, forceBlocks, std::vector<bool>(forceBlocks.size(), false), SimTK::MobilizedBody(), 0);
 }
 
+// Every node accessor goes through FlexibleBeam::getNodeLink, whose range check
+// names the rod (one node link per entry of nodeStations_, either representation).
+double FlexibleRod::getStation(int node) const {
+  getNodeLink(node);
+  return nodeStations_[node];
+}
+
 const SimTK::MobilizedBody& FlexibleRod::getNodeBody(int node) const {
+  const NodeLink& link = getNodeLink(node);
   if (isModal())
     throw std::invalid_argument("rod '" + description_.name +
                                 "': a modal rod has no node bodies (its bodies are "
                                 "the rocker and the modal carriers; see getBodies)");
-  return links_.at(node).body;
+  return link.body;
 }
 
 const NodeInertia& FlexibleRod::getNodeInertia(int node) const {
+  getNodeLink(node);
   if (isModal()) throw std::invalid_argument("rod '" + description_.name + "': a modal rod has no node inertia");
-  return inertias_.at(node);
+  return inertias_[node];
 }
 
 std::vector<SimTK::MobilizedBody> FlexibleRod::getBodies() const {

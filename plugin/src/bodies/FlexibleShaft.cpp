@@ -51,15 +51,9 @@ std::vector<int> carriedDofs(NodeCoordinates c) {
 }
 
 ShaftDescription ShaftDescription::uniform(double length, int n, const BeamProperties& p, std::string name) {
-  if (!(length > 0) || !std::isfinite(length))
-    throw std::invalid_argument("shaft '" + name + "': length must be positive and finite (got " + fmt(length) + " m)");
-  if (n < 1)
-    throw std::invalid_argument("shaft '" + name + "': number of elements must be at least 1 (got " +
-                                std::to_string(n) + ")");
   ShaftDescription d;
   d.name = std::move(name);
-  for (int i = 0; i <= n; ++i) d.stations.push_back(length * i / n);
-  d.elements.assign(static_cast<size_t>(n), p);
+  d.assignUniform("shaft", length, n, p);
   return d;
 }
 
@@ -71,23 +65,8 @@ NodeCoordinates ShaftDescription::getNodeCoordinates(int node) const {
 }
 
 void ShaftDescription::validate() const {
-  const std::string where = "shaft '" + name + "'";
-  if (stations.size() < 2)
-    throw std::invalid_argument(where + ": at least two stations are needed (got " + std::to_string(stations.size()) +
-                                ")");
-  if (elements.size() + 1 != stations.size())
-    throw std::invalid_argument(where + ": " + std::to_string(stations.size()) + " stations need " +
-                                std::to_string(stations.size() - 1) + " element properties (got " +
-                                std::to_string(elements.size()) + ")");
-  for (size_t i = 0; i < stations.size(); ++i) {
-    if (!std::isfinite(stations[i]))
-      throw std::invalid_argument(where + ": station " + std::to_string(i) + " is not finite (got " + fmt(stations[i]) +
-                                  ")");
-    if (i > 0 && !(stations[i] > stations[i - 1]))
-      throw std::invalid_argument(where + ": stations must increase; station " + std::to_string(i) + " (" +
-                                  fmt(stations[i]) + " m) is not beyond station " + std::to_string(i - 1) + " (" +
-                                  fmt(stations[i - 1]) + " m)");
-  }
+  validateBeam("shaft");
+  const std::string where = describe("shaft");
   for (size_t e = 0; e < elements.size(); ++e) {
     const BeamProperties& p = elements[e];
     const double tol = 1e-12;
@@ -111,13 +90,7 @@ void ShaftDescription::validate() const {
       throw std::out_of_range(where + ": coordinates set for node " + std::to_string(n) +
                               ", but the shaft has nodes 0.." + std::to_string(getNumNodes() - 1) + " (" + toString(c) +
                               ")");
-  if (mass == MassRepresentation::Consistent && representation == BeamRepresentation::Nodes)
-    throw std::invalid_argument(where +
-                                ": the consistent mass matrix couples nodes and cannot be "
-                                "held by node bodies; choose row-sum, hrz or rigid-half-elements (or the "
-                                "modal representation, which is built on the consistent matrix)");
   if (representation == BeamRepresentation::Modal) {
-    modal.validate(where);
     if (!nodeCoordinates.empty() || coordinates == NodeCoordinates::Full6 || coordinates == NodeCoordinates::Pinned)
       throw std::invalid_argument(where +
                                   ": a modal shaft carries lateral-torsion, lateral or torsion coordinates, the same "
@@ -165,13 +138,7 @@ void FlexibleShaft::build(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralF
   // Node inertia: the element halves next to the node, then its disks (a
   // modal shaft uses it only for its station bodies' share).
   const MassRepresentation nodeMass = isModal() ? MassRepresentation::RigidHalfElements : description_.mass;
-  inertias_.assign(static_cast<size_t>(n), NodeInertia());
-  std::vector<TimoshenkoElement> elements;
-  for (int e = 0; e + 1 < n; ++e) {
-    elements.emplace_back(description_.stations[e + 1] - description_.stations[e], description_.elements[e]);
-    inertias_[e] += calcNodeInertia(elements.back(), 0, nodeMass);
-    inertias_[e + 1] += calcNodeInertia(elements.back(), 1, nodeMass);
-  }
+  inertias_ = description_.calcNodeInertias(nodeMass);
   for (const ShaftDisk& sd : description_.disks) {
     NodeInertia disk;
     disk.mass = sd.disk.mass;
@@ -197,11 +164,7 @@ void FlexibleShaft::build(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralF
                                     "disk, or do not carry the dof");
     }
     // Simbody would refuse it with an internal error; say which node and why.
-    if (const std::string why = describeNonRigidInertia(I); !why.empty())
-      throw std::invalid_argument(where + ": node " + std::to_string(i) + " (station " + fmt(description_.stations[i]) +
-                                  " m) with mass '" + toString(description_.mass) + "': " + why +
-                                  "; use 'rigid-half-elements' (always a rigid body's inertia) or "
-                                  "longer elements");
+    description_.requireRigidNodeInertia("shaft", i, I);
     const SimTK::Body::Rigid body(toMassProperties(I));
     const SimTK::Transform X_PF = X_PS_ * SimTK::Transform(R_SF(), SimTK::Vec3(description_.stations[i], 0, 0));
     NodeLink link;
@@ -261,7 +224,9 @@ void FlexibleShaft::build(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralF
   }
 
   std::vector<Matrix12> K;
-  for (const TimoshenkoElement& e : elements) K.push_back(e.calcStiffness());
+  for (int e = 0; e + 1 < n; ++e)
+    K.push_back(TimoshenkoElement(description_.stations[e + 1] - description_.stations[e], description_.elements[e])
+                    .calcStiffness());
   elastic_ = ShaftElasticForce(forces, links_, std::move(K), getName());
   (void)matter;
 }

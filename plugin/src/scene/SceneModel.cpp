@@ -788,9 +788,8 @@ void SceneModel::buildMechanism(const SceneTable& root) {
   if (o.rod.torsion && o.rod.representation == BeamRepresentation::Modal)
     throw rod.makeError("torsion", "a modal rod carries no torsion (torsion = true needs representation = \"nodes\")");
   // Here, not in FlexibleRod: the mechanism's own errors are reported against the crank.
-  const std::vector<NodeInertia> nodes = o.rod.representation == BeamRepresentation::Nodes
-                                             ? calcBeamNodeInertias(o.rod.stations, o.rod.elements, o.rod.mass)
-                                             : std::vector<NodeInertia>{};
+  const std::vector<NodeInertia> nodes =
+      o.rod.representation == BeamRepresentation::Nodes ? o.rod.calcNodeInertias() : std::vector<NodeInertia>{};
   for (size_t i = 0; i < nodes.size(); ++i)
     if (const std::string why = describeNonRigidInertia(nodes[i]); !why.empty())
       throw rod.makeError("mass", "rod node " + std::to_string(i) + " with mass '" + toString(o.rod.mass) +

@@ -13,7 +13,18 @@ FlexibleShaft (a spinning rotor shaft on bearings) and FlexibleRod (the
 quick-return mechanism's rocking rod) are the two beams; each builds its node
 links and modal blocks, and this base answers, once for both, which node
 carries which dof, reads and sets node dofs, and applies node forces, with the
-range checks and messages in one place.
+range checks and messages in one place (std::out_of_range naming the beam for a
+node or dof that does not exist).
+
+What else the two share lives next to this class:
+  BeamDescription.h   the description's common part (stations, elements, mass,
+                      representation, modal options), its checks and messages
+                      (validateBeam) and the node inertias of the element halves
+                      (calcNodeInertias, requireRigidNodeInertia); ShaftDescription
+                      and RodDescription derive from it;
+  NodeLink.h          the map from a node's dofs to Simbody coordinates.
+Each beam keeps its own mobilizers (the sign tables in FlexibleShaft.h and
+FlexibleRod.h), its own modal bases and its own extra checks.
 */
 #include <string>
 #include <vector>

@@ -92,6 +92,7 @@ planes together.
 #include "flexmech/element/BeamModel.h"
 #include "flexmech/element/BeamProperties.h"
 #include "flexmech/element/NodeMass.h"
+#include "flexmech/bodies/BeamDescription.h"
 #include "flexmech/bodies/BeamRepresentation.h"
 #include "flexmech/bodies/FlexibleBeam.h"
 #include "flexmech/bodies/ModalCarriers.h"
@@ -100,22 +101,23 @@ planes together.
 
 namespace flexmech {
 
-struct RodDescription {
-  std::string name = "rod";
-  std::vector<double> stations;          ///< node stations from A (0) to the tip (L) [m]
-  std::vector<BeamProperties> elements;  ///< one per element
-  MassRepresentation mass = kDefaultNodeMass;
-  double stiffnessDamping = 0;  ///< betaK [s]: f = -betaK K qdot
-  bool torsion = false;         ///< carry the torsion angle (Bushing nodes)
-  BeamRepresentation representation = BeamRepresentation::Nodes;
-  ModalOptions modal;              ///< Modal only
+/// Everything needed to build a rod: the beam's stations (from A, 0, to the tip,
+/// L, along F_x), elements, mass, representation and modal options
+/// (BeamDescription.h), and the rod's own options.
+struct RodDescription : BeamDescription {
+  RodDescription() : BeamDescription("rod") {}
+
+  double stiffnessDamping = 0;     ///< betaK [s]: f = -betaK K qdot
+  bool torsion = false;            ///< carry the torsion angle (Bushing nodes)
   double modalSupportStation = 0;  ///< Modal: the in-plane basis support, l_g [m] (0: L/2)
 
   static RodDescription uniform(double length, int numElements, const BeamProperties& properties,
                                 std::string name = "rod");
-  int getNumNodes() const { return static_cast<int>(stations.size()); }
+  /// The tip station L [m] (the first is the pivot A, 0).
   double getLength() const { return stations.back(); }
-  /// Throws std::invalid_argument naming the rod and the offending value.
+  /// Throws std::invalid_argument naming the rod and the offending value: the
+  /// beam's checks (BeamDescription::validateBeam), then the first station at
+  /// the pivot (0), the modal rod's options and the damping.
   void validate() const;
   /// The pure-Eigen model (all six dofs, nothing fixed).
   BeamModel toBeamModel() const;
@@ -132,7 +134,9 @@ class FlexibleRod : public FlexibleBeam, public EnergyAccount {
   const RodDescription& getDescription() const { return description_; }
   /// Nodes: the description's nodes, or a modal rod's basis-model nodes.
   int getNumNodes() const { return static_cast<int>(nodeStations_.size()); }
-  double getStation(int node) const { return nodeStations_.at(node); }
+  /// Station of a node [m]. Throws std::out_of_range naming the rod for a node
+  /// that does not exist (as every accessor taking a node or a dof does).
+  double getStation(int node) const;
   const std::vector<double>& getNodeStations() const { return nodeStations_; }
   const std::vector<BeamProperties>& getNodeElements() const { return nodeElements_; }
   /// The root body (node 0, or a modal rod's rocker): its body frame is the rod frame F.

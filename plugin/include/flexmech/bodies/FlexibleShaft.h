@@ -132,6 +132,7 @@ getNodeBody throws for them.
 #include "flexmech/element/BeamProperties.h"
 #include "flexmech/element/NodeMass.h"
 #include "flexmech/element/RigidDisk.h"
+#include "flexmech/bodies/BeamDescription.h"
 #include "flexmech/bodies/BeamRepresentation.h"
 #include "flexmech/bodies/FlexibleBeam.h"
 #include "flexmech/forces/LinearForce.h"
@@ -158,18 +159,16 @@ struct ShaftDisk {
   RigidDisk disk;
 };
 
-/// Everything needed to build a shaft: data only, checked by validate().
-struct ShaftDescription {
-  std::string name = "shaft";                                     ///< used in error messages
-  std::vector<double> stations;                                   ///< node stations x_i along S_x [m], increasing
-  std::vector<BeamProperties> elements;                           ///< one per element (stations.size() - 1)
+/// Everything needed to build a shaft: data only, checked by validate(). The
+/// stations (along S_x), elements, mass, representation and modal options are
+/// the beam's (BeamDescription.h); the rest is the shaft's own.
+struct ShaftDescription : BeamDescription {
+  ShaftDescription() : BeamDescription("shaft") {}
+
   std::vector<ShaftDisk> disks;                                   ///< disks and gears at nodes
   NodeCoordinates coordinates = NodeCoordinates::LateralTorsion;  ///< every node's default
   std::vector<std::pair<int, NodeCoordinates>> nodeCoordinates;   ///< per-node overrides
-  MassRepresentation mass = MassRepresentation::RigidHalfElements;
   LateralTorsionMobilizer lateralTorsionMobilizer = LateralTorsionMobilizer::Custom;
-  BeamRepresentation representation = BeamRepresentation::Nodes;
-  ModalOptions modal;                    ///< Modal only
   std::vector<int> modalInterfaceNodes;  ///< Modal: nodes where forces act (static corrections)
   std::vector<int> modalStationBodies;   ///< Modal: nodes that get a slaved node body
   std::vector<int> modalMomentNodes;     ///< Modal: nodes where moments act too (tilt corrections)
@@ -178,9 +177,10 @@ struct ShaftDescription {
   /// numElements equal elements over [0, length].
   static ShaftDescription uniform(double length, int numElements, const BeamProperties& properties,
                                   std::string name = "shaft");
-  int getNumNodes() const { return static_cast<int>(stations.size()); }
   NodeCoordinates getNodeCoordinates(int node) const;
-  /// Throws std::invalid_argument naming the shaft, the item and the value.
+  /// Throws std::invalid_argument naming the shaft, the item and the value: the
+  /// beam's checks (BeamDescription::validateBeam), then axisymmetric sections,
+  /// disks and node coordinates on existing nodes, and the modal shaft's options.
   void validate() const;
   /// The pure-Eigen model with the same stations, elements and disks (no
   /// bearings, nothing fixed, all six dofs): the reference the tests use.

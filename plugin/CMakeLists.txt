@@ -50,7 +50,7 @@ add_library(flexmech
   src/forces/Drive.cpp
   src/forces/SpeedProfile.cpp
   src/forces/RotaryLoad.cpp
-  src/forces/ShaftElasticForce.cpp
+  src/forces/BeamElasticForce.cpp
   src/forces/Unbalance.cpp
   src/forces/PowerMeter.cpp
   src/forces/EnergyAccount.cpp

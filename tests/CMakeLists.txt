@@ -66,6 +66,8 @@ set_tests_properties(LibrarySources.HoldNoPaperDataOrPrivateReferences LibrarySo
 flexmech_add_simbody_test(test_FlexibleShaft)
 # The description a shaft and a rod share: one set of checks and messages, the node inertias.
 flexmech_add_simbody_test(test_BeamDescription)
+# Their element force (stiffness and stiffness-proportional damping).
+flexmech_add_simbody_test(test_BeamElasticForce)
 flexmech_add_simbody_test(test_EnergyAccount flexmech_paper)
 flexmech_add_test(test_SceneReader flexmech_scene)
 

@@ -19,50 +19,6 @@ using detail::toMassProperties;
 
 constexpr int kAll[6] = {Ux, Uy, Uz, Rx, Ry, Rz};
 
-class RodElasticImpl : public SimTK::Force::Custom::Implementation {
- public:
-  RodElasticImpl(std::vector<NodeLink> links, std::vector<Matrix12> K, double betaK)
-      : links_(std::move(links)), K_(std::move(K)), betaK_(betaK) {}
-
-  Eigen::Matrix<double, 12, 1> elementVector(const SimTK::State& s, int e, bool rates) const {
-    Eigen::Matrix<double, 12, 1> q = Eigen::Matrix<double, 12, 1>::Zero();
-    for (int end = 0; end < 2; ++end)
-      for (int dof : kAll) q(6 * end + dof) = rates ? links_[e + end].getU(s, dof) : links_[e + end].getQ(s, dof);
-    return q;
-  }
-  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
-                 SimTK::Vector& mobilityForces) const override {
-    for (size_t e = 0; e < K_.size(); ++e) {
-      Eigen::Matrix<double, 12, 1> q = elementVector(s, static_cast<int>(e), false);
-      if (betaK_ != 0) q += betaK_ * elementVector(s, static_cast<int>(e), true);
-      const Eigen::Matrix<double, 12, 1> f = -(K_[e] * q);
-      for (int end = 0; end < 2; ++end)
-        for (int dof : kAll) links_[e + end].addForce(s, dof, f(6 * end + dof), mobilityForces);
-    }
-  }
-  SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override {
-    double U = 0;
-    for (size_t e = 0; e < K_.size(); ++e) {
-      const auto q = elementVector(s, static_cast<int>(e), false);
-      U += 0.5 * q.dot(K_[e] * q);
-    }
-    return U;
-  }
-  double dissipatedPower(const SimTK::State& s) const {
-    double P = 0;
-    for (size_t e = 0; e < K_.size(); ++e) {
-      const auto qd = elementVector(s, static_cast<int>(e), true);
-      P += betaK_ * qd.dot(K_[e] * qd);
-    }
-    return P;
-  }
-  bool dependsOnlyOnPositions() const override { return betaK_ == 0; }
-
-  std::vector<NodeLink> links_;
-  std::vector<Matrix12> K_;
-  double betaK_;
-};
-
 std::string num(double v) {
   std::ostringstream o;
   o.precision(12);
@@ -171,9 +127,7 @@ void FlexibleRod::buildNodes(SimTK::GeneralForceSubsystem& forces, const SimTK::
     }
     links_.push_back(l);
   }
-  auto* impl = new RodElasticImpl(links_, stiffness_, description_.stiffnessDamping);
-  elasticImpl_ = impl;
-  elastic_ = SimTK::Force::Custom(forces, impl);
+  elastic_ = BeamElasticForce(forces, links_, stiffness_, description_.name, description_.stiffnessDamping);
 }
 
 void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
@@ -349,11 +303,18 @@ void FlexibleRod::setRootRate(SimTK::State& s, double r) const {
 
 double FlexibleRod::calcPotentialEnergy(const SimTK::State& s) const {
   if (isModal()) return modalForce_.calcPotentialEnergy(s);
-  return dynamic_cast<const RodElasticImpl&>(*elasticImpl_).calcPotentialEnergy(s);
+  return elastic_.calcPotentialEnergy(s);
 }
 double FlexibleRod::calcDissipatedPower(const SimTK::State& s) const {
   if (isModal()) return modalForce_.calcDissipatedPower(s);
-  return dynamic_cast<const RodElasticImpl&>(*elasticImpl_).dissipatedPower(s);
+  return elastic_.calcDissipatedPower(s);
+}
+
+const BeamElasticForce& FlexibleRod::getElasticForce() const {
+  if (isModal())
+    throw std::logic_error("rod '" + description_.name +
+                           "': a modal rod's elastic force acts on its modal coordinates (no element force)");
+  return elastic_;
 }
 
 }  // namespace flexmech

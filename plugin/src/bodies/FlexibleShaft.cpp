@@ -227,7 +227,7 @@ void FlexibleShaft::build(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralF
   for (int e = 0; e + 1 < n; ++e)
     K.push_back(TimoshenkoElement(description_.stations[e + 1] - description_.stations[e], description_.elements[e])
                     .calcStiffness());
-  elastic_ = ShaftElasticForce(forces, links_, std::move(K), getName());
+  elastic_ = BeamElasticForce(forces, links_, std::move(K), getName());
   (void)matter;
 }
 
@@ -324,7 +324,7 @@ void FlexibleShaft::setSpinAngle(SimTK::State& s, double angle) const {
   }
 }
 
-const ShaftElasticForce& FlexibleShaft::getElasticForce() const {
+const BeamElasticForce& FlexibleShaft::getElasticForce() const {
   if (isModal())
     throw std::logic_error("shaft '" + getName() +
                            "': a modal shaft's elastic force acts on its modal coordinates "

@@ -24,7 +24,7 @@ are obtained in one of two ways, which the tests check against each other:
                     linearizes whatever is in the system (also user bodies
                     with nq = nu) and includes Simbody's own gyroscopic terms.
   ForceElements     M = calcM; K, C assembled from the elements' own matrices
-                    (ShaftElasticForce, Bearing, GearMesh, any added
+                    (BeamElasticForce, Bearing, GearMesh, any added
                     LinearForceMatrices) and C += sum_s Omega_s G_s with G_s the
                     node bodies' polar inertias (FlexibleShaft::
                     calcGyroscopicMatrices). Needs every free coordinate to be

@@ -42,10 +42,11 @@ carries no spurious strain (test_FlexibleRod).
 Inertia: node body i holds the element halves next to it by the chosen
 MassRepresentation (default kDefaultNodeMass = RigidHalfElements, NodeMass.h).
 
-Elastic force: one Force::Custom over all elements, U = 1/2 sum_e q_e^T K_e q_e
-(TimoshenkoElement::calcStiffness, torsion rows unused), applied as mobility
-forces -dU/dq (conservative at any amplitude), plus optional stiffness-
-proportional damping f = -betaK K_e qdot_e (default 0; its power is reported).
+Elastic force: the shaft's BeamElasticForce over all elements, U = 1/2 sum_e
+q_e^T K_e q_e (TimoshenkoElement::calcStiffness; the torsion rows act only with
+torsion = true), applied as mobility forces -dU/dq (conservative at any
+amplitude), plus optional stiffness-proportional damping f = -betaK K_e qdot_e
+(default 0; its power is reported).
 
 Modal representation (RodDescription::representation = Modal; BeamRepresentation.h)
 -----------------------------------------------------------------------------------
@@ -97,6 +98,7 @@ planes together.
 #include "flexmech/bodies/FlexibleBeam.h"
 #include "flexmech/bodies/ModalCarriers.h"
 #include "flexmech/bodies/NodeLink.h"
+#include "flexmech/forces/BeamElasticForce.h"
 #include "flexmech/forces/EnergyAccount.h"
 
 namespace flexmech {
@@ -166,6 +168,9 @@ class FlexibleRod : public FlexibleBeam, public EnergyAccount {
   double calcPotentialEnergy(const SimTK::State& state) const override;
   double calcDissipatedPower(const SimTK::State& state) const override;
   double calcInputPower(const SimTK::State&) const override { return 0; }
+  /// The element force of a node rod (BeamElasticForce.h, the shaft's too:
+  /// stiffness and the stiffness-proportional damping); throws for a modal rod.
+  const BeamElasticForce& getElasticForce() const;
   /// Element stiffness matrices (Dofs.h order, 12x12).
   const std::vector<Matrix12>& getElementStiffness() const { return stiffness_; }
 
@@ -180,8 +185,7 @@ class FlexibleRod : public FlexibleBeam, public EnergyAccount {
   std::vector<BeamProperties> nodeElements_;
   std::vector<NodeInertia> inertias_;
   std::vector<Matrix12> stiffness_;
-  SimTK::Force::Custom elastic_;
-  const SimTK::Force::Custom::Implementation* elasticImpl_ = nullptr;  // owned by elastic_
+  BeamElasticForce elastic_;  // node bodies only
   ModalElasticForce modalForce_;
 };
 

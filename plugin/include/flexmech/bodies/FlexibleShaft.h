@@ -67,8 +67,9 @@ of these spinning bodies gives the gyroscopic terms of Eqs. (3) and (4) by
 itself; no gyroscopic force is added.
 
 Elastic forces. All elements of the shaft act through one Force::Custom
-(ShaftElasticForce.h): U = 1/2 sum_e q_e^T K_e q_e with q_e built from the
-node coordinates above, applied as mobility forces -dU/dq.
+(BeamElasticForce.h, the rod's too, here without damping): U = 1/2 sum_e
+q_e^T K_e q_e with q_e built from the node coordinates above, applied as
+mobility forces -dU/dq.
 
 Assumptions (stated where used):
  - small lateral and torsional deflections (the elastic potential is the
@@ -138,7 +139,7 @@ getNodeBody throws for them.
 #include "flexmech/forces/LinearForce.h"
 #include "flexmech/bodies/ModalCarriers.h"
 #include "flexmech/bodies/NodeLink.h"
-#include "flexmech/forces/ShaftElasticForce.h"
+#include "flexmech/forces/BeamElasticForce.h"
 
 namespace flexmech {
 
@@ -234,7 +235,7 @@ class FlexibleShaft : public FlexibleBeam {
   void setSpinRate(SimTK::State& state, double omega) const;
   /// Sets the rigid spin angle of every node that carries phi, no deflection.
   void setSpinAngle(SimTK::State& state, double angle) const;
-  const ShaftElasticForce& getElasticForce() const;
+  const BeamElasticForce& getElasticForce() const;
 
   /// Gyroscopic matrix per unit spin rate on all carried Ry, Rz dofs of
   /// spinning nodes: G(B, Gamma) = +I_xx, G(Gamma, B) = -I_xx of the node body
@@ -249,7 +250,7 @@ class FlexibleShaft : public FlexibleBeam {
   SimTK::MobilizedBodyIndex parentIndex_;
   std::vector<NodeInertia> inertias_;
   std::vector<MobilityRef> locked_;
-  ShaftElasticForce elastic_;
+  BeamElasticForce elastic_;
   // Modal representation
   void buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
                   const SimTK::MobilizedBody& parent);

@@ -23,7 +23,7 @@ The terms:
                                                                      Stage::Acceleration
                                                                      for constraint torques
 Every flexmech force element is an account: Bearing, GearMesh,
-ShaftElasticForce, ModalElasticForce, FlexibleRod (its elastic and damping
+BeamElasticForce, ModalElasticForce, FlexibleRod (its elastic and damping
 forces), Drive. Simbody's own forces join through SimbodyForceAccount.
 Unbalance is not one: its force stands for a mass that is not one of the
 system's bodies, so its power is not part of E (Unbalance.h).

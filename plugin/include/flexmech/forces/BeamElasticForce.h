@@ -1,12 +1,16 @@
 #pragma once
 /** @file
-The elastic forces of all elements of one shaft, as one Force::Custom.
+The elastic force of all elements of one node-body beam (a shaft or a rod,
+FlexibleBeam.h), as one Force::Custom, with optional stiffness-proportional
+damping.
 
 For element e joining nodes a and b (12 physical dofs, Dofs.h order):
 
     q_e = [u_a V_a W_a 0 B_a Gamma_a | u_b V_b W_b (phi_b - phi_a) B_b Gamma_b]
     U_e = 1/2 q_e^T K_e q_e                      K_e: TimoshenkoElement::calcStiffness
-    f_e = -K_e q_e   as generalized forces on the nodes' coordinates (NodeLink.h)
+    f_e = -K_e (q_e + betaK qdot_e)   as generalized forces on the nodes'
+                                      coordinates (NodeLink.h)
+    P_d = sum_e betaK qdot_e^T K_e qdot_e >= 0   (the damping's dissipated power)
 
 Torsion is written with the twist phi_b - phi_a in place of the two spin angles.
 That is the same quadratic form (K_e's torsion block is GJ/l [1 -1; -1 1] and is
@@ -16,12 +20,12 @@ carry a dof contributes zero for it (a node without phi does not rotate).
 
 Why mobility forces, not body forces: the potential is defined in the node
 coordinates, and -dU/dq applied on exactly those coordinates is the exact
-gradient, so the force is conservative at any amplitude (the energy test
-relies on it) and its linearization is exactly K_e (the modal test relies on
-that). Body forces would need the mobilizers' Jacobians to be equivalent.
+gradient, so the force is conservative at any amplitude when betaK = 0 (the
+energy tests rely on it) and its linearization is exactly K_e, with C_e =
+betaK K_e (the modal tests rely on that). Body forces would need the
+mobilizers' Jacobians to be equivalent.
 
-Units: N, N m per coordinate; potential energy J. No structural damping
-(dissipated power is zero).
+Units: N, N m per coordinate; betaK [s]; potential energy J; power W.
 */
 #include <string>
 #include <vector>
@@ -34,25 +38,26 @@ Units: N, N m per coordinate; potential energy J. No structural damping
 
 namespace flexmech {
 
-class ShaftElasticForce : public SimTK::Force::Custom, public EnergyAccount {
+class BeamElasticForce : public SimTK::Force::Custom, public EnergyAccount {
  public:
   /// Empty handle.
-  ShaftElasticForce() = default;
-  /// Element e joins nodes[e] and nodes[e+1]; stiffness.size() == nodes.size() - 1.
-  /// Throws std::invalid_argument if the sizes disagree or a K_e couples
-  /// torsion to another dof.
-  ShaftElasticForce(SimTK::GeneralForceSubsystem& forces, std::vector<NodeLink> nodes, std::vector<Matrix12> stiffness,
-                    std::string name);
+  BeamElasticForce() = default;
+  /// Element e joins nodes[e] and nodes[e+1]; stiffness.size() == nodes.size() - 1;
+  /// stiffnessDamping is betaK [s] (0: none). Throws std::invalid_argument if the
+  /// sizes disagree, a K_e couples torsion to another dof or betaK is negative or
+  /// not finite.
+  BeamElasticForce(SimTK::GeneralForceSubsystem& forces, std::vector<NodeLink> nodes, std::vector<Matrix12> stiffness,
+                   std::string name, double stiffnessDamping = 0);
 
   /// Element vector q_e of element e in the state (see the file comment).
   Eigen::Matrix<double, 12, 1> calcElementVector(const SimTK::State& state, int element) const;
-  /// Strain energy of the whole shaft [J] (EnergyAccount.h).
+  /// Strain energy of the whole beam [J] (EnergyAccount.h).
   double calcPotentialEnergy(const SimTK::State& state) const override;
-  /// Always 0: the shaft model has no structural damping [W].
+  /// Power removed by the stiffness-proportional damping [W] (0 without it).
   double calcDissipatedPower(const SimTK::State& state) const override;
   /// Always 0: nothing enters from outside [W].
   double calcInputPower(const SimTK::State&) const override { return 0; }
-  /// Assembled stiffness on all carried node dofs (C = 0).
+  /// Assembled stiffness K on all carried node dofs, and C = betaK K.
   LinearForceMatrices calcLinearMatrices() const;
 
  private:

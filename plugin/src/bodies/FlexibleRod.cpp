@@ -19,50 +19,6 @@ using detail::toMassProperties;
 
 constexpr int kAll[6] = {Ux, Uy, Uz, Rx, Ry, Rz};
 
-class RodElasticImpl : public SimTK::Force::Custom::Implementation {
- public:
-  RodElasticImpl(std::vector<NodeLink> links, std::vector<Matrix12> K, double betaK)
-      : links_(std::move(links)), K_(std::move(K)), betaK_(betaK) {}
-
-  Eigen::Matrix<double, 12, 1> elementVector(const SimTK::State& s, int e, bool rates) const {
-    Eigen::Matrix<double, 12, 1> q = Eigen::Matrix<double, 12, 1>::Zero();
-    for (int end = 0; end < 2; ++end)
-      for (int dof : kAll) q(6 * end + dof) = rates ? links_[e + end].getU(s, dof) : links_[e + end].getQ(s, dof);
-    return q;
-  }
-  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
-                 SimTK::Vector& mobilityForces) const override {
-    for (size_t e = 0; e < K_.size(); ++e) {
-      Eigen::Matrix<double, 12, 1> q = elementVector(s, static_cast<int>(e), false);
-      if (betaK_ != 0) q += betaK_ * elementVector(s, static_cast<int>(e), true);
-      const Eigen::Matrix<double, 12, 1> f = -(K_[e] * q);
-      for (int end = 0; end < 2; ++end)
-        for (int dof : kAll) links_[e + end].addForce(s, dof, f(6 * end + dof), mobilityForces);
-    }
-  }
-  SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override {
-    double U = 0;
-    for (size_t e = 0; e < K_.size(); ++e) {
-      const auto q = elementVector(s, static_cast<int>(e), false);
-      U += 0.5 * q.dot(K_[e] * q);
-    }
-    return U;
-  }
-  double dissipatedPower(const SimTK::State& s) const {
-    double P = 0;
-    for (size_t e = 0; e < K_.size(); ++e) {
-      const auto qd = elementVector(s, static_cast<int>(e), true);
-      P += betaK_ * qd.dot(K_[e] * qd);
-    }
-    return P;
-  }
-  bool dependsOnlyOnPositions() const override { return betaK_ == 0; }
-
-  std::vector<NodeLink> links_;
-  std::vector<Matrix12> K_;
-  double betaK_;
-};
-
 std::string num(double v) {
   std::ostringstream o;
   o.precision(12);
@@ -73,36 +29,18 @@ std::string num(double v) {
 }  // namespace
 
 RodDescription RodDescription::uniform(double length, int n, const BeamProperties& p, std::string name) {
-  if (!(length > 0) || !std::isfinite(length))
-    throw std::invalid_argument("rod '" + name + "': length must be positive and finite (got " + num(length) + ")");
-  if (n < 1)
-    throw std::invalid_argument("rod '" + name + "': at least one element is needed (got " + std::to_string(n) + ")");
   RodDescription d;
   d.name = std::move(name);
-  for (int i = 0; i <= n; ++i) d.stations.push_back(length * i / n);
-  d.elements.assign(static_cast<size_t>(n), p);
+  d.assignUniform("rod", length, n, p);
   return d;
 }
 
 void RodDescription::validate() const {
-  const std::string w = "rod '" + name + "'";
-  if (stations.size() < 2) throw std::invalid_argument(w + ": at least two stations are needed");
-  if (elements.size() + 1 != stations.size())
-    throw std::invalid_argument(w + ": " + std::to_string(stations.size()) + " stations need " +
-                                std::to_string(stations.size() - 1) + " element properties (got " +
-                                std::to_string(elements.size()) + ")");
+  validateBeam("rod");
+  const std::string w = describe("rod");
   if (stations[0] != 0)
     throw std::invalid_argument(w + ": the first station is the pivot A and must be 0 (got " + num(stations[0]) + ")");
-  for (size_t i = 1; i < stations.size(); ++i)
-    if (!(stations[i] > stations[i - 1]) || !std::isfinite(stations[i]))
-      throw std::invalid_argument(w + ": stations must increase; station " + std::to_string(i) + " (" +
-                                  num(stations[i]) + " m) is not beyond " + num(stations[i - 1]) + " m");
-  if (mass == MassRepresentation::Consistent && representation == BeamRepresentation::Nodes)
-    throw std::invalid_argument(w +
-                                ": the consistent mass matrix cannot be held by node bodies (use the modal "
-                                "representation for a consistent-mass model)");
   if (representation == BeamRepresentation::Modal) {
-    modal.validate(w);
     if (torsion) throw std::invalid_argument(w + ": a modal rod carries no torsion (torsion = true needs node bodies)");
     if (!(modalSupportStation >= 0 && modalSupportStation < stations.back()))
       throw std::invalid_argument(w + ": the modal basis support station must lie on the rod (got " +
@@ -143,18 +81,13 @@ void FlexibleRod::buildNodes(SimTK::GeneralForceSubsystem& forces, const SimTK::
   nodeStations_ = description_.stations;
   nodeElements_ = description_.elements;
   const int n = getNumNodes();
-  inertias_.assign(static_cast<size_t>(n), NodeInertia());
-  for (int e = 0; e + 1 < n; ++e) {
-    const TimoshenkoElement el(description_.stations[e + 1] - description_.stations[e], description_.elements[e]);
-    inertias_[e] += calcNodeInertia(el, 0, description_.mass);
-    inertias_[e + 1] += calcNodeInertia(el, 1, description_.mass);
-    stiffness_.push_back(el.calcStiffness());
-  }
-  for (int i = 0; i < n; ++i)  // Simbody would refuse these with an internal error
-    if (const std::string why = describeNonRigidInertia(inertias_[i]); !why.empty())
-      throw std::invalid_argument("rod '" + description_.name + "': node " + std::to_string(i) + " with mass '" +
-                                  toString(description_.mass) + "': " + why +
-                                  "; use 'rigid-half-elements' (always a rigid body's inertia) or fewer elements");
+  inertias_ = description_.calcNodeInertias();
+  for (int e = 0; e + 1 < n; ++e)
+    stiffness_.push_back(
+        TimoshenkoElement(description_.stations[e + 1] - description_.stations[e], description_.elements[e])
+            .calcStiffness());
+  // Simbody would refuse these with an internal error.
+  for (int i = 0; i < n; ++i) description_.requireRigidNodeInertia("rod", i, inertias_[i]);
   for (int i = 1; i < n; ++i) {
     const NodeInertia& I = inertias_[i];
     if (!(I.mass > 0 && I.inertiaAboutNode(1, 1) > 0 && I.inertiaAboutNode(2, 2) > 0 &&
@@ -194,9 +127,7 @@ void FlexibleRod::buildNodes(SimTK::GeneralForceSubsystem& forces, const SimTK::
     }
     links_.push_back(l);
   }
-  auto* impl = new RodElasticImpl(links_, stiffness_, description_.stiffnessDamping);
-  elasticImpl_ = impl;
-  elastic_ = SimTK::Force::Custom(forces, impl);
+  elastic_ = BeamElasticForce(forces, links_, stiffness_, description_.name, description_.stiffnessDamping);
 }
 
 void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
@@ -303,17 +234,26 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
       ModalElasticForce(forces, forceBlocks, std::vector<bool>(forceBlocks.size(), false), SimTK::MobilizedBody(), 0);
 }
 
+// Every node accessor goes through FlexibleBeam::getNodeLink, whose range check
+// names the rod (one node link per entry of nodeStations_, either representation).
+double FlexibleRod::getStation(int node) const {
+  getNodeLink(node);
+  return nodeStations_[node];
+}
+
 const SimTK::MobilizedBody& FlexibleRod::getNodeBody(int node) const {
+  const NodeLink& link = getNodeLink(node);
   if (isModal())
     throw std::invalid_argument("rod '" + description_.name +
                                 "': a modal rod has no node bodies (its bodies are "
                                 "the rocker and the modal carriers; see getBodies)");
-  return links_.at(node).body;
+  return link.body;
 }
 
 const NodeInertia& FlexibleRod::getNodeInertia(int node) const {
+  getNodeLink(node);
   if (isModal()) throw std::invalid_argument("rod '" + description_.name + "': a modal rod has no node inertia");
-  return inertias_.at(node);
+  return inertias_[node];
 }
 
 std::vector<SimTK::MobilizedBody> FlexibleRod::getBodies() const {
@@ -363,11 +303,18 @@ void FlexibleRod::setRootRate(SimTK::State& s, double r) const {
 
 double FlexibleRod::calcPotentialEnergy(const SimTK::State& s) const {
   if (isModal()) return modalForce_.calcPotentialEnergy(s);
-  return dynamic_cast<const RodElasticImpl&>(*elasticImpl_).calcPotentialEnergy(s);
+  return elastic_.calcPotentialEnergy(s);
 }
 double FlexibleRod::calcDissipatedPower(const SimTK::State& s) const {
   if (isModal()) return modalForce_.calcDissipatedPower(s);
-  return dynamic_cast<const RodElasticImpl&>(*elasticImpl_).dissipatedPower(s);
+  return elastic_.calcDissipatedPower(s);
+}
+
+const BeamElasticForce& FlexibleRod::getElasticForce() const {
+  if (isModal())
+    throw std::logic_error("rod '" + description_.name +
+                           "': a modal rod's elastic force acts on its modal coordinates (no element force)");
+  return elastic_;
 }
 
 }  // namespace flexmech

@@ -42,10 +42,11 @@ carries no spurious strain (test_FlexibleRod).
 Inertia: node body i holds the element halves next to it by the chosen
 MassRepresentation (default kDefaultNodeMass = RigidHalfElements, NodeMass.h).
 
-Elastic force: one Force::Custom over all elements, U = 1/2 sum_e q_e^T K_e q_e
-(TimoshenkoElement::calcStiffness, torsion rows unused), applied as mobility
-forces -dU/dq (conservative at any amplitude), plus optional stiffness-
-proportional damping f = -betaK K_e qdot_e (default 0; its power is reported).
+Elastic force: the shaft's BeamElasticForce over all elements, U = 1/2 sum_e
+q_e^T K_e q_e (TimoshenkoElement::calcStiffness; the torsion rows act only with
+torsion = true), applied as mobility forces -dU/dq (conservative at any
+amplitude), plus optional stiffness-proportional damping f = -betaK K_e qdot_e
+(default 0; its power is reported).
 
 Modal representation (RodDescription::representation = Modal; BeamRepresentation.h)
 -----------------------------------------------------------------------------------
@@ -92,30 +93,33 @@ planes together.
 #include "flexmech/element/BeamModel.h"
 #include "flexmech/element/BeamProperties.h"
 #include "flexmech/element/NodeMass.h"
+#include "flexmech/bodies/BeamDescription.h"
 #include "flexmech/bodies/BeamRepresentation.h"
 #include "flexmech/bodies/FlexibleBeam.h"
 #include "flexmech/bodies/ModalCarriers.h"
 #include "flexmech/bodies/NodeLink.h"
+#include "flexmech/forces/BeamElasticForce.h"
 #include "flexmech/forces/EnergyAccount.h"
 
 namespace flexmech {
 
-struct RodDescription {
-  std::string name = "rod";
-  std::vector<double> stations;          ///< node stations from A (0) to the tip (L) [m]
-  std::vector<BeamProperties> elements;  ///< one per element
-  MassRepresentation mass = kDefaultNodeMass;
-  double stiffnessDamping = 0;  ///< betaK [s]: f = -betaK K qdot
-  bool torsion = false;         ///< carry the torsion angle (Bushing nodes)
-  BeamRepresentation representation = BeamRepresentation::Nodes;
-  ModalOptions modal;              ///< Modal only
+/// Everything needed to build a rod: the beam's stations (from A, 0, to the tip,
+/// L, along F_x), elements, mass, representation and modal options
+/// (BeamDescription.h), and the rod's own options.
+struct RodDescription : BeamDescription {
+  RodDescription() : BeamDescription("rod") {}
+
+  double stiffnessDamping = 0;     ///< betaK [s]: f = -betaK K qdot
+  bool torsion = false;            ///< carry the torsion angle (Bushing nodes)
   double modalSupportStation = 0;  ///< Modal: the in-plane basis support, l_g [m] (0: L/2)
 
   static RodDescription uniform(double length, int numElements, const BeamProperties& properties,
                                 std::string name = "rod");
-  int getNumNodes() const { return static_cast<int>(stations.size()); }
+  /// The tip station L [m] (the first is the pivot A, 0).
   double getLength() const { return stations.back(); }
-  /// Throws std::invalid_argument naming the rod and the offending value.
+  /// Throws std::invalid_argument naming the rod and the offending value: the
+  /// beam's checks (BeamDescription::validateBeam), then the first station at
+  /// the pivot (0), the modal rod's options and the damping.
   void validate() const;
   /// The pure-Eigen model (all six dofs, nothing fixed).
   BeamModel toBeamModel() const;
@@ -132,7 +136,9 @@ class FlexibleRod : public FlexibleBeam, public EnergyAccount {
   const RodDescription& getDescription() const { return description_; }
   /// Nodes: the description's nodes, or a modal rod's basis-model nodes.
   int getNumNodes() const { return static_cast<int>(nodeStations_.size()); }
-  double getStation(int node) const { return nodeStations_.at(node); }
+  /// Station of a node [m]. Throws std::out_of_range naming the rod for a node
+  /// that does not exist (as every accessor taking a node or a dof does).
+  double getStation(int node) const;
   const std::vector<double>& getNodeStations() const { return nodeStations_; }
   const std::vector<BeamProperties>& getNodeElements() const { return nodeElements_; }
   /// The root body (node 0, or a modal rod's rocker): its body frame is the rod frame F.
@@ -162,6 +168,9 @@ class FlexibleRod : public FlexibleBeam, public EnergyAccount {
   double calcPotentialEnergy(const SimTK::State& state) const override;
   double calcDissipatedPower(const SimTK::State& state) const override;
   double calcInputPower(const SimTK::State&) const override { return 0; }
+  /// The element force of a node rod (BeamElasticForce.h, the shaft's too:
+  /// stiffness and the stiffness-proportional damping); throws for a modal rod.
+  const BeamElasticForce& getElasticForce() const;
   /// Element stiffness matrices (Dofs.h order, 12x12).
   const std::vector<Matrix12>& getElementStiffness() const { return stiffness_; }
 
@@ -176,8 +185,7 @@ class FlexibleRod : public FlexibleBeam, public EnergyAccount {
   std::vector<BeamProperties> nodeElements_;
   std::vector<NodeInertia> inertias_;
   std::vector<Matrix12> stiffness_;
-  SimTK::Force::Custom elastic_;
-  const SimTK::Force::Custom::Implementation* elasticImpl_ = nullptr;  // owned by elastic_
+  BeamElasticForce elastic_;  // node bodies only
   ModalElasticForce modalForce_;
 };
 

@@ -89,6 +89,44 @@ TEST(ModalBasis, KeptModesExactAndStaticCorrectionsExact) {
   }
 }
 
+// Static shapes at three stations 6 mm apart (the paper's pin range l_g -+ l_c):
+// by their M-Gram matrix they are nearly dependent and the default drops one of
+// the six; judged in the energy norm (energyIndependence) all six are kept, the
+// basis stays M-orthonormal and K-diagonal, the kept modes stay exact, and the
+// static deflection under each of the six unit loads is exact everywhere.
+TEST(ModalBasis, NearbyStaticShapesKeptByTheEnergyNorm) {
+  const double l_c = 0.0059997;
+  BeamModel rod = rodModel(40, {kPivot - l_c, kPivot, kPivot + l_c});
+  rod.setCarriedDofs({Uz, Ry});
+  rod.fix(0, {Uz, Ry});
+  const SystemMatrices s = rod.assemble(MassRepresentation::Consistent);
+  const Eigen::VectorXd full = frequencies(s.M, s.K);
+  ModalBasisOptions o;
+  o.numModes = 3;
+  for (double x : {kPivot - l_c, kPivot, kPivot + l_c}) {
+    ASSERT_GE(rod.findNode(x), 0);
+    for (int dof : {Uz, Ry}) o.staticCorrections.push_back({rod.findNode(x), dof});
+  }
+  const ModalBasis byMass(s, o);
+  EXPECT_LT(byMass.getNumStaticCorrections(), 6);
+  o.energyIndependence = true;
+  const ModalBasis b(s, o);
+  ASSERT_EQ(b.getNumStaticCorrections(), 6);
+  const MatrixXd& Phi = b.getShapes();
+  EXPECT_LT((Phi.transpose() * s.M * Phi - MatrixXd::Identity(9, 9)).norm(), 1e-8);
+  const MatrixXd Kr = Phi.transpose() * s.K * Phi;
+  EXPECT_LT((Kr - b.calcReducedStiffness()).norm(), 1e-8 * Kr.norm());
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(b.getFrequencies()(k) / full(k), 1.0, 1e-10) << k;
+  for (int i = 1; i < 6; ++i) EXPECT_GE(b.getFrequencies()(3 + i), b.getFrequencies()(2 + i));  // ascending
+  for (const NodeDof& at : o.staticCorrections) {
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(s.M.rows());
+    f(s.indexOf(at.node, at.dof)) = 1.0;
+    const Eigen::VectorXd exact = s.K.ldlt().solve(f);
+    EXPECT_LT((Phi * b.calcStaticResponse(f) - exact).norm(), 1e-8 * exact.norm())
+        << "node " << at.node << " " << dofName(at.dof);
+  }
+}
+
 namespace {
 // The in-plane rod as the modal rod carries it: a rigid rotation about A plus
 // `modes` modes of the span hinged at A and supported at the mean pin station

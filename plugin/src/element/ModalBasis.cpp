@@ -41,6 +41,52 @@ void diagonalize(const MatrixXd& X, const MatrixXd& M, const MatrixXd& K, Matrix
   shapes = Y * stiff.eigenvectors();
   omega = stiff.eigenvalues().cwiseMax(0.0).cwiseSqrt();
 }
+
+// As diagonalize, with independence judged in the energy norm, on columns scaled
+// to unit strain energy (the columns are residual static shapes: no rigid
+// content, so x^T K x > 0 unless x = 0). Static shapes of loads at nearby
+// stations differ mostly by a local kink, small in displacement but not in
+// energy: measured for forces and moments at three stations 6 mm apart on a 1 m
+// rod, the M-Gram matrix's smallest eigenvalue is 3e-10 of its largest (one of
+// the six shapes would be dropped) and the scaled K-Gram's is 4e-3 of the
+// largest. Columns below 1e-9 of the largest scaled K-Gram eigenvalue are
+// dependent and dropped, as are zero columns (a load the kept modes represent
+// exactly). In the K-orthonormal span Z the mass Z^T M Z = W mu W^T gives the
+// shapes Z W mu^-1/2 with omega^2 = 1/mu.
+void diagonalizeByEnergy(const MatrixXd& X, const MatrixXd& M, const MatrixXd& K, MatrixXd& shapes,
+                         Eigen::VectorXd& omega) {
+  const Eigen::VectorXd energy = (X.transpose() * K * X).diagonal();
+  const double largest = X.cols() ? energy.maxCoeff() : 0.0;
+  std::vector<int> nonzero;
+  for (Eigen::Index j = 0; j < X.cols(); ++j)
+    if (energy(j) > 1e-24 * largest && energy(j) > 0) nonzero.push_back(static_cast<int>(j));
+  MatrixXd Xs(X.rows(), static_cast<Eigen::Index>(nonzero.size()));
+  for (size_t j = 0; j < nonzero.size(); ++j) Xs.col(j) = X.col(nonzero[j]) / std::sqrt(energy(nonzero[j]));
+  std::vector<int> independent;
+  Eigen::SelfAdjointEigenSolver<MatrixXd> gram;
+  if (Xs.cols() > 0) {
+    gram.compute(Xs.transpose() * K * Xs);
+    const Eigen::VectorXd& s = gram.eigenvalues();
+    for (Eigen::Index i = 0; i < s.size(); ++i)
+      if (s(i) > 1e-9 * s.maxCoeff()) independent.push_back(static_cast<int>(i));
+  }
+  MatrixXd T(Xs.cols(), static_cast<Eigen::Index>(independent.size()));
+  for (size_t j = 0; j < independent.size(); ++j)
+    T.col(j) = gram.eigenvectors().col(independent[j]) / std::sqrt(gram.eigenvalues()(independent[j]));
+  const MatrixXd Z = Xs * T;  // K-orthonormal
+  const Eigen::Index n = Z.cols();
+  shapes.resize(Z.rows(), n);
+  omega.resize(n);
+  if (n == 0) return;
+  Eigen::SelfAdjointEigenSolver<MatrixXd> mass(Z.transpose() * M * Z);
+  for (Eigen::Index i = 0; i < n; ++i) {  // mu descending: omega ascending
+    const Eigen::Index k = n - 1 - i;
+    const double mu = mass.eigenvalues()(k);
+    if (!(mu > 0)) throw std::runtime_error("modal basis: a static-correction shape without mass");
+    shapes.col(i) = Z * mass.eigenvectors().col(k) / std::sqrt(mu);
+    omega(i) = 1 / std::sqrt(mu);
+  }
+}
 }  // namespace
 
 ModalBasis::ModalBasis(const SystemMatrices& system, const ModalBasisOptions& options)
@@ -88,7 +134,10 @@ ModalBasis::ModalBasis(const SystemMatrices& system, const ModalBasisOptions& op
   }
   MatrixXd correction;
   Eigen::VectorXd correctionOmega;
-  diagonalize(residual, M, K, correction, correctionOmega);
+  if (options.energyIndependence)
+    diagonalizeByEnergy(residual, M, K, correction, correctionOmega);
+  else
+    diagonalize(residual, M, K, correction, correctionOmega);
 
   shapes_.resize(M.rows(), numNormal_ + correction.cols());
   shapes_.leftCols(numNormal_) = all.shapes.middleCols(first, numNormal_);

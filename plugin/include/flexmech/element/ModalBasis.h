@@ -18,8 +18,10 @@ boundary conditions already imposed), the basis is
              r_j = sum over dropped elastic modes k of phi_k phi_k^T f_j / omega_k^2
          (the mode-acceleration idea, MacNeal's residual flexibility). r_j is
          M- and K-orthogonal to every kept mode, so the two blocks decouple.
-         Dependent shapes are dropped (relative tolerance 1e-9), and the
-         remaining ones are re-diagonalized among themselves.
+         Dependent shapes are dropped (relative tolerance 1e-9 on their
+         M-Gram matrix, or with energyIndependence on the Gram matrix in the
+         energy norm), and the remaining ones are re-diagonalized among
+         themselves.
 
 Result: Phi^T M Phi = 1 and Phi^T K Phi = diag(omega^2): each column is one
 coordinate of unit modal mass and one modal spring, which is what the Simbody
@@ -53,6 +55,12 @@ struct ModalBasisOptions {
   bool keepRigidModes = true;  ///< rigid modes (omega ~ 0) join the basis
   /// Unit loads (node, dof) whose residual static shapes join the basis.
   std::vector<NodeDof> staticCorrections;
+  /// Judge the static shapes' independence in the energy norm (each scaled to
+  /// unit strain energy) instead of by their M-Gram matrix: for loads at
+  /// nearby stations, whose shapes differ mostly by a local kink, small in
+  /// displacement but not in energy (ModalBasis.cpp). Off by default, which
+  /// keeps the bases (and the order within equal frequencies) of before.
+  bool energyIndependence = false;
   /// Throws std::invalid_argument naming the option: neither or both of
   /// numModes (>= 0) and cutoff (> 0), a non-finite value.
   void validate() const;

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <memory>
 
 #include "flexmech/analyses/CoupledModes.h"
@@ -286,74 +287,139 @@ TEST(CoupledModes, SceneFileGivesTheSameModesAsTheAssembledModel) {
 //    FlexibleRod.h: 6 mm away it is 2.7 % stiff; the default mass scaling of the
 //    static corrections (ModalCarriers.h) moves it 0.5-0.6 % low at s = l_g. The
 //    tip v of the paper's scenes is in plane (modal_trade.md).
+namespace {
+
+// The modal rod (6 modes, out-of-plane static corrections at `stations` stations
+// over l_g -+ l_c, mass-scaled or not) with its crank held at phi0, against the full
+// consistent-mass model of the same basis mesh held at the pin's station s.
+struct PinPosition {
+  double phi0, s;
+  double inPlane[2], exactIn[2];  // first two in-plane modes [rad/s]
+  double outOfPlane, exactOut;    // first out-of-plane mode [rad/s]
+};
+std::vector<PinPosition> compareModalRodWithTheFullModel(int stations, bool scaled,
+                                                         const std::vector<double>& crankAngles) {
+  fm::QuickReturnOptions o = fm::paper::quickReturnOptions();
+  o.rod.representation = fm::BeamRepresentation::Modal;
+  o.rod.modal.modes = 6;
+  o.rod.outOfPlaneCorrectionStations = stations;
+  if (!scaled) o.rod.modal.staticCorrectionFrequency = 1e9;  // no mass scaling
+  const RodAlone rig(o);
+  const fm::FlexibleRod& rod = rig.mech->getRod();
+  std::vector<PinPosition> out;
+  for (double phi0 : crankAngles) {
+    const fm::CoupledModalAnalysis analysis(rig.system, *rig.mech);
+    const SimTK::State op = analysis.calcOperatingPoint(phi0, 0.0);
+    const double s = rig.mech->calcJointState(op).station;
+    std::vector<double> nodes = rod.getNodeStations();
+    if (std::abs(s - *std::lower_bound(nodes.begin(), nodes.end(), s)) > 1e-9)
+      nodes.insert(std::upper_bound(nodes.begin(), nodes.end(), s), s);
+    const fm::BeamModel model(nodes, std::vector<fm::BeamProperties>(nodes.size() - 1, rod.getNodeElements().front()));
+    const int at = model.findNode(s, 1e-8);
+    EXPECT_GE(at, 0);
+    // The modal model's modes split by plane: a mode is out of plane when the
+    // out-of-plane carriers hold most of its kinetic energy.
+    std::vector<double> inPlane, outOfPlane;
+    const fm::ConstrainedLinearization L = analysis.linearize(phi0, 0.0);
+    const fm::ModalCarriers& outBlock = rod.getModalBlocks().back();  // in plane first, then out of plane
+    std::vector<int> outIndex;
+    for (int k = 0; k < outBlock.getNumCoordinates(); ++k) {
+      const fm::CarrierCoordinate& c = outBlock.getCoordinate(k);
+      outIndex.push_back(int(c.body.getFirstUIndex(op)) + c.mobility);
+    }
+    for (const fm::CoupledMode& m : analysis.calcModes(L)) {
+      if (m.dampedFrequency <= 1) continue;
+      double outEnergy = 0, all = 0;
+      for (Eigen::Index i = 0; i < m.coordinates.size(); ++i) {
+        const double e = L.M(i, i) * std::norm(m.coordinates(i));
+        all += e;
+        if (std::find(outIndex.begin(), outIndex.end(), int(i)) != outIndex.end()) outEnergy += e;
+      }
+      (outEnergy > 0.5 * all ? outOfPlane : inPlane).push_back(m.dampedFrequency);
+    }
+    std::vector<double> exactIn, exactOut;
+    for (bool plane : {true, false}) {
+      fm::BeamModel m = model;
+      if (plane) {
+        m.setCarriedDofs({fm::Uy, fm::Rz});
+        m.fix(0, fm::Uy);
+        m.fix(at, fm::Uy);
+      } else {
+        m.setCarriedDofs({fm::Uz, fm::Ry});
+        m.fix(0, {fm::Uz, fm::Ry});
+        m.fix(at, {fm::Uz, fm::Ry});
+      }
+      const fm::SystemMatrices sys = m.assemble(fm::MassRepresentation::Consistent);
+      const Eigen::VectorXd w = fm::calcUndampedModes(sys.M, sys.K).omega;
+      for (int k = 0; k < 3; ++k) (plane ? exactIn : exactOut).push_back(w(k));
+    }
+    EXPECT_GE(inPlane.size(), 2u);
+    EXPECT_GE(outOfPlane.size(), 1u);
+    if (inPlane.size() < 2 || outOfPlane.empty()) continue;
+    out.push_back({phi0, s, {inPlane[0], inPlane[1]}, {exactIn[0], exactIn[1]}, outOfPlane[0], exactOut[0]});
+  }
+  return out;
+}
+
+}  // namespace
+
 TEST(CoupledModes, ModalRodMatchesTheFullModelAtSeveralPinPositions) {
+  const double l_g = fm::paper::quickReturnOptions().pivotDistance;
   for (bool scaled : {false, true}) {
-    fm::QuickReturnOptions o = fm::paper::quickReturnOptions();
-    o.rod.representation = fm::BeamRepresentation::Modal;
-    o.rod.modal.modes = 6;
-    if (!scaled) o.rod.modal.staticCorrectionFrequency = 1e9;  // no mass scaling
-    const RodAlone rig(o);
-    const fm::FlexibleRod& rod = rig.mech->getRod();
-    for (double phi0 : {0.0, 1.2, 2.5}) {
-      const fm::CoupledModalAnalysis analysis(rig.system, *rig.mech);
-      const SimTK::State op = analysis.calcOperatingPoint(phi0, 0.0);
-      const double s = rig.mech->calcJointState(op).station;
-      std::vector<double> stations = rod.getNodeStations();
-      if (std::abs(s - *std::lower_bound(stations.begin(), stations.end(), s)) > 1e-9)
-        stations.insert(std::upper_bound(stations.begin(), stations.end(), s), s);
-      const fm::BeamModel model(stations,
-                                std::vector<fm::BeamProperties>(stations.size() - 1, rod.getNodeElements().front()));
-      const int at = model.findNode(s, 1e-8);
-      ASSERT_GE(at, 0);
-      // The modal model's modes split by plane: a mode is out of plane when the
-      // out-of-plane carriers hold most of its kinetic energy.
-      std::vector<double> inPlane, outOfPlane;
-      const fm::ConstrainedLinearization L = analysis.linearize(phi0, 0.0);
-      const fm::ModalCarriers& outBlock = rod.getModalBlocks().back();  // in plane first, then out of plane
-      std::vector<int> outIndex;
-      for (int k = 0; k < outBlock.getNumCoordinates(); ++k) {
-        const fm::CarrierCoordinate& c = outBlock.getCoordinate(k);
-        outIndex.push_back(int(c.body.getFirstUIndex(op)) + c.mobility);
-      }
-      for (const fm::CoupledMode& m : analysis.calcModes(L)) {
-        if (m.dampedFrequency <= 1) continue;
-        double out = 0, all = 0;
-        for (Eigen::Index i = 0; i < m.coordinates.size(); ++i) {
-          const double e = L.M(i, i) * std::norm(m.coordinates(i));
-          all += e;
-          if (std::find(outIndex.begin(), outIndex.end(), int(i)) != outIndex.end()) out += e;
-        }
-        (out > 0.5 * all ? outOfPlane : inPlane).push_back(m.dampedFrequency);
-      }
-      std::vector<double> exactIn, exactOut;
-      for (bool plane : {true, false}) {
-        fm::BeamModel m = model;
-        if (plane) {
-          m.setCarriedDofs({fm::Uy, fm::Rz});
-          m.fix(0, fm::Uy);
-          m.fix(at, fm::Uy);
-        } else {
-          m.setCarriedDofs({fm::Uz, fm::Ry});
-          m.fix(0, {fm::Uz, fm::Ry});
-          m.fix(at, {fm::Uz, fm::Ry});
-        }
-        const fm::SystemMatrices sys = m.assemble(fm::MassRepresentation::Consistent);
-        const Eigen::VectorXd w = fm::calcUndampedModes(sys.M, sys.K).omega;
-        for (int k = 0; k < 3; ++k) (plane ? exactIn : exactOut).push_back(w(k));
-      }
-      ASSERT_GE(inPlane.size(), 2u);
-      ASSERT_GE(outOfPlane.size(), 1u);
+    const char* label = scaled ? "scaled" : "unscaled";
+    const std::vector<PinPosition> pins = compareModalRodWithTheFullModel(1, scaled, {0.0, 1.2, 2.5});
+    ASSERT_EQ(pins.size(), 3u);
+    for (const PinPosition& p : pins) {
       for (int k = 0; k < 2; ++k) {
-        std::printf("%s, phi0 %.2f, s = %.5f m, in-plane mode %d: modal %.3f Hz, full %.3f Hz (%+.4f %%)\n",
-                    scaled ? "scaled" : "unscaled", phi0, s, k + 1, hz(inPlane[k]), hz(exactIn[k]),
-                    100 * (inPlane[k] / exactIn[k] - 1));
-        EXPECT_NEAR(inPlane[k] / exactIn[k], 1.0, 1e-3) << "phi0 " << phi0 << " in-plane mode " << k + 1;
+        std::printf("%s, phi0 %.2f, s = %.5f m, in-plane mode %d: modal %.3f Hz, full %.3f Hz (%+.4f %%)\n", label,
+                    p.phi0, p.s, k + 1, hz(p.inPlane[k]), hz(p.exactIn[k]), 100 * (p.inPlane[k] / p.exactIn[k] - 1));
+        EXPECT_NEAR(p.inPlane[k] / p.exactIn[k], 1.0, 1e-3) << "phi0 " << p.phi0 << " in-plane mode " << k + 1;
       }
-      std::printf("%s, phi0 %.2f, s = %.5f m, out-of-plane mode 1: modal %.3f Hz, full %.3f Hz (%+.4f %%)\n",
-                  scaled ? "scaled" : "unscaled", phi0, s, hz(outOfPlane[0]), hz(exactOut[0]),
-                  100 * (outOfPlane[0] / exactOut[0] - 1));
-      if (!scaled && std::abs(s - o.pivotDistance) < 1e-4)
-        EXPECT_NEAR(outOfPlane[0] / exactOut[0], 1.0, 1e-3) << "phi0 " << phi0;
+      std::printf("%s, phi0 %.2f, s = %.5f m, out-of-plane mode 1: modal %.3f Hz, full %.3f Hz (%+.4f %%)\n", label,
+                  p.phi0, p.s, hz(p.outOfPlane), hz(p.exactOut), 100 * (p.outOfPlane / p.exactOut - 1));
+      if (!scaled && std::abs(p.s - l_g) < 1e-4) EXPECT_NEAR(p.outOfPlane / p.exactOut, 1.0, 1e-3) << "phi0 " << p.phi0;
     }
   }
+}
+
+// Out-of-plane static corrections at K stations spread evenly over the pin's
+// range l_g -+ l_c (RodDescription::outOfPlaneCorrectionStations), unscaled as
+// above: the first out-of-plane mode against the full model, printed for K = 1,
+// 2, 3, 5, 9, 17 at the three pin positions above and at 24 crank angles over a
+// revolution. Measured (worst over the 24 angles): 2.9 % (K = 1), 1.5 % (2),
+// 0.75 % (3), 0.38 % (5), 0.19 % (9), 0.097 % (17): the error falls linearly with
+// the stations' spacing (0.13 % per mm here), since a clamp between stations
+// needs the static shape of a load at its own station, which has a kink there
+// that shapes at other stations only approach. K = 17 (0.75 mm apart for the
+// paper's l_c = 6 mm) is the smallest K that is within 0.1 % at every pin
+// position (K = 15 reaches 0.11 %), and it is asserted; the in-plane modes stay
+// within 0.1 % for every K.
+TEST(CoupledModes, OutOfPlaneCorrectionsOverThePinRangeMatchTheFullModel) {
+  std::vector<double> revolution;
+  for (int i = 0; i < 24; ++i) revolution.push_back(0.05 + 2 * M_PI * i / 24);
+  std::map<int, double> worst;
+  for (int K : {1, 2, 3, 5, 9, 17}) {
+    for (const std::vector<double>& angles : {std::vector<double>{0.0, 1.2, 2.5}, revolution}) {
+      const std::vector<PinPosition> pins = compareModalRodWithTheFullModel(K, false, angles);
+      ASSERT_EQ(pins.size(), angles.size());
+      for (const PinPosition& p : pins) {
+        const double e = p.outOfPlane / p.exactOut - 1;
+        if (angles.size() == 3)
+          std::printf("K = %d, phi0 %.2f, s = %.5f m, out-of-plane mode 1: modal %.3f Hz, full %.3f Hz (%+.4f %%)\n", K,
+                      p.phi0, p.s, hz(p.outOfPlane), hz(p.exactOut), 100 * e);
+        worst[K] = std::max(worst[K], std::abs(e));
+        if (K == 17) EXPECT_NEAR(p.outOfPlane / p.exactOut, 1.0, 1e-3) << "K 17, phi0 " << p.phi0 << ", s " << p.s;
+        for (int k = 0; k < 2; ++k)  // the in-plane modes keep their accuracy
+          EXPECT_NEAR(p.inPlane[k] / p.exactIn[k], 1.0, 1e-3) << "K " << K << " phi0 " << p.phi0;
+      }
+    }
+    std::printf("K = %d: worst out-of-plane error %.4f %% (the three positions and 24 crank angles)\n", K,
+                100 * worst[K]);
+  }
+  // More stations, closer together: better at every step (Ritz spaces of
+  // finer station sets; the mesh follows the stations).
+  EXPECT_LT(worst[3], worst[1]);
+  EXPECT_LT(worst[5], worst[3]);
+  EXPECT_LT(worst[9], worst[5]);
+  EXPECT_LT(worst[17], worst[9]);
 }

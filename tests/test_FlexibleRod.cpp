@@ -7,6 +7,9 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <string>
+#include <utility>
 
 #include "flexmech/element/BeamModel.h"
 #include "flexmech/element/ModalSolver.h"
@@ -116,4 +119,113 @@ TEST(FlexibleRod, FullRevolutionsCarryNoSpuriousStrain) {
   EXPECT_GT(rod.getRootAngle(integ.getState()), 4 * M_PI - 1e-6);
   EXPECT_LT(worstAxial, 1e-5 * u(n - 1)) << "tip stretch " << u(n - 1);
   EXPECT_LT(worstTransverse, 1e-12);
+}
+
+namespace {
+
+// A modal rod of the paper's section on a Pin to Ground, its out-of-plane static
+// corrections at `stations` stations over l_g -+ l_c.
+struct ModalRod {
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  std::unique_ptr<fm::FlexibleRod> rod;
+  ModalRod(int stations, double l_g, double l_c, const fm::ModalOptions& modal = {}) {
+    fm::RodDescription d = fm::paper::rodDescription(6);
+    d.representation = fm::BeamRepresentation::Modal;
+    d.modal = modal;
+    if (d.modal.modes == fm::ModalOptions::kModesNotGiven && d.modal.cutoff == 0) d.modal.modes = 6;
+    d.modalSupportStation = l_g;
+    d.modalPinRange = l_c;
+    d.outOfPlaneCorrectionStations = stations;
+    rod = std::make_unique<fm::FlexibleRod>(matter, forces, d, matter.Ground(), SimTK::Transform());
+  }
+};
+
+// The option named by a ModalOptionError from building `make`, and its message.
+template <class F>
+std::pair<std::string, std::string> refusal(F&& make) {
+  try {
+    make();
+  } catch (const fm::ModalOptionError& e) {
+    return {e.option, e.what()};
+  } catch (const std::exception& e) {
+    return {"(not a ModalOptionError)", e.what()};
+  }
+  return {"(accepted)", ""};
+}
+
+}  // namespace
+
+// Static corrections make the reduced model exact in statics for the loads they
+// are made of: a unit force (Uz) or moment (Ry) at each of the K stations over
+// l_g -+ l_c gives, in the out-of-plane basis, the full clamped model's own static
+// deflection along the whole rod. Each station is a node of the basis mesh, and
+// K = 1 keeps the one station l_g (the default: the mesh and basis of before).
+TEST(FlexibleRod, ModalOutOfPlaneCorrectionsAreExactInStaticsAtEachStation) {
+  const double l_g = 0.6, l_c = 0.05;
+  for (int K : {1, 2, 3, 5}) {
+    SCOPED_TRACE("K = " + std::to_string(K));
+    const ModalRod r(K, l_g, l_c);
+    const fm::FlexibleRod& rod = *r.rod;
+    std::vector<double> stations{l_g};
+    if (K > 1) {
+      stations.clear();
+      for (int k = 0; k < K; ++k) stations.push_back(l_g - l_c + 2 * l_c * k / (K - 1));
+    }
+    const fm::ModalBasis& basis = rod.getModalBlocks().back().getBasis();  // out of plane
+    EXPECT_EQ(basis.getNumStaticCorrections(), 2 * K);
+    // The full consistent-mass model of the same mesh, clamped at A.
+    fm::BeamModel clamped(rod.getNodeStations(), rod.getNodeElements());
+    clamped.setCarriedDofs({fm::Uz, fm::Ry});
+    clamped.fix(0, {fm::Uz, fm::Ry});
+    const fm::SystemMatrices sys = clamped.assemble(fm::MassRepresentation::Consistent);
+    ASSERT_EQ(basis.getShapes().rows(), sys.K.rows());
+    double worst = 0;
+    for (double x : stations) {
+      const int node = clamped.findNode(x, 1e-9);
+      ASSERT_GE(node, 0) << "no basis node at " << x;
+      for (int dof : {fm::Uz, fm::Ry}) {
+        Eigen::VectorXd f = Eigen::VectorXd::Zero(sys.K.rows());
+        f(sys.indexOf(node, dof)) = 1;
+        const Eigen::VectorXd exact = sys.K.ldlt().solve(f);
+        const Eigen::VectorXd reduced = basis.getShapes() * basis.calcStaticResponse(f);
+        worst = std::max(worst, (reduced - exact).norm() / exact.norm());
+      }
+    }
+    EXPECT_LT(worst, 1e-8);
+    // A load away from the stations (the node before the first, outside the
+    // range) is not exact: the check above would pass for the wrong reason otherwise.
+    const int away = clamped.findNode(stations.front(), 1e-9) - 1;
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(sys.K.rows());
+    f(sys.indexOf(away, fm::Uz)) = 1;
+    const Eigen::VectorXd exact = sys.K.ldlt().solve(f);
+    const Eigen::VectorXd reduced = basis.getShapes() * basis.calcStaticResponse(f);
+    EXPECT_GT((reduced - exact).norm() / exact.norm(), 1e-4);
+  }
+}
+
+// Bad values are refused naming the option (the scene reports it against
+// mechanism.rod.out_of_plane_corrections).
+TEST(FlexibleRod, ModalOutOfPlaneCorrectionsRefuseWhatTheyCannotBuild) {
+  const std::string key = "out_of_plane_corrections";
+  auto expectRefused = [&](std::pair<std::string, std::string> got, const std::string& fragment) {
+    EXPECT_EQ(got.first, key) << got.second;
+    EXPECT_NE(got.second.find(fragment), std::string::npos) << got.second;
+  };
+  expectRefused(refusal([] { ModalRod(0, 0.6, 0.05); }), "must be >= 1 (got 0)");
+  expectRefused(refusal([] { ModalRod(-2, 0.6, 0.05); }), "must be >= 1 (got -2)");
+  expectRefused(refusal([] { ModalRod(3, 0.6, 0); }), "need the joint's range");
+  expectRefused(refusal([] { ModalRod(3, 0.6, 0.5); }), "does not lie within the rod");
+  expectRefused(refusal([] { ModalRod(41, 0.6, 0.05); }), "basis mesh of 40 elements");
+  fm::ModalOptions coarse;
+  coarse.basisElements = 8;  // 5 stations of the description, l_g and 7 more: 13 spans
+  expectRefused(refusal([&] { ModalRod(8, 0.6, 0.05, coarse); }), "cannot hold them");
+  fm::ModalOptions none;
+  none.staticCorrections = false;
+  expectRefused(refusal([&] { ModalRod(3, 0.6, 0.05, none); }), "need static_corrections = true");
+  // The pin range is the mechanism's (the crank length), not a modal option.
+  const auto negative = refusal([] { ModalRod(1, 0.6, -0.01); });
+  EXPECT_EQ(negative.first, "(not a ModalOptionError)");
+  EXPECT_NE(negative.second.find("pin range must be finite and >= 0"), std::string::npos) << negative.second;
 }

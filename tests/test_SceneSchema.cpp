@@ -374,6 +374,7 @@ TEST(SceneSchema, EveryDocumentedKeyIsAcceptedByTheReferenceOrRefusedAsNotSuppor
                                             "mechanism.rod.basis_elements",
                                             "mechanism.rod.static_corrections",
                                             "mechanism.rod.static_correction_hz",
+                                            "mechanism.rod.out_of_plane_corrections",
                                             ".unbalances",
                                             ".gravity",
                                             ".drives",

@@ -3,6 +3,7 @@
 #include "../bodies/NodeBodies.h"
 #include "../bodies/NodeMobilizer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -206,7 +207,46 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
   const ModalOptions& o = description_.modal;
   const double support =
       description_.modalSupportStation > 0 ? description_.modalSupportStation : 0.5 * description_.getLength();
-  const BasisMesh mesh = makeBasisMesh(description_.stations, description_.elements, o.basisElements, {support});
+  // Out of plane the joint clamps w and beta at the pin's station, which slides
+  // over [l_g - l_c, l_g + l_c]; static shapes at l_g alone are exact only there,
+  // so K > 1 spreads their stations evenly over that range (ends included).
+  const int K = description_.outOfPlaneCorrectionStations;
+  const double l_c = description_.modalPinRange;
+  const std::string key = "out_of_plane_corrections";
+  if (K < 1)
+    throw ModalOptionError(key,
+                           where + ": out-of-plane correction stations must be >= 1 (got " + std::to_string(K) + ")");
+  if (K > o.basisElements)  // checked before the stations are made: each needs a node of the basis mesh
+    throw ModalOptionError(key, where + ": " + std::to_string(K) + " out-of-plane correction stations need a node " +
+                                    "each on the basis mesh of " + std::to_string(o.basisElements) +
+                                    " elements; use fewer or refine basis_elements");
+  if (!(l_c >= 0) || !std::isfinite(l_c))
+    throw std::invalid_argument(where + ": the modal pin range must be finite and >= 0 (got " + num(l_c) + " m)");
+  std::vector<double> corrections{support};
+  if (K > 1) {
+    if (!o.staticCorrections)
+      throw ModalOptionError(
+          key, where + ": " + std::to_string(K) + " out-of-plane correction stations need static_corrections = true");
+    if (!(l_c > 0))
+      throw ModalOptionError(key, where + ": " + std::to_string(K) +
+                                      " out-of-plane correction stations need the joint's range (modalPinRange, the "
+                                      "crank length l_c; got 0)");
+    if (!(support - l_c > 0 && support + l_c < description_.getLength()))
+      throw ModalOptionError(key, where + ": the joint's range [" + num(support - l_c) + ", " + num(support + l_c) +
+                                      "] m does not lie within the rod (0, " + num(description_.getLength()) + ") m");
+    corrections.clear();
+    for (int k = 0; k < K; ++k) corrections.push_back(support - l_c + 2 * l_c * k / (K - 1));
+  }
+  std::vector<double> extra = corrections;
+  extra.push_back(support);
+  BasisMesh mesh;
+  try {
+    mesh = makeBasisMesh(description_.stations, description_.elements, o.basisElements, extra);
+  } catch (const ModalOptionError& e) {
+    if (K == 1) throw;
+    throw ModalOptionError(key, where + ": " + std::to_string(K) + " out-of-plane correction stations need a node " +
+                                    "each on the basis mesh, which cannot hold them: " + e.what());
+  }
   nodeStations_ = mesh.stations;
   nodeElements_ = mesh.elements;
   const int sup = mesh.findNode(support);
@@ -233,7 +273,12 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
   ModalBasisOptions ip, op;
   ip.numModes = counts[0];
   op.numModes = counts[1];
-  if (o.staticCorrections) op.staticCorrections = {{sup, Uz}, {sup, Ry}};
+  if (o.staticCorrections)
+    for (double x : corrections)
+      for (int dof : {Uz, Ry}) op.staticCorrections.push_back({mesh.findNode(x), dof});
+  // Shapes at stations l_c / (K - 1) apart are nearly dependent in displacement
+  // (ModalBasis.h); K = 1 keeps the default test (its two shapes pass either).
+  op.energyIndependence = K > 1;
 
   // Rocker: the rod's inertia about A less what the in-plane carriers hold.
   const SystemMatrices h = hinged.assemble(MassRepresentation::Consistent);
@@ -284,8 +329,21 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
   int outOfPlaneBlock = -1;
   if (op.numModes > 0 || !op.staticCorrections.empty()) {
     outOfPlaneBlock = static_cast<int>(blocks_.size());
+    ModalBasis outOfPlaneBasis(outOfPlane, op);
+    // ModalBasis drops static shapes that are dependent in the energy norm
+    // (ModalBasis.h); a dropped one would leave a requested station without its
+    // shape, so it is refused, not hidden. Unless the basis is complete: with
+    // (nearly) every mode kept the residual shapes vanish, and nothing is lost.
+    const int requested = static_cast<int>(op.staticCorrections.size());
+    const int complete = static_cast<int>(outOfPlane.M.rows());
+    if (outOfPlaneBasis.getNumCoordinates() < std::min(outOfPlaneBasis.getNumNormalModes() + requested, complete))
+      throw ModalOptionError(key, where + ": of the " + std::to_string(requested) +
+                                      " out-of-plane static shapes (force and moment at " + std::to_string(K) +
+                                      " stations) only " + std::to_string(outOfPlaneBasis.getNumStaticCorrections()) +
+                                      " are independent on the basis model (stations " +
+                                      num(K > 1 ? 2 * l_c / (K - 1) : 0.0) + " m apart); use fewer stations");
     blocks_.emplace_back(
-        matter, ModalBasis(outOfPlane, op), rocker, [&](int) { return SimTK::Transform(alongZ); }, residualLimit);
+        matter, std::move(outOfPlaneBasis), rocker, [&](int) { return SimTK::Transform(alongZ); }, residualLimit);
   }
   for (const ModalCarriers& b : blocks_) forceBlocks.push_back(&b);
 

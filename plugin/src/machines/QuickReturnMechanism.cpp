@@ -181,6 +181,9 @@ void QuickReturnMechanism::build(SimTK::SimbodyMatterSubsystem& matter, SimTK::G
   // A modal rod's in-plane basis is supported where the joint sits on average.
   if (options_.rod.representation == BeamRepresentation::Modal && options_.rod.modalSupportStation == 0)
     options_.rod.modalSupportStation = options_.pivotDistance;
+  // ... and the pin slides over l_g -+ l_c (the out-of-plane static corrections' range).
+  if (options_.rod.representation == BeamRepresentation::Modal && options_.rod.modalPinRange == 0)
+    options_.rod.modalPinRange = options_.crankLength;
   rod_ = std::make_shared<FlexibleRod>(matter, forces, options_.rod, matter.Ground(), X_GA, RodRoot::Pin);
   joint_ = shaft ? SlidingJoint(matter, *rod_, *shaft, node, R_BC, crank_.getPinStation(), crank_.getAxis(),
                                 options_.rotationalCondition, options_.smoothing)

@@ -785,6 +785,12 @@ void SceneModel::buildMechanism(const SceneTable& root) {
   o.rod.torsion = rod.getBool("torsion", false);
   readRepresentation(rod, o.rod.representation, o.rod.modal);
   o.rod.modal.scaleStaticCorrections = purpose_ == ScenePurpose::TimeRun;
+  // Over l_g -+ l_c (QuickReturnMechanism sets the range from the crank; FlexibleRod.h).
+  if (rod.has("out_of_plane_corrections")) {
+    if (o.rod.representation != BeamRepresentation::Modal)
+      throw rod.makeError("out_of_plane_corrections", "applies to representation = \"modal\" only");
+    o.rod.outOfPlaneCorrectionStations = rod.getInteger("out_of_plane_corrections", 1);
+  }
   if (o.rod.torsion && o.rod.representation == BeamRepresentation::Modal)
     throw rod.makeError("torsion", "a modal rod carries no torsion (torsion = true needs representation = \"nodes\")");
   // Here, not in FlexibleRod: the mechanism's own errors are reported against the crank.

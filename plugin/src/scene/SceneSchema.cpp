@@ -498,6 +498,11 @@ std::vector<TableSpec> makeTables() {
       boolean("torsion", "false", "whether the rod carries torsion (nodes only)", "false"),
   };
   for (KeySpec& k : modalKeys("rod")) rod.push_back(std::move(k));
+  rod.push_back(integer("out_of_plane_corrections", atLeast(1), "1",
+                        "modal: stations of the out-of-plane static corrections (force and moment), spread evenly "
+                        "over the joint's range l_g -+ l_c, ends included; 1: at l_g alone. Each is a node of the "
+                        "basis mesh (FlexibleRod.h)",
+                        "3"));
   t.push_back(table("mechanism.rod", "The flexible rod through the sliding joint (FlexibleRod.h).", std::move(rod)));
   t.push_back(table(
       "integrator", "The time integrator (IntegratorSettings.h).",

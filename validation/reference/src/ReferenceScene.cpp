@@ -403,6 +403,7 @@ const std::vector<ReferenceKeyException>& getReferenceKeyExceptions() {
     for (const char* body : {"shafts[]", "mechanism.rod"})
       for (const char* key : {"modes", "cutoff_hz", "basis_elements", "static_corrections", "static_correction_hz"})
         k.push_back({body, key, U::Unsupported, modal});
+    k.push_back({"mechanism.rod", "out_of_plane_corrections", U::Unsupported, modal});
     // Issue 17's loads are not in the paper's formulation.
     k.push_back({"", "unbalances", U::Unsupported, "the paper's formulation has no unbalance"});
     k.push_back({"", "gravity", U::Unsupported, "the paper's formulation has no gravity"});

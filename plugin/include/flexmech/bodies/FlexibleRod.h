@@ -66,7 +66,10 @@ modal rod are that model's nodes, so every station of the description is one):
   out of plane (w, beta) modes of the rod clamped at A (w = beta = 0, the
                          paper's hinge) plus, with static corrections, the
                          residual static shapes of a unit force and moment at
-                         l_g, where the joint holds w and beta. Carriers slide
+                         l_g, where the joint holds w and beta, or at each of
+                         K stations spread evenly over the joint's range
+                         [l_g - l_c, l_g + l_c] (outOfPlaneCorrectionStations,
+                         modalPinRange; each a basis-mesh node). Carriers slide
                          along F_z at A: no coupling with the rocking.
   measured (test_CoupledModes, crank held, paper's crank): in-plane modes
              within 0.03 % wherever the pin sits; out of plane the joint is
@@ -74,7 +77,12 @@ modal rod are that model's nodes, so every station of the description is one):
              exactly only there: the first out-of-plane mode is 2.7 % stiff
              with the pin 6 mm away, and the static corrections' mass scaling
              (ModalCarriers.h) lowers it by 0.6 %. The paper's tip v is in
-             plane. Static shapes over the joint's range would narrow it.
+             plane. With K stations over l_g -+ l_c (unscaled, worst over a
+             revolution): 2.9 % (K = 1), 1.5 % (2), 0.75 % (3), 0.38 % (5),
+             0.19 % (9), 0.097 % (17): linear in the stations' spacing, as a
+             clamp between stations needs the static shape of its own station
+             (a kink there), which the others only approach. K = 17 is the
+             smallest within 0.1 % and costs 2K correction coordinates.
   neglected: axial deflection u (the first axial mode is 7.8e3 rad/s, and the
              paper frame's tip u is a second-order frame term), torsion,
              geometric stiffening, the rotary inertia's coupling with the
@@ -110,6 +118,12 @@ struct RodDescription {
   BeamRepresentation representation = BeamRepresentation::Nodes;
   ModalOptions modal;              ///< Modal only
   double modalSupportStation = 0;  ///< Modal: the in-plane basis support, l_g [m] (0: L/2)
+  /// Modal: the joint's half-range about modalSupportStation, l_c [m]: the pin
+  /// slides over [l_g - l_c, l_g + l_c] (0: not given; needed for K > 1).
+  double modalPinRange = 0;
+  /// Modal: K, the stations of the out-of-plane static corrections, spread
+  /// evenly over [l_g - l_c, l_g + l_c] (ends included); 1: at l_g alone.
+  int outOfPlaneCorrectionStations = 1;
 
   static RodDescription uniform(double length, int numElements, const BeamProperties& properties,
                                 std::string name = "rod");

@@ -1,7 +1,9 @@
 // FlexibleRod: its linearization equals the element layer's model (with and without
 // torsion), the torsion option leaves the planar scene unchanged, and a rod turning
 // through full revolutions carries no spurious strain (only the centrifugal stretch,
-// computed independently with BeamModel).
+// computed independently with BeamModel); a modal rod's out-of-plane static
+// corrections over the pin's range are exact in statics at each station, and
+// what they cannot build is refused naming the option.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -224,6 +226,11 @@ TEST(FlexibleRod, ModalOutOfPlaneCorrectionsRefuseWhatTheyCannotBuild) {
   fm::ModalOptions none;
   none.staticCorrections = false;
   expectRefused(refusal([&] { ModalRod(3, 0.6, 0.05, none); }), "need static_corrections = true");
+  // Stations 1e-5 m apart: elements so short that the cantilever's first mode
+  // (about 250 rad/s) falls below the rigid-mode threshold (1e-6 of the highest,
+  // 8.6e8 rad/s); 1e-4 m apart the six shapes are kept.
+  expectRefused(refusal([] { ModalRod(3, 0.6, 1e-5); }), "cannot be told from rigid ones");
+  EXPECT_EQ(ModalRod(3, 0.6, 1e-4).rod->getModalBlocks().back().getBasis().getNumStaticCorrections(), 6);
   // The pin range is the mechanism's (the crank length), not a modal option.
   const auto negative = refusal([] { ModalRod(1, 0.6, -0.01); });
   EXPECT_EQ(negative.first, "(not a ModalOptionError)");

@@ -3,7 +3,6 @@
 #include "../bodies/NodeBodies.h"
 #include "../bodies/NodeMobilizer.h"
 
-#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -268,6 +267,15 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
 
   const std::vector<Eigen::VectorXd> frequencies{calcUndampedModes(inPlane.M, inPlane.K).omega,
                                                  calcUndampedModes(outOfPlane.M, outOfPlane.K).omega};
+  // Stations very close together make elements so short that the out-of-plane
+  // model (clamped at A: no rigid mode) has modes below the rigid-mode threshold
+  // (1e-6 of its highest; ModalBasis would take them for rigid ones). Measured on
+  // the paper's rod: 1e-4 m apart passes (K = 17 over its l_c = 6 mm: 7.5e-4 m), 1e-5 m not.
+  if (K > 1 && frequencies[1](0) <= rigidModeThreshold(frequencies[1].maxCoeff()))
+    throw ModalOptionError(key, where + ": " + std::to_string(K) + " out-of-plane correction stations " +
+                                    num(2 * l_c / (K - 1)) + " m apart make basis elements so short that the " +
+                                    "model's modes cannot be told from rigid ones (highest " +
+                                    num(frequencies[1].maxCoeff()) + " rad/s); use fewer stations");
   const std::vector<int> counts = selectModeCounts(frequencies, o, where);
   const double residualLimit = calcStaticCorrectionLimit(frequencies, counts, o);
   ModalBasisOptions ip, op;
@@ -330,18 +338,6 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
   if (op.numModes > 0 || !op.staticCorrections.empty()) {
     outOfPlaneBlock = static_cast<int>(blocks_.size());
     ModalBasis outOfPlaneBasis(outOfPlane, op);
-    // ModalBasis drops static shapes that are dependent in the energy norm
-    // (ModalBasis.h); a dropped one would leave a requested station without its
-    // shape, so it is refused, not hidden. Unless the basis is complete: with
-    // (nearly) every mode kept the residual shapes vanish, and nothing is lost.
-    const int requested = static_cast<int>(op.staticCorrections.size());
-    const int complete = static_cast<int>(outOfPlane.M.rows());
-    if (outOfPlaneBasis.getNumCoordinates() < std::min(outOfPlaneBasis.getNumNormalModes() + requested, complete))
-      throw ModalOptionError(key, where + ": of the " + std::to_string(requested) +
-                                      " out-of-plane static shapes (force and moment at " + std::to_string(K) +
-                                      " stations) only " + std::to_string(outOfPlaneBasis.getNumStaticCorrections()) +
-                                      " are independent on the basis model (stations " +
-                                      num(K > 1 ? 2 * l_c / (K - 1) : 0.0) + " m apart); use fewer stations");
     blocks_.emplace_back(
         matter, std::move(outOfPlaneBasis), rocker, [&](int) { return SimTK::Transform(alongZ); }, residualLimit);
   }

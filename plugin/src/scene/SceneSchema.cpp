@@ -501,7 +501,8 @@ std::vector<TableSpec> makeTables() {
   rod.push_back(integer("out_of_plane_corrections", atLeast(1), "1",
                         "modal: stations of the out-of-plane static corrections (force and moment), spread evenly "
                         "over the joint's range l_g -+ l_c, ends included; 1: at l_g alone. Each is a node of the "
-                        "basis mesh (FlexibleRod.h)",
+                        "basis mesh (at most basis_elements; stations too close for the mesh are refused). The "
+                        "first out-of-plane mode is within 0.1 % of the full model at K = 17 (FlexibleRod.h)",
                         "3"));
   t.push_back(table("mechanism.rod", "The flexible rod through the sliding joint (FlexibleRod.h).", std::move(rod)));
   t.push_back(table(

@@ -393,7 +393,9 @@ TEST(CoupledModes, ModalRodMatchesTheFullModelAtSeveralPinPositions) {
 // that shapes at other stations only approach. K = 17 (0.75 mm apart for the
 // paper's l_c = 6 mm) is the smallest K that is within 0.1 % at every pin
 // position (K = 15 reaches 0.11 %), and it is asserted; the in-plane modes stay
-// within 0.1 % for every K.
+// within 0.1 % for every K. With the default mass scaling of a time run
+// (ModalCarriers.h) the same sweep measured 2.2 % (K = 1) and 0.66-0.67 % for
+// every K >= 3: there the scaling, not the stations, sets the error.
 TEST(CoupledModes, OutOfPlaneCorrectionsOverThePinRangeMatchTheFullModel) {
   std::vector<double> revolution;
   for (int i = 0; i < 24; ++i) revolution.push_back(0.05 + 2 * M_PI * i / 24);

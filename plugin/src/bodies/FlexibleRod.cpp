@@ -284,7 +284,7 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
   if (o.staticCorrections)
     for (double x : corrections)
       for (int dof : {Uz, Ry}) op.staticCorrections.push_back({mesh.findNode(x), dof});
-  // Shapes at stations l_c / (K - 1) apart are nearly dependent in displacement
+  // Shapes at stations 2 l_c / (K - 1) apart are nearly dependent in displacement
   // (ModalBasis.h); K = 1 keeps the default test (its two shapes pass either).
   op.energyIndependence = K > 1;
 
@@ -337,9 +337,8 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
   int outOfPlaneBlock = -1;
   if (op.numModes > 0 || !op.staticCorrections.empty()) {
     outOfPlaneBlock = static_cast<int>(blocks_.size());
-    ModalBasis outOfPlaneBasis(outOfPlane, op);
     blocks_.emplace_back(
-        matter, std::move(outOfPlaneBasis), rocker, [&](int) { return SimTK::Transform(alongZ); }, residualLimit);
+        matter, ModalBasis(outOfPlane, op), rocker, [&](int) { return SimTK::Transform(alongZ); }, residualLimit);
   }
   for (const ModalCarriers& b : blocks_) forceBlocks.push_back(&b);
 

@@ -137,7 +137,46 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
   const ModalOptions& o = description_.modal;
   const double support =
       description_.modalSupportStation > 0 ? description_.modalSupportStation : 0.5 * description_.getLength();
-  const BasisMesh mesh = makeBasisMesh(description_.stations, description_.elements, o.basisElements, {support});
+  // Out of plane the joint clamps w and beta at the pin's station, which slides
+  // over [l_g - l_c, l_g + l_c]; static shapes at l_g alone are exact only there,
+  // so K > 1 spreads their stations evenly over that range (ends included).
+  const int K = description_.outOfPlaneCorrectionStations;
+  const double l_c = description_.modalPinRange;
+  const std::string key = "out_of_plane_corrections";
+  if (K < 1)
+    throw ModalOptionError(key,
+                           where + ": out-of-plane correction stations must be >= 1 (got " + std::to_string(K) + ")");
+  if (K > o.basisElements)  // checked before the stations are made: each needs a node of the basis mesh
+    throw ModalOptionError(key, where + ": " + std::to_string(K) + " out-of-plane correction stations need a node " +
+                                    "each on the basis mesh of " + std::to_string(o.basisElements) +
+                                    " elements; use fewer or refine basis_elements");
+  if (!(l_c >= 0) || !std::isfinite(l_c))
+    throw std::invalid_argument(where + ": the modal pin range must be finite and >= 0 (got " + num(l_c) + " m)");
+  std::vector<double> corrections{support};
+  if (K > 1) {
+    if (!o.staticCorrections)
+      throw ModalOptionError(
+          key, where + ": " + std::to_string(K) + " out-of-plane correction stations need static_corrections = true");
+    if (!(l_c > 0))
+      throw ModalOptionError(key, where + ": " + std::to_string(K) +
+                                      " out-of-plane correction stations need the joint's range (modalPinRange, the "
+                                      "crank length l_c; got 0)");
+    if (!(support - l_c > 0 && support + l_c < description_.getLength()))
+      throw ModalOptionError(key, where + ": the joint's range [" + num(support - l_c) + ", " + num(support + l_c) +
+                                      "] m does not lie within the rod (0, " + num(description_.getLength()) + ") m");
+    corrections.clear();
+    for (int k = 0; k < K; ++k) corrections.push_back(support - l_c + 2 * l_c * k / (K - 1));
+  }
+  std::vector<double> extra = corrections;
+  extra.push_back(support);
+  BasisMesh mesh;
+  try {
+    mesh = makeBasisMesh(description_.stations, description_.elements, o.basisElements, extra);
+  } catch (const ModalOptionError& e) {
+    if (K == 1) throw;
+    throw ModalOptionError(key, where + ": " + std::to_string(K) + " out-of-plane correction stations need a node " +
+                                    "each on the basis mesh, which cannot hold them: " + e.what());
+  }
   nodeStations_ = mesh.stations;
   nodeElements_ = mesh.elements;
   const int sup = mesh.findNode(support);
@@ -159,12 +198,26 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
 
   const std::vector<Eigen::VectorXd> frequencies{calcUndampedModes(inPlane.M, inPlane.K).omega,
                                                  calcUndampedModes(outOfPlane.M, outOfPlane.K).omega};
+  // Stations very close together make elements so short that the out-of-plane
+  // model (clamped at A: no rigid mode) has modes below the rigid-mode threshold
+  // (1e-6 of its highest; ModalBasis would take them for rigid ones). Measured on
+  // the paper's rod: 1e-4 m apart passes (K = 17 over its l_c = 6 mm: 7.5e-4 m), 1e-5 m not.
+  if (K > 1 && frequencies[1](0) <= rigidModeThreshold(frequencies[1].maxCoeff()))
+    throw ModalOptionError(key, where + ": " + std::to_string(K) + " out-of-plane correction stations " +
+                                    num(2 * l_c / (K - 1)) + " m apart make basis elements so short that the " +
+                                    "model's modes cannot be told from rigid ones (highest " +
+                                    num(frequencies[1].maxCoeff()) + " rad/s); use fewer stations");
   const std::vector<int> counts = selectModeCounts(frequencies, o, where);
   const double residualLimit = calcStaticCorrectionLimit(frequencies, counts, o);
   ModalBasisOptions ip, op;
   ip.numModes = counts[0];
   op.numModes = counts[1];
-  if (o.staticCorrections) op.staticCorrections = {{sup, Uz}, {sup, Ry}};
+  if (o.staticCorrections)
+    for (double x : corrections)
+      for (int dof : {Uz, Ry}) op.staticCorrections.push_back({mesh.findNode(x), dof});
+  // Shapes at stations 2 l_c / (K - 1) apart are nearly dependent in displacement
+  // (ModalBasis.h); K = 1 keeps the default test (its two shapes pass either).
+  op.energyIndependence = K > 1;
 
   // Rocker: the rod's inertia about A less what the in-plane carriers hold.
   const SystemMatrices h = hinged.assemble(MassRepresentation::Consistent);

@@ -83,7 +83,11 @@ modal rod are that model's nodes, so every station of the description is one):
              0.19 % (9), 0.097 % (17): linear in the stations' spacing, as a
              clamp between stations needs the static shape of its own station
              (a kink there), which the others only approach. K = 17 is the
-             smallest within 0.1 % and costs 2K correction coordinates.
+             smallest within 0.1 % and costs 2K correction coordinates. In a
+             time run the corrections' mass scaling sets a floor of about
+             0.67 % for every K >= 3 (2.2 % at K = 1); on the coupled modal
+             scene K = 3 costs 1.12 and K = 17 about 2.0 times the CPU of
+             K = 1, and moves the tip-v peak by under 1e-8 m.
   neglected: axial deflection u (the first axial mode is 7.8e3 rad/s, and the
              paper frame's tip u is a second-order frame term), torsion,
              geometric stiffening, the rotary inertia's coupling with the

@@ -339,6 +339,46 @@ TEST(RotorModal, WeldedBodyActsLikeTheEquivalentDisk) {
   }
 }
 
+namespace {
+
+// The modes of a shaft on two bearings with cross-coupled K and C, the one at
+// node 6 either to Ground or to a pedestal welded to Ground at an angle (the
+// bearing frame H at the node's station with the shaft frame's orientation).
+std::vector<ComplexMode> twoBearingModes(const ShaftDescription& d, bool toPedestal) {
+  Eigen::Matrix2d K, C;
+  K << 3e6, 4e5, -2e5, 1e6;
+  C << 150, 10, 10, 80;
+  Rig rig;
+  FlexibleShaft shaft(rig.matter, rig.forces, d);
+  flexmech::Bearing b0(rig.forces, shaft, 0, K, C);
+  flexmech::Bearing b6;
+  flexmech::RotorModel model(rig.system);
+  if (toPedestal) {
+    const SimTK::Body::Rigid heavy(SimTK::MassProperties(50, SimTK::Vec3(0), SimTK::Inertia(1)));
+    const SimTK::Transform X_GP(SimTK::Rotation(0.7, SimTK::XAxis), SimTK::Vec3(0.2, 0.3, -0.1));
+    SimTK::MobilizedBody::Weld pedestal(rig.matter.Ground(), X_GP, heavy, SimTK::Transform());
+    const SimTK::Transform X_PH = ~X_GP * SimTK::Transform(SimTK::Vec3(shaft.getStation(6), 0, 0));
+    b6 = flexmech::Bearing(rig.forces, shaft, 6, pedestal, X_PH, K, C);
+  } else {
+    b6 = flexmech::Bearing(rig.forces, shaft, 6, K, C);
+    model.addBearing(b6);
+  }
+  model.addShaft(shaft);
+  model.addBearing(b0);
+  return oscillating(model.calcModes(1500));
+}
+
+void expectSameModes(const std::vector<ComplexMode>& a, const std::vector<ComplexMode>& b, size_t count) {
+  ASSERT_GE(a.size(), count);
+  ASSERT_GE(b.size(), count);
+  for (size_t k = 0; k < count; ++k) {
+    EXPECT_NEAR(a[k].dampedFrequency / b[k].dampedFrequency, 1.0, 1e-7) << k;
+    EXPECT_NEAR(a[k].dampingRatio, b[k].dampingRatio, 1e-7) << k;
+  }
+}
+
+}  // namespace
+
 // A bearing to a housing body: a pedestal welded to Ground, with the bearing
 // frame placed at the node's station in the pedestal, gives exactly the modes
 // of the same bearing to Ground (the general path measures the deflection from
@@ -346,36 +386,8 @@ TEST(RotorModal, WeldedBodyActsLikeTheEquivalentDisk) {
 TEST(RotorModal, BearingToAHousingBodyEqualsBearingToGround) {
   const BeamProperties p = BeamProperties::from(flexmech::Material::fromModuli(207e9, 79.5e9, 7800),
                                                 flexmech::CrossSection::solidCircle(0.015, 0.3));
-  Eigen::Matrix2d K, C;
-  K << 3e6, 4e5, -2e5, 1e6;
-  C << 150, 10, 10, 80;
-  auto modes = [&](bool housing) {
-    Rig rig;
-    FlexibleShaft shaft(rig.matter, rig.forces, ShaftDescription::uniform(0.4, 6, p, "shaft"));
-    flexmech::Bearing b0(rig.forces, shaft, 0, K, C);
-    flexmech::Bearing b6;
-    flexmech::RotorModel model(rig.system);
-    if (housing) {
-      const SimTK::Body::Rigid heavy(SimTK::MassProperties(50, SimTK::Vec3(0), SimTK::Inertia(1)));
-      const SimTK::Transform X_GP(SimTK::Rotation(0.7, SimTK::XAxis), SimTK::Vec3(0.2, 0.3, -0.1));
-      SimTK::MobilizedBody::Weld pedestal(rig.matter.Ground(), X_GP, heavy, SimTK::Transform());
-      // Bearing frame H at the node's station with the shaft frame's orientation.
-      const SimTK::Transform X_PH = ~X_GP * SimTK::Transform(SimTK::Vec3(0.4, 0, 0));
-      b6 = flexmech::Bearing(rig.forces, shaft, 6, pedestal, X_PH, K, C);
-    } else {
-      b6 = flexmech::Bearing(rig.forces, shaft, 6, K, C);
-      model.addBearing(b6);
-    }
-    model.addShaft(shaft);
-    model.addBearing(b0);
-    return oscillating(model.calcModes(1500));
-  };
-  const auto a = modes(true), b = modes(false);
-  ASSERT_GE(a.size(), 10u);
-  for (size_t k = 0; k < 10; ++k) {
-    EXPECT_NEAR(a[k].dampedFrequency / b[k].dampedFrequency, 1.0, 1e-7) << k;
-    EXPECT_NEAR(a[k].dampingRatio, b[k].dampingRatio, 1e-7) << k;
-  }
+  const ShaftDescription d = ShaftDescription::uniform(0.4, 6, p, "shaft");
+  expectSameModes(twoBearingModes(d, true), twoBearingModes(d, false), 10);
 }
 
 // The same on a modal shaft (no node body: the bearing reads the node's (V, W)
@@ -387,40 +399,13 @@ TEST(RotorModal, BearingToAHousingBodyEqualsBearingToGround) {
 TEST(RotorModal, BearingToAHousingOnAModalShaftEqualsBearingToGroundAndKeepsEnergy) {
   const BeamProperties p = BeamProperties::from(flexmech::Material::fromModuli(207e9, 79.5e9, 7800),
                                                 flexmech::CrossSection::solidCircle(0.015, 0.3));
-  flexmech::ShaftDescription d = flexmech::ShaftDescription::uniform(0.4, 6, p, "shaft");
+  ShaftDescription d = ShaftDescription::uniform(0.4, 6, p, "shaft");
   d.representation = flexmech::BeamRepresentation::Modal;
   d.modal.modes = 6;
   d.modal.basisElements = 24;
   d.modalInterfaceNodes = {0, 6};
-  Eigen::Matrix2d K, C;
-  K << 3e6, 4e5, -2e5, 1e6;
-  C << 150, 10, 10, 80;
-  const SimTK::Body::Rigid heavy(SimTK::MassProperties(50, SimTK::Vec3(0), SimTK::Inertia(1)));
-  const SimTK::Transform X_GP(SimTK::Rotation(0.7, SimTK::XAxis), SimTK::Vec3(0.2, 0.3, -0.1));
-  auto modes = [&](bool housing) {
-    Rig rig;
-    FlexibleShaft shaft(rig.matter, rig.forces, d);
-    flexmech::Bearing b0(rig.forces, shaft, 0, K, C);
-    flexmech::Bearing b6;
-    flexmech::RotorModel model(rig.system);
-    if (housing) {
-      SimTK::MobilizedBody::Weld pedestal(rig.matter.Ground(), X_GP, heavy, SimTK::Transform());
-      const SimTK::Transform X_PH = ~X_GP * SimTK::Transform(SimTK::Vec3(0.4, 0, 0));
-      b6 = flexmech::Bearing(rig.forces, shaft, 6, pedestal, X_PH, K, C);
-    } else {
-      b6 = flexmech::Bearing(rig.forces, shaft, 6, K, C);
-      model.addBearing(b6);
-    }
-    model.addShaft(shaft);
-    model.addBearing(b0);
-    return oscillating(model.calcModes(1500));
-  };
-  const auto a = modes(true), b = modes(false);
-  ASSERT_GE(a.size(), 6u);
-  for (size_t k = 0; k < 6; ++k) {
-    EXPECT_NEAR(a[k].dampedFrequency / b[k].dampedFrequency, 1.0, 1e-7) << k;
-    EXPECT_NEAR(a[k].dampingRatio, b[k].dampingRatio, 1e-7) << k;
-  }
+  expectSameModes(twoBearingModes(d, true), twoBearingModes(d, false), 6);
+  const Eigen::Matrix2d K = (Eigen::Matrix2d() << 3e6, 4e5, -2e5, 1e6).finished();
 
   // A moving pedestal: a 5 kg body on a Translation with springs to Ground, the
   // bearing at node 6 undamped, the shaft deflected and let go.

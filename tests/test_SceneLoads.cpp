@@ -380,6 +380,19 @@ c = 0.2
   EXPECT_NEAR(model.getDrive(0).calcPower(s), expected * omega, 1e-4 * expected * omega);
 }
 
+// The work probes of the drives' input, the excitation and the dissipation.
+constexpr const char* kWorkProbes = R"(
+[[probes]]
+kind = "work"
+quantity = "drives"
+[[probes]]
+kind = "work"
+quantity = "excitation"
+[[probes]]
+kind = "work"
+quantity = "dissipation"
+)";
+
 // The work probes' balance on a modal shaft: the Jeffcott rotor made modal, spun
 // at 120 rad/s by its [drive] (a Motion), its unbalance whirling the disk against
 // the bearings' damping and a rotary damper at the disk. The dissipation sums the
@@ -395,20 +408,11 @@ station = 0.5
 c = 0.2
 [[probes]]
 kind = "work"
-quantity = "drives"
-[[probes]]
-kind = "work"
-quantity = "excitation"
-[[probes]]
-kind = "work"
-quantity = "dissipation"
-[[probes]]
-kind = "work"
 quantity = "loads"
 [[probes]]
 kind = "energy"
 quantity = "total"
-)";
+)" + std::string(kWorkProbes);
   SceneDocument doc = SceneDocument::parse(scene, "modal_balance.toml");
   doc.applyOverride("shafts[0].representation=\"modal\"");
   doc.applyOverride("shafts[0].modes=4");
@@ -461,17 +465,7 @@ std::string jeffcottRunUp(double alpha) {
   runUp << "[[drives]]\ntype = \"prescribed-speed\"\nshaft = \"rotor\"\nstation = 0.25\ntimes = [0.0, "
         << (400.0 - 60.0) / alpha << "]\nspeeds = [60.0, 400.0]\n";
   scene.replace(at, drive.size(), runUp.str());
-  return scene + R"(
-[[probes]]
-kind = "work"
-quantity = "drives"
-[[probes]]
-kind = "work"
-quantity = "excitation"
-[[probes]]
-kind = "work"
-quantity = "dissipation"
-)";
+  return scene + kWorkProbes;
 }
 
 void reduce(SceneDocument& doc) {

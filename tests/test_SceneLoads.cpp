@@ -306,6 +306,17 @@ quantity = "torque"
   EXPECT_NEAR(probe(scene, end, "work_drives_J"), gained, 1e-7 * gained);
 }
 
+// The Jeffcott scene text (with its additions) made modal: four modes, and the
+// disk's polar inertia lowered to 1e-3 kg m^2 so that the torsional transients
+// die out within a short run.
+SceneDocument parseModalJeffcott(const std::string& scene, const std::string& name) {
+  SceneDocument doc = SceneDocument::parse(scene, name);
+  doc.applyOverride("shafts[0].representation=\"modal\"");
+  doc.applyOverride("shafts[0].modes=4");
+  doc.applyOverride("disks[0].polar_inertia=1e-3");
+  return doc;
+}
+
 TEST(SceneLoads, OnAModalShaftTheCurveAndTheDamperActThroughTheNodesModalSpin) {
   // The Jeffcott shaft of tests/scenes/jeffcott_unbalance.toml made modal (four
   // modes), started at rest with no prescribed speed, the torque-speed curve and the
@@ -331,11 +342,7 @@ shaft = "rotor"
 station = 0.5
 c = 0.2
 )";
-  SceneDocument doc = SceneDocument::parse(scene, "modal_curve.toml");
-  doc.applyOverride("shafts[0].representation=\"modal\"");
-  doc.applyOverride("shafts[0].modes=4");
-  doc.applyOverride("disks[0].polar_inertia=1e-3");
-  const SceneModel model(doc);
+  const SceneModel model(parseModalJeffcott(scene, "modal_curve.toml"));
   ASSERT_TRUE(model.getShaft(0).isModal());
   const SimTK::State s = runTo(model, 0.08, 1e-8);
   const double wss = 20 / (0.2 + 0.1);
@@ -364,11 +371,7 @@ shaft = "rotor"
 station = 0.5
 c = 0.2
 )";
-  SceneDocument doc = SceneDocument::parse(scene, "modal_motion_drive.toml");
-  doc.applyOverride("shafts[0].representation=\"modal\"");
-  doc.applyOverride("shafts[0].modes=4");
-  doc.applyOverride("disks[0].polar_inertia=1e-3");
-  const SceneModel model(doc);
+  const SceneModel model(parseModalJeffcott(scene, "modal_motion_drive.toml"));
   ASSERT_TRUE(model.getShaft(0).isModal());
   EXPECT_EQ(model.getSystem().getMatterSubsystem().getNumConstraints(), 0);
   EXPECT_TRUE(model.getShaft(0).getReferenceBody().hasMotion());
@@ -413,11 +416,7 @@ quantity = "loads"
 kind = "energy"
 quantity = "total"
 )" + std::string(kWorkProbes);
-  SceneDocument doc = SceneDocument::parse(scene, "modal_balance.toml");
-  doc.applyOverride("shafts[0].representation=\"modal\"");
-  doc.applyOverride("shafts[0].modes=4");
-  doc.applyOverride("disks[0].polar_inertia=1e-3");
-  const SceneModel model(doc);
+  const SceneModel model(parseModalJeffcott(scene, "modal_balance.toml"));
   ASSERT_TRUE(model.getShaft(0).isModal());
   EXPECT_EQ(model.getShaft(0).getElasticEnergyAccount().calcDissipatedPower(model.getInitialState()), 0.0);
   const SimTK::State s0 = model.getInitialState();

@@ -407,3 +407,41 @@ TEST(GeneralizedAlphaStepper, StiffNodeRodRunsTenTimesAboveTheExplicitLimit) {
   EXPECT_GT(peak, 1e-5);
   EXPECT_LT(error, 1e-2 * peak) << "peak " << peak;
 }
+
+TEST(GeneralizedAlphaStepper, AJacobianKeptLongerChangesTheCostNotTheSolution) {
+  // J only steers Newton (GeneralizedAlphaStepper.h): a Jacobian refreshed every step
+  // and one kept up to 1000 steps converge to the same solution, to the Newton
+  // tolerance, on the uncoupled scene with its moving joint (0.01 s, 100 steps);
+  // the kept one costs fewer Jacobians and realizations.
+  IntegratorSettings everyStep = alphaIntegrator(1e-4);
+  everyStep.accuracy = 1e-9;
+  everyStep.jacobianRefreshSteps = 1;
+  IntegratorSettings kept = everyStep;
+  kept.jacobianRefreshSteps = 1000;
+  const SceneRun a = runUncoupled(everyStep, 0.01);
+  const SceneRun b = runUncoupled(kept, 0.01);
+  ASSERT_TRUE(a.result.completed) << a.result.failure;
+  ASSERT_TRUE(b.result.completed) << b.result.failure;
+  ASSERT_EQ(a.t.size(), b.t.size());
+  EXPECT_GE(a.result.statistics.jacobianEvaluations, 100);
+  EXPECT_LT(b.result.statistics.jacobianEvaluations * 4, a.result.statistics.jacobianEvaluations);
+  EXPECT_LT(b.result.statistics.realizations, a.result.statistics.realizations);
+  double peak = 0, difference = 0;
+  for (size_t i = 0; i < a.t.size(); ++i) {
+    peak = std::max(peak, std::abs(a.v[i]));
+    difference = std::max(difference, std::abs(a.v[i] - b.v[i]));
+  }
+  EXPECT_GT(peak, 1e-5);
+  EXPECT_LT(difference, 1e-6 * peak) << "peak " << peak;
+}
+
+TEST(GeneralizedAlphaStepper, AJacobianRefreshIntervalBelowOneStepIsRefused) {
+  IntegratorSettings i = alphaIntegrator(1e-4);
+  i.jacobianRefreshSteps = 0;
+  try {
+    i.validate();
+    ADD_FAILURE() << "jacobian_refresh_steps 0 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("jacobian_refresh_steps must be at least 1"), std::string::npos) << e.what();
+  }
+}

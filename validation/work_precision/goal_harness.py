@@ -67,6 +67,12 @@ MODAL_CANDIDATES = [
     ("modal, rod 4 modes, shafts 0 modes, rk4-fixed 1.6e-4",
      ["mechanism.rod.modes=4", "shafts[0].modes=0", "shafts[1].modes=0", 'integrator.type="rk4-fixed"',
       "integrator.fixed_step=1.6e-4", "run.output_interval=1.6e-4"]),
+    # implicit: not held by that mode; 2e-4 s is as long as its second-order error allows with
+    # 8 rod modes, and the modal scene's Jacobian stays good for hundreds of steps
+    ("modal, rod 8 modes, shafts 0 modes, generalized-alpha 2e-4, Jacobian kept 400 steps",
+     ["mechanism.rod.modes=8", "shafts[0].modes=0", "shafts[1].modes=0", 'integrator.type="generalized-alpha"',
+      "integrator.fixed_step=2e-4", "run.output_interval=2e-4", "integrator.accuracy=1e-3",
+      "integrator.jacobian_refresh_steps=400"]),
 ]
 
 

@@ -29,13 +29,13 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
         axis_(axis.normalize()),
         rotational_(rotational),
         n_(rod.getNumNodes()) {
-    root_ = addConstrainedBody(rod.getRootBody());
+    root_ = addCountedBody(rod.getRootBody());
     if (pin) {
-      pin_ = addConstrainedBody(*pin);
+      pin_ = addCountedBody(*pin);
     } else {
       // Ground joins so that the ancestor frame A is Ground, where the station's
       // motion is computed.
-      pin_ = addConstrainedBody(matter.Ground());
+      pin_ = addCountedBody(matter.Ground());
       station_ = true;
       X_GS_ = shaft->getX_PS();
       x_ = shaft->getStation(node);
@@ -49,7 +49,7 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     std::map<std::tuple<int, int, bool>, int> coordinateOf;
     auto body = [&](const SimTK::MobilizedBody& b) {
       auto it = bodies.find(b.getMobilizedBodyIndex());
-      if (it == bodies.end()) it = bodies.emplace(b.getMobilizedBodyIndex(), addConstrainedBody(b)).first;
+      if (it == bodies.end()) it = bodies.emplace(b.getMobilizedBodyIndex(), addCountedBody(b)).first;
       return it->second;
     };
     auto coordinate = [&](const SimTK::MobilizedBody& b, int q, bool alongGroundAxis) {
@@ -368,15 +368,19 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     if (!matter.isCacheValueRealized(s, rateCache_)) {
       Rates& r = SimTK::Value<Rates>::updDowncast(matter.updCacheEntry(s, rateCache_)).upd();
       const Pos& P = positionFromState(s);
-      const Eigen::VectorXd xd = rates(s, P);
+      // Each constrained body's velocity read from the State once: several
+      // coordinates share a carrier body.
+      const Velocities V = bodyVelocitiesFromState(s);
+      const Transforms X = bodyTransformsFromState(s);
+      const Eigen::VectorXd xd = rates(s, P, &V);
       r.sliderBias.assign(coordinates_.size(), 0.0);
       for (size_t j = 0; j < coordinates_.size(); ++j) {
         const Coordinate& c = coordinates_[j];
         if (c.kind != Coordinate::SliderOnParent) continue;
-        const SimTK::SpatialVec& VP = getBodyVelocityFromState(s, c.parent);
-        const SimTK::Vec3 d = getBodyTransformFromState(s, c.body).p() - getBodyTransformFromState(s, c.parent).p();
+        const SimTK::SpatialVec& VP = V[c.parent];
+        const SimTK::Vec3 d = X[c.body].p() - X[c.parent].p();
         const SimTK::Vec3 wa = VP[0] % P.axis[j];
-        r.sliderBias[j] = ~(VP[0] % wa) * d + 2 * (~wa * (getBodyVelocityFromState(s, c.body)[1] - VP[1]));
+        r.sliderBias[j] = ~(VP[0] % wa) * d + 2 * (~wa * (V[c.body][1] - VP[1]));
       }
       for (int field = 0; field < 4; ++field)
         for (int order = 0; order < 2; ++order) r.value[field][order] = P.row[field].col(order).dot(xd);
@@ -385,7 +389,7 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
         r.V_AC = stationVelocity(P.pin, rd);
         r.pinRates = rd;
       } else {
-        r.V_AC = getBodyVelocityFromState(s, pin_);
+        r.V_AC = V[pin_];
       }
       matter.markCacheValueRealized(s, rateCache_);
     }
@@ -399,26 +403,45 @@ class SlidingJoint::Impl : public SimTK::Constraint::Custom::Implementation {
     const SimTK::SimbodyMatterSubsystem& matter = getMatterSubsystem();
     if (!matter.isCacheValueRealized(s, positionCache_)) {
       Pos& P = SimTK::Value<Pos>::updDowncast(matter.updCacheEntry(s, positionCache_)).upd();
-      const Eigen::VectorXd x = positions(s);
+      const Transforms X = bodyTransformsFromState(s);  // once per body, as the rates
+      const Eigen::VectorXd x = positions(s, &X);
       if (station_) {
         const StationDofs d = stationDofs(x);
-        fillPosition(P, getBodyTransformFromState(s, root_), stationTransform(d), x);
+        fillPosition(P, X[root_], stationTransform(d), x);
         P.pin = d;
       } else {
-        fillPosition(P, getBodyTransformFromState(s, root_), getBodyTransformFromState(s, pin_), x);
+        fillPosition(P, X[root_], X[pin_], x);
       }
       P.axis.resize(coordinates_.size());
       P.moment.resize(coordinates_.size());
       for (size_t j = 0; j < coordinates_.size(); ++j) {
         const Coordinate& c = coordinates_[j];
         if (c.kind != Coordinate::SliderOnParent) continue;
-        const SimTK::Transform& X_AP = getBodyTransformFromState(s, c.parent);
+        const SimTK::Transform& X_AP = X[c.parent];
         P.axis[j] = X_AP.R() * c.x_P;
-        P.moment[j] = P.axis[j] % (getBodyTransformFromState(s, c.body).p() - X_AP.p());
+        P.moment[j] = P.axis[j] % (X[c.body].p() - X_AP.p());
       }
       matter.markCacheValueRealized(s, positionCache_);
     }
     return SimTK::Value<Pos>::downcast(matter.getCacheEntry(s, positionCache_)).get();
+  }
+  // Simbody's Implementation does not tell its number of constrained bodies (and
+  // gives a body added twice its first index).
+  SimTK::ConstrainedBodyIndex addCountedBody(const SimTK::MobilizedBody& b) {
+    const SimTK::ConstrainedBodyIndex index = addConstrainedBody(b);
+    numBodies_ = std::max(numBodies_, static_cast<int>(index) + 1);
+    return index;
+  }
+  int numBodies_ = 0;
+  Transforms bodyTransformsFromState(const SimTK::State& s) const {
+    Transforms X(numBodies_);
+    for (SimTK::ConstrainedBodyIndex b(0); b < numBodies_; ++b) X[b] = getBodyTransformFromState(s, b);
+    return X;
+  }
+  Velocities bodyVelocitiesFromState(const SimTK::State& s) const {
+    Velocities V(numBodies_);
+    for (SimTK::ConstrainedBodyIndex b(0); b < numBodies_; ++b) V[b] = getBodyVelocityFromState(s, b);
+    return V;
   }
   // Set once by realizeTopology: indices into every State's cache, not State data.
   mutable SimTK::CacheEntryIndex positionCache_, rateCache_;

@@ -125,7 +125,7 @@ void GeneralizedAlphaStepper::formJacobian(SimTK::State& s, double t, const SimT
     }
     refreshesSinceFull_ = 0;
   } else {
-    jacobian_ = 0;
+    jacobian_.setZero(n, n);
     for (const std::vector<int>& group : groups_) {
       for (const int j : group) yp[j] = y[j] + perturbation(j);
       const SimTK::Vector& fp = evaluate(s, t, yp, stats);
@@ -146,16 +146,21 @@ void GeneralizedAlphaStepper::formJacobian(SimTK::State& s, double t, const SimT
 }
 
 void GeneralizedAlphaStepper::factor(double h) {
-  const int n = jacobian_.nrow();
-  SimTK::Matrix m = (-alphaF_ * gamma_ * h) * jacobian_;
-  for (int i = 0; i < n; ++i) m(i, i) += alphaM_;
-  lu_.factor(m);
-  if (lu_.isSingular()) {
-    std::ostringstream out;
-    out << "generalized-alpha: the iteration matrix alpha_m I - alpha_f gamma h J is singular (h = " << h
-        << " s, first zero pivot at state " << lu_.getSingularIndex() << ")";
-    throw std::runtime_error(out.str());
-  }
+  // Eigen's blocked LU, not SimTK::FactorLU: Simbody's goes through the system's
+  // reference LAPACK, about 3x slower on these sizes (measured 33 against 11 ms to
+  // factor, 0.25 against 0.07 ms to solve, at nY = 624: the 4x refined node scene).
+  const Eigen::Index n = jacobian_.rows();
+  Eigen::MatrixXd m = (-alphaF_ * gamma_ * h) * jacobian_;
+  m.diagonal().array() += alphaM_;
+  lu_.compute(m);
+  const Eigen::VectorXd pivots = lu_.matrixLU().diagonal().cwiseAbs();
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!(pivots(i) > 0) || !std::isfinite(pivots(i))) {
+      std::ostringstream out;
+      out << "generalized-alpha: the iteration matrix alpha_m I - alpha_f gamma h J is singular (h = " << h
+          << " s, first zero pivot at state " << i << ")";
+      throw std::runtime_error(out.str());
+    }
   factoredStep_ = h;
 }
 
@@ -186,7 +191,9 @@ bool GeneralizedAlphaStepper::solve(SimTK::State& s, double t0, const SimTK::Vec
     residual = 0;
     for (int i = 0; i < r.size(); ++i) residual = std::max(residual, std::abs(r[i]));
     if (!std::isfinite(residual)) return false;
-    lu_.solve(SimTK::Vector(-r), dv);
+    const Eigen::VectorXd step = lu_.solve(-Eigen::Map<const Eigen::VectorXd>(&r[0], r.size()));
+    dv.resize(r.size());
+    for (int i = 0; i < r.size(); ++i) dv[i] = step(i);
     v1 += dv;
     correction = calcCorrectionNorm((h * gamma_) * dv, y1);
     if (iterations > 1) {

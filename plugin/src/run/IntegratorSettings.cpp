@@ -39,6 +39,7 @@ void IntegratorSettings::validate() const {
   if (type == "generalized-alpha" && fixedStep <= 0) bad("fixed_step", fixedStep, "positive for generalized-alpha");
   if (!(rhoInf >= 0 && rhoInf <= 1)) bad("rho_inf", rhoInf, "in [0, 1] (the spectral radius at infinite step)");
   if (newtonIterationLimit < 1) bad("newton_iteration_limit", newtonIterationLimit, "at least 1");
+  if (jacobianRefreshSteps < 1) bad("jacobian_refresh_steps", jacobianRefreshSteps, "at least 1");
 }
 
 std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system, const IntegratorSettings& s) {

@@ -170,6 +170,7 @@ RunResult runSimulation(const SimTK::MultibodySystem& system, const SimTK::State
       o.accuracy = settings.integrator.accuracy;
       o.constraintTolerance = settings.integrator.constraintTolerance;
       o.newtonIterationLimit = settings.integrator.newtonIterationLimit;
+      o.jacobianRefreshSteps = settings.integrator.jacobianRefreshSteps;
       alpha = std::make_unique<GeneralizedAlphaStepper>(system, o);
       alpha->initialize(s, result.statistics);
     } else {

@@ -283,6 +283,11 @@ SceneModel::SceneModel(const SceneDocument& document, ScenePurpose purpose)
         "rho_inf", "must be in [0, 1] (the spectral radius at infinite step; got " + format(integ.rhoInf) + ")");
   if (integ.rhoInf != rhoDefault && !integ.isGeneralizedAlpha())
     throw integrator.makeError("rho_inf", "applies to type 'generalized-alpha' only (type is '" + integ.type + "')");
+  const int refreshDefault = IntegratorSettings().jacobianRefreshSteps;
+  integ.jacobianRefreshSteps = integrator.getInteger("jacobian_refresh_steps", 1, refreshDefault);
+  if (integ.jacobianRefreshSteps != refreshDefault && !integ.isGeneralizedAlpha())
+    throw integrator.makeError("jacobian_refresh_steps",
+                               "applies to type 'generalized-alpha' only (type is '" + integ.type + "')");
   withContext(integrator, "type", [&] { integ.validate(); });
   const SceneTable run = root.getTable("run");
   run.requireOnly(keysOf("run"));

@@ -523,7 +523,11 @@ std::vector<TableSpec> makeTables() {
        number("rho_inf", "", closed(0, 1), "0.9",
               "generalized-alpha only: spectral radius at infinite step (1: no numerical damping; 0: the "
               "highest modes removed in one step)",
-              "0.9")}));
+              "0.9"),
+       integer("jacobian_refresh_steps", atLeast(1), "50",
+               "generalized-alpha only: the Jacobian is kept at most this many steps (also refreshed when Newton "
+               "slows or fails); a stale one slows Newton, it does not change the solution",
+               "50")}));
   t.push_back(table("run", "Duration and output.",
                     {number("duration", "s", positive(1e5), "required", "simulated time", "0.2"),
                      number("output_interval", "s", positive(), "required",

@@ -7,7 +7,8 @@ with a stabilized finite element method", CMAME 190 (2000) 305-319), applied to
 Simbody's full state y = Y = (q, u, z) with f = Simbody's constrained derivative
 (realize Time, prescribe, realize Acceleration, getYDot), as rk4-fixed is
 (SimulationRunner.cpp). Scene: [integrator] type = "generalized-alpha",
-fixed_step (required), rho_inf, accuracy (the Newton tolerance), constraint_tolerance.
+fixed_step (required), rho_inf, accuracy (the Newton tolerance), constraint_tolerance,
+jacobian_refresh_steps.
 
 Equations (one step from t_n to t_{n+1} = t_n + h; v = ydot is the method's own
 rate variable, carried from step to step, not re-evaluated from f):
@@ -33,7 +34,7 @@ Newton (modified): the unknown is v_{n+1}, started at v_n. Each iteration solves
     (alpha_m I - alpha_f gamma h J) dv = -R,   J = df/dy
 
 with J formed by forward differences of f at (t_n, y_n), column j perturbed by
-sqrt(eps) * max(|y_j|, scale_j, 1e-6), and LU-factored by SimTK::FactorLU. A full J
+sqrt(eps) * max(|y_j|, scale_j, 1e-6), and LU-factored with partial pivoting (Eigen). A full J
 costs nY + 1 realizations; it also records J's pattern (every entry ever seen
 non-zero) and colours its columns greedily so that columns sharing no row are
 perturbed together: later refreshes cost one realization per colour group (coupled
@@ -81,11 +82,20 @@ Jacobians included), Newton iterations, convergence failures (retries with a fre
 J) and Jacobian evaluations. Measured over the paper's 0.2 s scenes:
 validation/reports/work_precision/generalized_alpha.md.
 
+The refresh interval (jacobianRefreshSteps) matters where J stays good: on the
+paper's coupled modal scene (rod 8 modes, shafts 0, h = 1.6e-4 s, accuracy 1e-3)
+400 steps instead of 50 took 4 Jacobians instead of 25 and 2,444 realizations
+instead of 3,833, with tip v unchanged (6.3e-4 of the peak from the converged
+modal model either way). On the coupled node scene every refresh comes from a
+slowing or failed solve (rule c or d), so the interval changes nothing there
+(12,186 realizations at 50, 200 and 1000).
+
 Assumptions: f is smooth enough over a step for second order (a kink, e.g. the
 sliding joint crossing a node, costs local accuracy, not stability); the step is
 fixed by the caller (no error estimate). The stepper holds the method's history
 (v_n, J, its LU, the scales) for the one State it steps: one stepper per run.
 */
+#include <Eigen/Dense>
 #include <vector>
 
 #include "flexmech/SimbodyHeaders.h"
@@ -150,8 +160,8 @@ class GeneralizedAlphaStepper {
   // The method's history for the State it steps (not a cache of any State).
   SimTK::Vector v_;      // v_n [units of y per s]
   SimTK::Vector scale_;  // largest |y_i| so far, >= kScaleFloor
-  SimTK::Matrix jacobian_;
-  SimTK::FactorLU lu_;
+  Eigen::MatrixXd jacobian_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   double factoredStep_ = 0;  // h of lu_ (0: none)
   bool haveJacobian_ = false, jacobianFresh_ = false, jacobianFull_ = false, refreshNext_ = false;
   std::vector<std::vector<int>> pattern_;  // per column: the rows ever seen non-zero

@@ -30,7 +30,10 @@ state's own scale; the step's truncation error is set by fixedStep alone), and
 rhoInf in [0, 1] the spectral radius at h*omega -> infinity: 1 keeps every mode
 undamped (trapezoidal rule), 0 removes the highest modes in one step (the most
 dissipative, still second order). newtonIterationLimit bounds its Newton solve per
-step (a solve that does not converge within it is a failure of the run).
+step (a solve that does not converge within it is a failure of the run), and
+jacobianRefreshSteps how many steps its Jacobian may be kept at most (it is also
+refreshed whenever Newton slows down or fails, so a long interval only saves
+refreshes where the kept one still works).
 */
 #include <memory>
 #include <string>
@@ -58,6 +61,11 @@ struct IntegratorSettings {
   /// generalized-alpha only: Newton iterations per step before the step's solve is
   /// retried with a fresh Jacobian and, failing again, the run fails (C++ only).
   int newtonIterationLimit = 10;
+  /// generalized-alpha only: the Jacobian is refreshed at least every this many steps
+  /// (scene key jacobian_refresh_steps; GeneralizedAlphaStepper.h). A refresh costs
+  /// one realization per column group; a stale Jacobian only slows Newton, it does
+  /// not change what Newton converges to.
+  int jacobianRefreshSteps = 50;
 
   static const std::vector<std::string>& getTypeNames();
   /// Throws std::invalid_argument naming the setting, the value and what is allowed.

@@ -415,6 +415,62 @@ TEST(FlexibleShaft, ModalEigenvaluesMatchFullModelAtSeveralSpeeds) {
   EXPECT_GE(labelled, 4);
 }
 
+// The lateral and torsion blocks of a modal shaft draw from one pool of Ground
+// carriers (ModalCarriers.h): N coordinates in all ride on N/3 Translations and a
+// last one or two Sliders, so no block keeps a remainder of its own, and no body
+// is left with a free axis (the mobilities are the reference spin and the N
+// coordinates). Each block reads back only its own axes of a shared body, and
+// the layout changes nothing physical: every mode below a third of the highest
+// kept one, lateral and torsion, equals the full consistent-mass model's.
+TEST(FlexibleShaft, ModalBlocksShareGroundCarriers) {
+  // Three lowest modes: 17 lateral and 4 torsion coordinates, 7 bodies shared
+  // where blocks of their own would take 9.
+  const double k = 1e6, c = 30, below = 2 * M_PI * 1400;  // a third of the highest kept mode
+  ShaftDescription d = paperDrivenShaft(0);
+  d.modal.modes = 3;
+  Rig rig;
+  FlexibleShaft shaft(rig.matter, rig.forces, d);
+  std::vector<flexmech::Bearing> bearings;
+  for (int node : {0, 4}) bearings.push_back(flexmech::Bearing::isotropic(rig.forces, shaft, node, k, c));
+  const std::vector<flexmech::ModalCarriers>& blocks = shaft.getModalBlocks();
+  ASSERT_EQ(blocks.size(), 2u);
+  const int lateral = blocks[0].getNumCoordinates(), torsion = blocks[1].getNumCoordinates(), n = lateral + torsion;
+  ASSERT_EQ(lateral, 17);
+  ASSERT_EQ(torsion, 4);
+  const int carriers = n / 3 + n % 3;
+  ASSERT_LT(carriers, lateral / 3 + lateral % 3 + torsion / 3 + torsion % 3) << "a case where sharing saves bodies";
+  EXPECT_EQ(rig.matter.getNumBodies(), 2 + carriers) << "Ground, the reference body and the carriers";
+  EXPECT_EQ(int(shaft.getBodies().size()), 1 + carriers) << "a shared carrier listed once";
+  EXPECT_EQ(blocks[0].getCarrierBodies().back().getMobilizedBodyIndex(),
+            blocks[1].getCarrierBodies().front().getMobilizedBodyIndex())
+      << "the lateral block's last Translation holds torsion coordinates";
+  rig.system.realizeTopology();
+  SimTK::State s = rig.system.getDefaultState();
+  EXPECT_EQ(s.getNU(), 1 + n);
+
+  const Eigen::VectorXd etaL = Eigen::VectorXd::LinSpaced(lateral, 1, lateral) * 1e-6;
+  const Eigen::VectorXd etaT = Eigen::VectorXd::LinSpaced(torsion, -1, -double(torsion)) * 1e-5;
+  blocks[0].setQ(s, etaL);
+  blocks[1].setQ(s, etaT);
+  blocks[0].setU(s, 3 * etaL);
+  blocks[1].setU(s, 3 * etaT);
+  EXPECT_LE((blocks[0].getQ(s) - etaL).norm(), 1e-15 * etaL.norm());
+  EXPECT_LE((blocks[1].getQ(s) - etaT).norm(), 1e-15 * etaT.norm());
+  EXPECT_LE((blocks[0].getU(s) - 3 * etaL).norm(), 1e-15 * etaL.norm());
+  EXPECT_LE((blocks[1].getU(s) - 3 * etaT).norm(), 1e-15 * etaT.norm());
+
+  flexmech::RotorModel model(rig.system);
+  model.addShaft(shaft);
+  for (const auto& b : bearings) model.addBearing(b);
+  const flexmech::SystemMatrices full =
+      fullModel(d, k, c, {flexmech::Uy, flexmech::Uz, flexmech::Rx, flexmech::Ry, flexmech::Rz});
+  const std::vector<double> reduced = lateralFrequencies(model.calcModes(0.0), below);
+  const std::vector<double> exact = lateralFrequencies(flexmech::calcSpinningModes(full, 0.0), below);
+  ASSERT_EQ(reduced.size(), exact.size());
+  ASSERT_GE(exact.size(), 4u);
+  for (size_t i = 0; i < exact.size(); ++i) EXPECT_NEAR(reduced[i] / exact[i], 1.0, 1e-3) << "mode " << i;
+}
+
 // Issue 13: Friswell et al. Example 5.9.1 with a modal shaft whose basis is the
 // example's own 6-element consistent mesh: the published frequencies at 0 and
 // 4000 rev/min within 0.1 %, from Simbody's linearization.

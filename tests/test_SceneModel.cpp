@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "flexmech/scene/SceneModel.h"
 #include "paper/PaperGearedRotor.h"
@@ -250,8 +251,8 @@ TEST(SceneModel, SceneExtendedWithUserBodyAndForceRunsWithTheRunner) {
 // Issue 13: a time run raises the modal mass of static corrections stiffer than
 // the body's limit (so none holds the explicit step); an analysis keeps every
 // coordinate at unit modal mass, so modes and Campbell diagrams see the basis
-// exactly. The same document gives both, and the Ground carriers hold three
-// coordinates per body.
+// exactly. The same document gives both, and a shaft's Ground carriers hold
+// three coordinates per body over both of its blocks.
 TEST(SceneModel, AnalysisKeepsStaticCorrectionsAtTheirTrueMass) {
   const SceneDocument doc = SceneDocument::load((kExamples / "paper_coupled_modal.toml").string());
   const SceneModel run(doc), analysis(doc, ScenePurpose::Analysis);
@@ -260,6 +261,8 @@ TEST(SceneModel, AnalysisKeepsStaticCorrectionsAtTheirTrueMass) {
     const std::vector<ModalCarriers>& exact = analysis.getShaft(i).getModalBlocks();
     ASSERT_EQ(scaled.size(), exact.size());
     double largest = 0;
+    std::set<int> carriers;
+    int coordinates = 0;
     for (size_t b = 0; b < scaled.size(); ++b) {
       ASSERT_EQ(scaled[b].getNumCoordinates(), exact[b].getNumCoordinates());
       largest = std::max(largest, scaled[b].getModalMass().maxCoeff());
@@ -267,9 +270,12 @@ TEST(SceneModel, AnalysisKeepsStaticCorrectionsAtTheirTrueMass) {
       // Frequencies the carriers vibrate at: the basis's own in an analysis, none
       // above the limit in a run (the kept mode's frequency, scene modes = 1).
       EXPECT_NEAR(exact[b].calcCarrierFrequencies().maxCoeff(), exact[b].getBasis().getFrequencies().maxCoeff(), 1e-6);
-      const int n = scaled[b].getNumCoordinates();
-      EXPECT_EQ(int(scaled[b].getCarrierBodies().size()), n / 3 + n % 3) << "three coordinates per Translation";
+      coordinates += scaled[b].getNumCoordinates();
+      for (const SimTK::MobilizedBody& body : scaled[b].getCarrierBodies())
+        carriers.insert(int(body.getMobilizedBodyIndex()));
     }
+    EXPECT_EQ(int(carriers.size()), coordinates / 3 + coordinates % 3)
+        << "shaft " << i << ": three coordinates per Translation, shared by the blocks";
     EXPECT_GT(largest, 10.0) << "shaft " << i << ": the scene's stiff static corrections are scaled in a run";
   }
 }

@@ -96,9 +96,11 @@ std::unique_ptr<Model> makeShaft(int n, int modes = 0) {
 // A scene's system and initial state, for the whole machine's costs.
 struct SceneBench {
   std::unique_ptr<flexmech::scene::SceneModel> scene;
-  explicit SceneBench(const std::string& file)
-      : scene(std::make_unique<flexmech::scene::SceneModel>(
-            flexmech::scene::SceneDocument::load(std::string(FLEXMECH_EXAMPLE_SCENES_DIR) + "/" + file))) {}
+  explicit SceneBench(const std::string& file, const std::vector<std::string>& overrides = {}) {
+    auto doc = flexmech::scene::SceneDocument::load(std::string(FLEXMECH_EXAMPLE_SCENES_DIR) + "/" + file);
+    for (const std::string& o : overrides) doc.applyOverride(o);
+    scene = std::make_unique<flexmech::scene::SceneModel>(doc);
+  }
 };
 
 void eval(benchmark::State& bs, Model& m) {
@@ -124,15 +126,18 @@ void step(benchmark::State& bs, Model& m) {
 }
 
 // The whole machine: one evaluation and one constrained RK-Merson step of 1e-7 s.
-void sceneEval(benchmark::State& bs, const std::string& file) {
-  SceneBench b(file);
+void sceneEval(benchmark::State& bs, const std::string& file, const std::vector<std::string>& overrides = {}) {
+  SceneBench b(file, overrides);
   SimTK::State s = b.scene->getInitialState();
   for (auto _ : bs) {
     s.updQ()[0] += 1e-15;
     b.scene->getSystem().realize(s, SimTK::Stage::Acceleration);
     benchmark::DoNotOptimize(s.getUDot()[0]);
   }
+  const SimTK::SimbodyMatterSubsystem& matter = b.scene->getSystem().getMatterSubsystem();
   bs.counters["nu"] = s.getNU();
+  bs.counters["bodies"] = matter.getNumBodies();
+  bs.counters["m"] = s.getNMultipliers();
 }
 void sceneStep(benchmark::State& bs, const std::string& file) {
   SceneBench b(file);
@@ -154,6 +159,10 @@ void BM_ModalShaftEval(benchmark::State& bs) { eval(bs, *makeShaft(40, static_ca
 void BM_ModalShaftStep(benchmark::State& bs) { step(bs, *makeShaft(40, static_cast<int>(bs.range(0)))); }
 void BM_SceneNodesEval(benchmark::State& bs) { sceneEval(bs, "paper_coupled.toml"); }
 void BM_SceneModalEval(benchmark::State& bs) { sceneEval(bs, "paper_coupled_modal.toml"); }
+// The speed goal's cheapest modal candidate (goal_harness.py): rod 4 modes, shafts 0.
+void BM_SceneModalLeanEval(benchmark::State& bs) {
+  sceneEval(bs, "paper_coupled_modal.toml", {"mechanism.rod.modes=4", "shafts[0].modes=0", "shafts[1].modes=0"});
+}
 void BM_SceneNodesStep(benchmark::State& bs) { sceneStep(bs, "paper_coupled.toml"); }
 void BM_SceneModalStep(benchmark::State& bs) { sceneStep(bs, "paper_coupled_modal.toml"); }
 void BM_RodStep(benchmark::State& bs) { step(bs, *makeRod(static_cast<int>(bs.range(0)))); }
@@ -172,6 +181,7 @@ BENCHMARK(BM_ModalShaftEval)->RangeMultiplier(2)->Range(2, 16)->Unit(benchmark::
 BENCHMARK(BM_ModalShaftStep)->RangeMultiplier(2)->Range(2, 16)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SceneNodesEval)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SceneModalEval)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SceneModalLeanEval)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SceneNodesStep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SceneModalStep)->Unit(benchmark::kMicrosecond);
 

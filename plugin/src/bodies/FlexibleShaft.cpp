@@ -265,8 +265,13 @@ std::vector<SimTK::MobilizedBody> FlexibleShaft::getBodies() const {
     return bodies;
   }
   if (!reference_.isEmptyHandle()) bodies.push_back(reference_);
+  // The blocks share Ground carriers (ModalCarriers.h): list each body once.
   for (const ModalCarriers& b : blocks_)
-    for (const SimTK::MobilizedBody& c : b.getCarrierBodies()) bodies.push_back(c);
+    for (const SimTK::MobilizedBody& c : b.getCarrierBodies())
+      if (std::none_of(bodies.begin(), bodies.end(), [&](const SimTK::MobilizedBody& listed) {
+            return listed.getMobilizedBodyIndex() == c.getMobilizedBodyIndex();
+          }))
+        bodies.push_back(c);
   for (const auto& nb : stationBodies_) bodies.push_back(nb.second);
   return bodies;
 }
@@ -467,22 +472,27 @@ void FlexibleShaft::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gen
         SimTK::Body::Rigid(SimTK::MassProperties(mass, SimTK::Vec3(0), SimTK::Inertia(J, J, J))),
         SimTK::Transform(R_SF()));
   }
+  // Both blocks draw from one pool of Ground carriers (ModalCarriers.h), so
+  // only the shaft's last one or two coordinates need a body each.
+  const bool torsionKept = torsion && (to.numModes > 0 || !to.staticCorrections.empty());
+  ModalBasis lateralBasis = lateral ? ModalBasis(lat, lo) : ModalBasis();
+  ModalBasis torsionBasis = torsionKept ? ModalBasis(tor, to) : ModalBasis();
+  GroundCarrierPool pool(matter, lateralBasis.getNumCoordinates() + torsionBasis.getNumCoordinates());
   blocks_.reserve(2);
   int lateralBlock = -1, torsionBlock = -1;
   std::vector<const ModalCarriers*> forceBlocks;
   std::vector<bool> gyroscopic;
   if (lateral) {  // never empty: the four rigid modes
     lateralBlock = static_cast<int>(blocks_.size());
-    blocks_.emplace_back(
-        matter, ModalBasis(lat, lo), parent, [&](int) { return X_PS_; }, residualLimit);
+    blocks_.emplace_back(std::move(lateralBasis), pool, residualLimit);
     gyroscopic.push_back(torsion);
   }
-  if (torsion && (to.numModes > 0 || !to.staticCorrections.empty())) {
+  if (torsionKept) {
     torsionBlock = static_cast<int>(blocks_.size());
-    blocks_.emplace_back(
-        matter, ModalBasis(tor, to), parent, [&](int) { return X_PS_; }, residualLimit);
+    blocks_.emplace_back(std::move(torsionBasis), pool, residualLimit);
     gyroscopic.push_back(false);
   }
+  if (!pool.isFull()) throw std::logic_error(where + ": Ground carrier slots left free");
   for (const ModalCarriers& b : blocks_) forceBlocks.push_back(&b);
   modalForce_ = ModalElasticForce(forces, forceBlocks, gyroscopic, reference_, 0);
 

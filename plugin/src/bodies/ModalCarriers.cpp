@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "../element/Checks.h"
 
@@ -74,37 +75,63 @@ std::vector<int> selectModeCounts(const std::vector<Eigen::VectorXd>& w, const M
   return counts;
 }
 
-ModalCarriers::ModalCarriers(SimTK::SimbodyMatterSubsystem&, ModalBasis basis, const SimTK::MobilizedBody& parentIn,
-                             const std::function<SimTK::Transform(int)>& X_PF, double limit)
-    : basis_(std::move(basis)) {
-  SimTK::MobilizedBody parent = parentIn;
+GroundCarrierPool::GroundCarrierPool(SimTK::SimbodyMatterSubsystem& matter, int numCoordinates)
+    : ground_(matter.Ground()), size_(numCoordinates) {
+  if (numCoordinates < 0) throw std::invalid_argument("GroundCarrierPool: negative number of coordinates");
+}
+
+CarrierCoordinate GroundCarrierPool::take(double scale) {
+  if (taken_ == size_) throw std::logic_error("GroundCarrierPool: all " + std::to_string(size_) + " slots are taken");
+  // Mass-normalised coordinates on unit-mass bodies at Ground's origin.
+  const SimTK::Body::Rigid unitMass(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(0)));
+  const int slot = taken_++;
+  const bool onTranslation = slot < size_ - size_ % 3;
+  if (!onTranslation || slot % 3 == 0)
+    bodies_.push_back(onTranslation ? SimTK::MobilizedBody(SimTK::MobilizedBody::Translation(ground_, unitMass))
+                                    : SimTK::MobilizedBody(SimTK::MobilizedBody::Slider(ground_, unitMass)));
+  return {bodies_.back(), onTranslation ? slot % 3 : 0, scale, true};
+}
+
+void ModalCarriers::setModalMass(double limit) {
   const int n = basis_.getNumCoordinates();
   mass_ = Eigen::VectorXd::Ones(n);
   for (int k = basis_.getNumNormalModes(); k < n; ++k) {
     const double w = basis_.getFrequencies()(k);
     if (limit > 0 && w > limit) mass_(k) = (w / limit) * (w / limit);
   }
-  auto pointMass = [](double m) {
-    return SimTK::Body::Rigid(SimTK::MassProperties(m, SimTK::Vec3(0), SimTK::Inertia(0)));
-  };
-  if (parent.isGround()) {
-    // Mass-normalised coordinates on unit-mass bodies at Ground's origin.
-    for (int k = 0; k < n;) {
-      const int share = n - k >= 3 ? 3 : 1;
-      SimTK::MobilizedBody body = share == 3
-                                      ? SimTK::MobilizedBody(SimTK::MobilizedBody::Translation(parent, pointMass(1)))
-                                      : SimTK::MobilizedBody(SimTK::MobilizedBody::Slider(parent, pointMass(1)));
-      for (int j = 0; j < share; ++j) coordinates_.push_back({body, j, 1 / std::sqrt(mass_(k + j)), true});
+}
+
+void ModalCarriers::takeFrom(GroundCarrierPool& pool) {
+  for (int k = 0; k < basis_.getNumCoordinates(); ++k) {
+    coordinates_.push_back(pool.take(1 / std::sqrt(mass_(k))));
+    const SimTK::MobilizedBody& body = coordinates_.back().body;
+    if (bodies_.empty() || bodies_.back().getMobilizedBodyIndex() != body.getMobilizedBodyIndex())
       bodies_.push_back(body);
-      k += share;
-    }
-  } else {
-    for (int k = 0; k < n; ++k) {
-      SimTK::MobilizedBody body =
-          SimTK::MobilizedBody::Slider(parent, X_PF(k), pointMass(mass_(k)), SimTK::Transform());
-      coordinates_.push_back({body, 0, 1.0, false});
-      bodies_.push_back(body);
-    }
+  }
+}
+
+ModalCarriers::ModalCarriers(ModalBasis basis, GroundCarrierPool& pool, double limit) : basis_(std::move(basis)) {
+  setModalMass(limit);
+  takeFrom(pool);
+}
+
+ModalCarriers::ModalCarriers(SimTK::SimbodyMatterSubsystem& matter, ModalBasis basis,
+                             const SimTK::MobilizedBody& parentIn, const std::function<SimTK::Transform(int)>& X_PF,
+                             double limit)
+    : basis_(std::move(basis)) {
+  setModalMass(limit);
+  if (parentIn.isGround()) {
+    GroundCarrierPool own(matter, basis_.getNumCoordinates());
+    takeFrom(own);
+    return;
+  }
+  SimTK::MobilizedBody parent = parentIn;
+  for (int k = 0; k < basis_.getNumCoordinates(); ++k) {
+    SimTK::MobilizedBody body = SimTK::MobilizedBody::Slider(
+        parent, X_PF(k), SimTK::Body::Rigid(SimTK::MassProperties(mass_(k), SimTK::Vec3(0), SimTK::Inertia(0))),
+        SimTK::Transform());
+    coordinates_.push_back({body, 0, 1.0, false});
+    bodies_.push_back(body);
   }
 }
 

@@ -212,8 +212,8 @@ class FlexibleShaft : public FlexibleBeam {
   /// A modal shaft has bodies only at its modalStationBodies (throws otherwise).
   const SimTK::MobilizedBody& getNodeBody(int node) const;
   SimTK::MobilizedBody& updNodeBody(int node);
-  /// Every body of the shaft: node bodies, or the reference body, the carriers
-  /// and the station bodies.
+  /// Every body of the shaft, each once: node bodies, or the reference body,
+  /// the carriers (which the modal blocks share) and the station bodies.
   std::vector<SimTK::MobilizedBody> getBodies() const;
   /// Modal shaft: the reference body (spin) and the blocks (lateral, torsion).
   const SimTK::MobilizedBody& getReferenceBody() const;

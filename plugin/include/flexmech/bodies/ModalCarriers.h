@@ -12,16 +12,34 @@ sits decides how the mode couples with its parent's motion (ModalBasis is
 linear about the parent's frame):
 
   carriers on Ground (a shaft's lateral and torsion modes, in the non-rotating
-  frame S): no coupling. They are abstract coordinates, so three share one
-  unit-mass MobilizedBody::Translation at Ground's origin (q = the body's
-  position in Ground; a remainder of one or two rides on Sliders along Ground
-  x): Simbody's cost grows with bodies and constrained mobilizers, not with
-  coordinates, and a constraint reads such a q from the body's kinematics
-  (ModalTerm::alongGroundAxis) without the per-mobilizer q-force conversion
-  (measured with bench_step on a quiet machine, the modal scene's evaluation
+  frame S): no coupling. They are abstract coordinates, so they share
+  unit-mass bodies at Ground's origin (q = the body's position in Ground along
+  one of its axes): Simbody's cost grows with bodies and constrained
+  mobilizers, not with coordinates, and a constraint reads such a q from the
+  body's kinematics (ModalTerm::alongGroundAxis) without the per-mobilizer
+  q-force conversion. The blocks of one body draw their coordinates from one
+  GroundCarrierPool, so N coordinates in all take floor(N/3) + N % 3 bodies
+  (ceil(N/3) unless two are left over): a MobilizedBody::Translation for each
+  full three, in the order the blocks ask, and the last one or two on Sliders
+  along Ground x. A Translation with an unused axis would leave a coordinate
+  that no force holds: a zero-frequency mode in every linearization, and
+  drift. A shared body holds coordinates of two blocks; each block reads and
+  writes only its own axes.
+  Measured with bench_step on a quiet machine, the modal scene's evaluation
   against the node scene's in the same run: 0.84 with one Slider per
-  coordinate read as constrained q, 0.57 with this layout, 87 us; a lone modal
-  shaft with 16 modes: 24.7 us, now 13.3 us);
+  coordinate read as constrained q, 0.57 with three to a Translation per
+  block, 87 us; a lone modal shaft with 16 modes: 24.7 us, then 13.3 us.
+  Sharing the pool across a shaft's blocks, on
+  examples/scenes/paper_coupled_modal.toml with rod modes = 4 and shaft modes
+  = 0: the driving shaft's 10 lateral + 2 torsion coordinates ride on 4
+  bodies instead of 6, the driven shaft's 14 + 4 on 6 instead of 8, 20 bodies
+  in all instead of 24; a 0.05 s run at a fixed RK4 step of 1.6e-4 s costs
+  792 M instructions in runSimulation instead of 872 M (callgrind, -9 %), and
+  bench_step's evaluation 52-55 us instead of 60-63 us (a shared, noisy
+  machine); a 0.2 s run's probes are the same to the last digit but the
+  total energy's (5e-16 relative: the order of the sum over bodies). With
+  the scene's defaults (shaft modes = 1: blocks of 10 + 3 and 15 + 4) the
+  block remainders add up to one coordinate, so 24 bodies either way;
   carrier on a rotating parent (the rod's rocker), sliding along the parent's
   y axis at x = L_k: T = 1/2 [eta.^2 + 2 L_k theta. eta. + theta.^2 (L_k^2 + eta^2)],
   which is the floating-frame kinetic energy of a planar bending mode with
@@ -78,21 +96,46 @@ struct CarrierCoordinate {
   bool alongGroundAxis = false;  ///< see ModalTerm
 };
 
+/// Ground carrier slots shared by the blocks of one body (the file comment):
+/// slot i is axis i % 3 of a Translation while a full three remains, else a
+/// Slider of its own. Bodies are added as slots are taken, so the pool must be
+/// told the total beforehand, and every slot must be taken (isFull) before the
+/// system's topology is realized, or a Translation keeps a free axis.
+class GroundCarrierPool {
+ public:
+  GroundCarrierPool(SimTK::SimbodyMatterSubsystem& matter, int numCoordinates);
+  /// The next slot (alongGroundAxis, unit-mass body); throws std::logic_error
+  /// when all are taken.
+  CarrierCoordinate take(double scale);
+  int getNumCoordinates() const { return size_; }
+  bool isFull() const { return taken_ == size_; }
+  const std::vector<SimTK::MobilizedBody>& getBodies() const { return bodies_; }
+
+ private:
+  SimTK::MobilizedBody ground_;
+  int size_ = 0, taken_ = 0;
+  std::vector<SimTK::MobilizedBody> bodies_;
+};
+
 class ModalCarriers {
  public:
   ModalCarriers() = default;
   /// The carriers of every reduced coordinate, children of `parent`: on Ground,
-  /// grouped three to a Translation (X_PF unused: the coordinates are
+  /// from a pool of this block's own (X_PF unused: the coordinates are
   /// abstract); on any other parent, one Slider per coordinate along the x axis
   /// of the frame X_PF(k) in the parent.
   /// staticCorrectionFrequency: omega_s of the file comment (0: no scaling).
   ModalCarriers(SimTK::SimbodyMatterSubsystem& matter, ModalBasis basis, const SimTK::MobilizedBody& parent,
                 const std::function<SimTK::Transform(int)>& X_PF, double staticCorrectionFrequency = 0);
+  /// The carriers on Ground, the next basis.getNumCoordinates() slots of `pool`,
+  /// which other blocks of the same body share.
+  ModalCarriers(ModalBasis basis, GroundCarrierPool& pool, double staticCorrectionFrequency = 0);
 
   int getNumCoordinates() const { return static_cast<int>(coordinates_.size()); }
   const ModalBasis& getBasis() const { return basis_; }
   const CarrierCoordinate& getCoordinate(int k) const { return coordinates_.at(k); }
-  /// The distinct carrier bodies, in order of their first coordinate.
+  /// The distinct carrier bodies, in order of their first coordinate. A body
+  /// from a GroundCarrierPool may also be listed by another block.
   const std::vector<SimTK::MobilizedBody>& getCarrierBodies() const { return bodies_; }
   /// Modal mass of each coordinate (1, or raised for a stiff static correction).
   const Eigen::VectorXd& getModalMass() const { return mass_; }
@@ -112,6 +155,9 @@ class ModalCarriers {
   Eigen::VectorXd mass_;
   std::vector<CarrierCoordinate> coordinates_;
   std::vector<SimTK::MobilizedBody> bodies_;
+
+  void setModalMass(double staticCorrectionFrequency);
+  void takeFrom(GroundCarrierPool& pool);
 };
 
 /// A basis model's mesh over a beam's stations: basisElements elements with a

@@ -32,6 +32,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import work_precision as wp  # noqa: E402
 
 DURATION = 0.2
+REPEATS = 3
 CONVERGED_MODAL = ["mechanism.rod.modes=12", "shafts[0].modes=6", "shafts[1].modes=6",
                    "mechanism.rod.basis_elements=80", "shafts[0].basis_elements=80", "shafts[1].basis_elements=80",
                    "integrator.accuracy=1e-10", "run.output_interval=1e-4"]
@@ -66,15 +67,15 @@ def grid():
     # explicit methods' stability limit (the 2.4 kHz gear-mesh mode holds them near
     # 2e-4 s); its Newton tolerance loose (accuracy 1e-4), rows at every step. At
     # 1e-3 s (five steps per period of the rod's 200 Hz content) it is the quick
-    # look: percent-level error for a fifth of the explicit cost.
-    for rod in (3, 4):
-        for h in (1e-3, 5e-4, 3e-4):
-            yield (f"rod {rod} modes, shafts 0 modes, generalized-alpha h {h:g}",
-                   [f"mechanism.rod.modes={rod}", "shafts[0].modes=0", "shafts[1].modes=0",
-                    'integrator.type="generalized-alpha"', f"integrator.fixed_step={h}", "integrator.accuracy=1e-4",
-                    f"run.output_interval={h}"],
-                   {"rod_modes": rod, "shaft_modes": 0, "integrator": f"generalized-alpha h {h:g}",
-                    "static_corrections": True})
+    # look: percent-level error for a fifth of the explicit cost. The modal scene's
+    # Jacobian stays good for hundreds of steps, so it is kept 400 (GeneralizedAlphaStepper.h).
+    for rod, h in [(3, 1e-3), (3, 5e-4), (3, 3e-4), (4, 1e-3), (4, 5e-4), (4, 3e-4), (8, 2e-4)]:
+        yield (f"rod {rod} modes, shafts 0 modes, generalized-alpha h {h:g}",
+               [f"mechanism.rod.modes={rod}", "shafts[0].modes=0", "shafts[1].modes=0",
+                'integrator.type="generalized-alpha"', f"integrator.fixed_step={h}", "integrator.accuracy=1e-4",
+                "integrator.jacobian_refresh_steps=400", f"run.output_interval={h}"],
+               {"rod_modes": rod, "shaft_modes": 0, "integrator": f"generalized-alpha h {h:g}",
+                "static_corrections": True})
     # The accurate end of the trade: the reference's own coordinates at looser
     # tolerances, down to 1e-9 (a user who wants tip v to 1e-7 of its peak).
     for accuracy in (1e-6, 1e-7, 1e-8, 3e-9, 1e-9):
@@ -100,10 +101,20 @@ def main(argv):
     print(f"references: modal {ref_modal['cpu']:.1f} s, nodes-12 {ref_nodes['cpu']:.1f} s; their difference "
           f"{wp.rel_error(ref_modal, ref_nodes, DURATION):.3g}", flush=True)
     points = []
-    for label, overrides, axes in grid():
-        safe = "".join(c if c.isalnum() else "_" for c in label)
-        r = wp.run_flexmech(flexmech, modal, os.path.join(work, safe), overrides, DURATION)
-        p = dict(axes, label=label, cpu=r["cpu"], steps=r["steps"], status=r["status"],
+    items = list(grid())
+    # Every point REPEATS times, its CPU the least: the machine is shared, and a
+    # neighbour's load only ever adds time (the runs are deterministic: same rows).
+    # The grid is swept REPEATS times rather than each point repeated at once, so that
+    # a slow spell of the machine does not fall on all runs of one point.
+    runs = {label: [] for label, _, _ in items}
+    for k in range(REPEATS):
+        for label, overrides, _ in items:
+            safe = "".join(c if c.isalnum() else "_" for c in label) + (f"_r{k}" if k else "")
+            runs[label].append(wp.run_flexmech(flexmech, modal, os.path.join(work, safe), overrides, DURATION))
+    for label, overrides, axes in items:
+        r = runs[label][0]
+        p = dict(axes, label=label, cpu=min(x["cpu"] for x in runs[label]), cpu_runs=[x["cpu"] for x in runs[label]],
+                 steps=r["steps"], status=r["status"],
                  e_modal=wp.rel_error(r, ref_modal, DURATION), e_nodes=wp.rel_error(r, ref_nodes, DURATION))
         points.append(p)
         print(f"{label:70s} cpu {p['cpu']:6.2f} s steps {p['steps']:6d} e_modal {p['e_modal']:.3g} "
@@ -139,6 +150,8 @@ def main(argv):
              "e_modal is its own error to about that.", "",
              f"Node bodies at the scene default: {node_point['cpu']:.2f} s CPU, e_modal {wp.fmt(node_point['e_modal'])}, "
              f"e_nodes {wp.fmt(node_point['e_nodes'])}.", "",
+             f"CPU: the least of {REPEATS} runs of each point, the grid swept {REPEATS} times (every run in "
+             "modal_trade.json).", "",
              "| run | CPU [s] | CPU / simulated | steps | e_modal | e_nodes |", "|---|---|---|---|---|---|"]
     for p in points:
         lines.append(f"| {p['label']} | {p['cpu']:.2f} | {p['cpu'] / DURATION:.1f} | {p['steps']} | {wp.fmt(p['e_modal'])} | "

@@ -87,7 +87,12 @@ modal rod are that model's nodes, so every station of the description is one):
              time run the corrections' mass scaling sets a floor of about
              0.67 % for every K >= 3 (2.2 % at K = 1); on the coupled modal
              scene K = 3 costs 1.12 and K = 17 about 2.0 times the CPU of
-             K = 1, and moves the tip-v peak by under 1e-8 m.
+             K = 1, and moves the tip-v peak by under 1e-8 m. Hence K = 1 by
+             default: over the coupled scene's 0.2 s, the converged modal
+             model (12 rod modes, 80-element bases) with K = 17 differs from
+             K = 1 by 1.7e-5 of the tip-v peak and 4.9e-4 of the tip-w peak,
+             and the scene's default modes (6) keep the same error against
+             either (tip v 5.4e-4, tip w 2.6e-3) at K = 1, 3 and 17.
   neglected: axial deflection u (the first axial mode is 7.8e3 rad/s, and the
              paper frame's tip u is a second-order frame term), torsion,
              geometric stiffening, the rotary inertia's coupling with the

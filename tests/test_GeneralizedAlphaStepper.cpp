@@ -160,7 +160,8 @@ TEST(GeneralizedAlphaStepper, DampedOscillatorConvergesAtSecondOrder) {
       ASSERT_TRUE(r.completed) << r.failure;
       EXPECT_EQ(r.statistics.stepsTaken, std::lround(T / h));
       // A linear system: a fresh finite-difference Jacobian is exact to rounding, so
-      // the solve converges in two iterations (the second confirms the first).
+      // the solve converges in two iterations at most (at the tight accuracy here the
+      // second confirms the predictor's and the first's; see the next test).
       EXPECT_LE(r.statistics.newtonIterations, 2 * r.statistics.stepsTaken) << rho;
       EXPECT_EQ(r.statistics.convergenceTestFailures, 0);
       errors[i] = 0;
@@ -183,6 +184,40 @@ TEST(GeneralizedAlphaStepper, DampedOscillatorConvergesAtSecondOrder) {
       EXPECT_LT(errors[3], A / (zeta * std::exp(1.0)) * hw * hw / 12);
     }
   }
+}
+
+TEST(GeneralizedAlphaStepper, PredictorSolvesALinearSystemInOneEvaluationPerStep) {
+  // The predictor (header) solves the step's equations with f linearized about its
+  // last evaluation; on a linear system with its exact (finite-difference) Jacobian
+  // that is the step's solution, so after the first step (whose test has no
+  // contraction rate yet) one evaluation per step confirms it. Three oscillators of
+  // different frequencies, 2 s at h = 0.01 s; the rows must equal a run converged to
+  // 1e-13 (the same discrete solution, not merely a close one).
+  const std::vector<std::array<double, 3>> mkc = {{1, 100, 2}, {0.5, 2e4, 1}, {2, 3e5, 0}};
+  auto run = [&](double accuracy, RunResult& r) {
+    Oscillator o(mkc, 0.01, 0.3);
+    std::ostringstream csv;
+    RunSettings settings = alphaSettings(2, 0.1, 0.01, 0.9, accuracy);
+    settings.integrator.jacobianRefreshSteps = 1000;
+    r = runSimulation(o.system, o.state, o.probes(), settings, csv);
+    return parseCsv(csv.str());
+  };
+  RunResult fast, tight;
+  const auto rows = run(1e-6, fast), reference = run(1e-13, tight);
+  ASSERT_TRUE(fast.completed) << fast.failure;
+  ASSERT_TRUE(tight.completed) << tight.failure;
+  EXPECT_EQ(fast.statistics.stepsTaken, 200);
+  EXPECT_EQ(fast.statistics.newtonIterations, fast.statistics.stepsTaken + 1);
+  EXPECT_EQ(fast.statistics.jacobianEvaluations, 1);
+  EXPECT_EQ(fast.statistics.convergenceTestFailures, 0);
+  ASSERT_EQ(rows.size(), reference.size());
+  double largest = 0, difference = 0;
+  for (size_t i = 0; i < rows.size(); ++i)
+    for (size_t j = 1; j < rows[i].size(); ++j) {
+      largest = std::max(largest, std::abs(reference[i][j]));
+      difference = std::max(difference, std::abs(rows[i][j] - reference[i][j]));
+    }
+  EXPECT_LT(difference, 1e-9 * largest) << difference << " of " << largest;
 }
 
 TEST(GeneralizedAlphaStepper, UndampedEnergyIsKeptAtRhoOneAndHighModesDampedBelow) {

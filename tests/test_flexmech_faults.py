@@ -144,12 +144,13 @@ with tempfile.TemporaryDirectory() as d:
           f"the joint's station solve not converging: exit 1, rows kept ({code}, {record['rows']} rows, "
           f"{record['failure'][:120]!r})")
     # The generalized-alpha stepper's own Newton solve: without numerical damping
-    # (rho_inf = 1) the coupled node scene's unresolved modes (h omega ~ 50 at 2e-4 s) make
-    # it diverge at about 11 ms.
+    # (rho_inf = 1) and at 2e-3 s the coupled node scene's unresolved modes (h omega ~ 500)
+    # make it diverge at 8 ms, with a fresh Jacobian. (At 2e-4 s it diverged at 11 ms until
+    # the stepper's predictor started each solve from the linearized step; it converges now.)
     out = os.path.join(d, "alpha_newton")
     code, text = run("run", os.path.join(SCENES, "paper_coupled.toml"), "-o", out, "--set", "run.duration=0.02",
-                     "--set", 'integrator.type="generalized-alpha"', "--set", "integrator.fixed_step=2e-4",
-                     "--set", "run.output_interval=2e-4", "--set", "integrator.rho_inf=1.0")
+                     "--set", 'integrator.type="generalized-alpha"', "--set", "integrator.fixed_step=2e-3",
+                     "--set", "run.output_interval=2e-3", "--set", "integrator.rho_inf=1.0")
     record = json.load(open(os.path.join(out, "record.json")))
     ok, table = valid_csv(os.path.join(out, "run.csv"))
     check(code == 1 and "generalized-alpha: the Newton solve did not converge at t = " in record["failure"] and ok

@@ -73,6 +73,12 @@ MODAL_CANDIDATES = [
      ["mechanism.rod.modes=8", "shafts[0].modes=0", "shafts[1].modes=0", 'integrator.type="generalized-alpha"',
       "integrator.fixed_step=2e-4", "run.output_interval=2e-4", "integrator.accuracy=1e-3",
       "integrator.jacobian_refresh_steps=400"]),
+    # the same with the Newton predictor's linearization (one evaluation per step, so the
+    # accuracy of 3e-3 is met without a second iteration) and the Jacobian of the start kept
+    ("modal, rod 8 modes, shafts 0 modes, generalized-alpha 2e-4, accuracy 3e-3, Jacobian kept 1000 steps",
+     ["mechanism.rod.modes=8", "shafts[0].modes=0", "shafts[1].modes=0", 'integrator.type="generalized-alpha"',
+      "integrator.fixed_step=2e-4", "run.output_interval=2e-4", "integrator.accuracy=3e-3",
+      "integrator.jacobian_refresh_steps=1000"]),
 ]
 
 

@@ -32,15 +32,30 @@ GeneralizedAlphaStepper::GeneralizedAlphaStepper(const SimTK::System& system, co
   gamma_ = 0.5 + alphaM_ - alphaF_;
 }
 
-const SimTK::Vector& GeneralizedAlphaStepper::evaluate(SimTK::State& s, double t, const SimTK::Vector& y,
-                                                       IntegratorStatistics& stats) const {
+namespace {
+
+Eigen::VectorXd toEigen(const SimTK::Vector& v) {
+  Eigen::VectorXd e(v.size());
+  for (int i = 0; i < v.size(); ++i) e(i) = v[i];
+  return e;
+}
+
+void setY(SimTK::State& s, const Eigen::VectorXd& y) {
+  SimTK::Vector& Y = s.updY();
+  for (int i = 0; i < Y.size(); ++i) Y[i] = y(i);
+}
+
+}  // namespace
+
+Eigen::VectorXd GeneralizedAlphaStepper::evaluate(SimTK::State& s, double t, const Vector& y,
+                                                  IntegratorStatistics& stats) const {
   s.setTime(t);
-  s.updY() = y;
+  setY(s, y);
   system_.realize(s, SimTK::Stage::Time);
   system_.prescribe(s);
   system_.realize(s, SimTK::Stage::Acceleration);
   ++stats.realizations;
-  return s.getYDot();
+  return toEigen(s.getYDot());
 }
 
 void GeneralizedAlphaStepper::project(SimTK::State& s) const {
@@ -62,10 +77,11 @@ void GeneralizedAlphaStepper::initialize(SimTK::State& s, IntegratorStatistics& 
   project(s);
   ++stats.qProjections;
   ++stats.uProjections;
-  const SimTK::Vector y0 = s.getY();
+  const Vector y0 = toEigen(s.getY());
   v_ = evaluate(s, s.getTime(), y0, stats);
-  scale_.resize(y0.size());
-  for (int i = 0; i < y0.size(); ++i) scale_[i] = std::max(std::abs(y0[i]), kScaleFloor);
+  yLast_ = y0;
+  fLast_ = v_;
+  scale_ = y0.cwiseAbs().cwiseMax(kScaleFloor);
   haveJacobian_ = jacobianFresh_ = jacobianFull_ = false;
   pattern_.clear();
   groups_.clear();
@@ -74,24 +90,27 @@ void GeneralizedAlphaStepper::initialize(SimTK::State& s, IntegratorStatistics& 
   lastTheta_ = 1;
 }
 
-void GeneralizedAlphaStepper::formJacobian(SimTK::State& s, double t, const SimTK::Vector& y,
-                                           IntegratorStatistics& stats, bool full) {
-  const int n = y.size();
-  const SimTK::Vector f0 = evaluate(s, t, y, stats);
+void GeneralizedAlphaStepper::formJacobian(SimTK::State& s, double t, const Vector& y, IntegratorStatistics& stats,
+                                           bool full) {
+  const int n = static_cast<int>(y.size());
+  const Vector f0 = evaluate(s, t, y, stats);
+  if (f0.allFinite()) {  // an exact point: the predictor's base from here
+    yLast_ = y;
+    fLast_ = f0;
+  }
   const double root = std::sqrt(std::numeric_limits<double>::epsilon());
   // The state's own scale keeps the perturbation meaningful for a coordinate
   // passing zero; the 1e-6 floor keeps it above roundoff for one that has not moved.
-  auto perturbation = [&](int j) { return root * std::max({std::abs(y[j]), scale_[j], 1e-6}); };
+  auto perturbation = [&](int j) { return root * std::max({std::abs(y(j)), scale_(j), 1e-6}); };
   full = full || pattern_.size() != static_cast<size_t>(n) || refreshesSinceFull_ + 1 >= kFullJacobianEvery;
-  SimTK::Vector yp = y;
+  Vector yp = y;
   if (full) {
     jacobian_.resize(n, n);
     for (int j = 0; j < n; ++j) {
-      yp[j] = y[j] + perturbation(j);
-      const double d = yp[j] - y[j];  // the perturbation actually represented
-      const SimTK::Vector& fp = evaluate(s, t, yp, stats);
-      for (int i = 0; i < n; ++i) jacobian_(i, j) = (fp[i] - f0[i]) / d;
-      yp[j] = y[j];
+      yp(j) = y(j) + perturbation(j);
+      const double d = yp(j) - y(j);  // the perturbation actually represented
+      jacobian_.col(j) = (evaluate(s, t, yp, stats) - f0) / d;
+      yp(j) = y(j);
     }
     // The pattern: every entry ever seen non-zero (a coupling that vanishes at one
     // state, e.g. a velocity term at rest, is kept once it has shown).
@@ -127,12 +146,12 @@ void GeneralizedAlphaStepper::formJacobian(SimTK::State& s, double t, const SimT
   } else {
     jacobian_.setZero(n, n);
     for (const std::vector<int>& group : groups_) {
-      for (const int j : group) yp[j] = y[j] + perturbation(j);
-      const SimTK::Vector& fp = evaluate(s, t, yp, stats);
+      for (const int j : group) yp(j) = y(j) + perturbation(j);
+      const Vector fp = evaluate(s, t, yp, stats);
       for (const int j : group) {
-        const double d = yp[j] - y[j];
-        for (const int i : pattern_[j]) jacobian_(i, j) = (fp[i] - f0[i]) / d;
-        yp[j] = y[j];
+        const double d = yp(j) - y(j);
+        for (const int i : pattern_[j]) jacobian_(i, j) = (fp(i) - f0(i)) / d;
+        yp(j) = y(j);
       }
     }
     ++refreshesSinceFull_;
@@ -164,38 +183,36 @@ void GeneralizedAlphaStepper::factor(double h) {
   factoredStep_ = h;
 }
 
-double GeneralizedAlphaStepper::calcCorrectionNorm(const SimTK::Vector& dy, const SimTK::Vector& y1) const {
+double GeneralizedAlphaStepper::calcCorrectionNorm(const Vector& dy, const Vector& y1) const {
   // RMS (as CVODE's and Hairer's codes): one state near its floor scale does not
   // make the contraction estimate jump between iterations as the largest one did.
-  double sum = 0;
-  for (int i = 0; i < dy.size(); ++i) {
-    const double r = dy[i] / std::max(scale_[i], std::abs(y1[i]));
-    sum += r * r;
-  }
-  return std::sqrt(sum / std::max(1, dy.size()));
+  if (dy.size() == 0) return 0;
+  return std::sqrt((dy.array() / scale_.array().max(y1.array().abs())).square().mean());
 }
 
-bool GeneralizedAlphaStepper::solve(SimTK::State& s, double t0, const SimTK::Vector& y0, double h, SimTK::Vector& v1,
-                                    int& iterations, double& correction, double& residual,
-                                    IntegratorStatistics& stats) {
+bool GeneralizedAlphaStepper::solve(SimTK::State& s, double t0, const Vector& y0, double h, Vector& v1, int& iterations,
+                                    double& correction, double& residual, IntegratorStatistics& stats) {
   const double tf = t0 + alphaF_ * h;
-  v1 = v_;  // predictor: the rate of the last step
+  // Predictor (header): one iteration on f linearized about (yLast_, fLast_).
+  Vector dv = lu_.solve(fLast_ - v_ + jacobian_ * (y0 + (alphaF_ * h) * v_ - yLast_));
+  if (!dv.allFinite()) return false;
+  v1 = v_ + dv;
   double previous = 0, theta = lastTheta_, worstTheta = 0;
-  SimTK::Vector dv;
   for (iterations = 1; iterations <= options_.newtonIterationLimit; ++iterations) {
     ++stats.newtonIterations;
-    const SimTK::Vector y1 = y0 + h * v_ + (h * gamma_) * (v1 - v_);
-    const SimTK::Vector yf = y0 + alphaF_ * (y1 - y0);
-    const SimTK::Vector& f = evaluate(s, tf, yf, stats);
-    const SimTK::Vector r = v_ + alphaM_ * (v1 - v_) - f;
-    residual = 0;
-    for (int i = 0; i < r.size(); ++i) residual = std::max(residual, std::abs(r[i]));
+    const Vector y1 = y0 + h * v_ + (h * gamma_) * (v1 - v_);
+    const Vector yf = y0 + alphaF_ * (y1 - y0);
+    const Vector f = evaluate(s, tf, yf, stats);
+    const Vector r = v_ + alphaM_ * (v1 - v_) - f;
+    residual = r.cwiseAbs().maxCoeff();
     if (!std::isfinite(residual)) return false;
-    const Eigen::VectorXd step = lu_.solve(-Eigen::Map<const Eigen::VectorXd>(&r[0], r.size()));
-    dv.resize(r.size());
-    for (int i = 0; i < r.size(); ++i) dv[i] = step(i);
+    yLast_ = yf;
+    fLast_ = f;
+    dv = lu_.solve(-r);
     v1 += dv;
     correction = calcCorrectionNorm((h * gamma_) * dv, y1);
+    // The first iteration's test uses the last step's contraction rate: the
+    // predictor's correction is no Newton iterate, so the ratio to it is not one.
     if (iterations > 1) {
       theta = previous > 0 ? correction / previous : 0;
       worstTheta = std::max(worstTheta, theta);
@@ -221,12 +238,12 @@ void GeneralizedAlphaStepper::step(SimTK::State& s, double h, IntegratorStatisti
   }
   if (v_.size() != s.getNY()) throw std::logic_error("generalized-alpha: step() before initialize()");
   const double t0 = s.getTime();
-  const SimTK::Vector y0 = s.getY();
+  const Vector y0 = toEigen(s.getY());
   ++stats.stepsAttempted;
   try {
     if (!haveJacobian_ || refreshNext_ || stepsSinceJacobian_ >= options_.jacobianRefreshSteps)
       formJacobian(s, t0, y0, stats, false);
-    SimTK::Vector v1;
+    Vector v1;
     int iterations = 0;
     double correction = 0, residual = 0;
     for (;;) {
@@ -251,7 +268,7 @@ void GeneralizedAlphaStepper::step(SimTK::State& s, double h, IntegratorStatisti
       lastTheta_ = 1;
     }
     s.setTime(t0 + h);
-    s.updY() = y0 + h * v_ + (h * gamma_) * (v1 - v_);
+    setY(s, y0 + h * v_ + (h * gamma_) * (v1 - v_));
     system_.realize(s, SimTK::Stage::Time);
     system_.prescribe(s);
     project(s);
@@ -260,7 +277,7 @@ void GeneralizedAlphaStepper::step(SimTK::State& s, double h, IntegratorStatisti
     // The evaluations leave trial states in `s`: a failure gives back the state the
     // step started from, so the run's failure names that time and keeps that state.
     s.setTime(t0);
-    s.updY() = y0;
+    setY(s, y0);
     system_.realize(s, SimTK::Stage::Time);
     throw;
   }
@@ -269,8 +286,7 @@ void GeneralizedAlphaStepper::step(SimTK::State& s, double h, IntegratorStatisti
   ++stats.stepsTaken;
   ++stats.qProjections;
   ++stats.uProjections;
-  const SimTK::Vector& y = s.getY();
-  for (int i = 0; i < y.size(); ++i) scale_[i] = std::max(scale_[i], std::abs(y[i]));
+  scale_ = scale_.cwiseMax(toEigen(s.getY()).cwiseAbs());
 }
 
 }  // namespace flexmech

@@ -29,9 +29,32 @@ trapezoidal rule (no numerical dissipation: an undamped linear oscillator keeps
 its energy, its phase lags by about (h omega)^2 / 12 per radian). rho_inf = 0:
 alpha_m = 3/2, alpha_f = gamma = 1, modes with h*omega >> 1 are annihilated.
 
-Newton (modified): the unknown is v_{n+1}, started at v_n. Each iteration solves
+Newton (modified): the unknown is v_{n+1}. Each iteration solves
 
     (alpha_m I - alpha_f gamma h J) dv = -R,   J = df/dy
+
+Predictor: the same iteration applied, at no realization's cost, to R with f
+replaced by its linearization about the last point where f was evaluated, (y*,
+f*) (the previous step's last Newton evaluation, or the base point of a Jacobian
+just formed):
+
+    (alpha_m I - alpha_f gamma h J) dv_0 = f* - v_n + J (y_n + alpha_f h v_n - y*),
+    v_{n+1}^(0) = v_n + dv_0
+
+so the first real evaluation starts from the linear part of the step already
+solved. Why: the modal scenes are nearly linear and J stays good for hundreds of
+steps, but their fastest modes turn about 3 rad per step (2.7 kHz at h = 2e-4 s),
+so the constant-rate start v_n was 0.2 of the states' scales away and one
+evaluation was never enough (a second-order extrapolation of v did worse: those
+modes are aliased; a Broyden update of J along each step's secant did worse
+still). It changes where Newton starts, not what it converges to. Measured on the
+coupled modal scene (rod 8 modes, shafts 0, h = 2e-4 s, 0.2 s, Jacobian kept 1000
+steps): accuracy 3e-3, 1,492 -> 1,098 realizations (1.0 Newton evaluation per
+step), tip v 8.65e-4 -> 8.60e-4 of the peak from the converged modal model; at
+accuracy 1e-2, 1,091 realizations and 8.6e-4 (5.7e-3 without it, where one
+evaluation from v_n was accepted). The linearization is only as good as J: with
+J refreshed every step the first evaluation's correction was 1e-3 of the
+predictor's, with J kept 1000 steps 0.2 of it, which the Newton test then judges.
 
 with J formed by forward differences of f at (t_n, y_n), column j perturbed by
 sqrt(eps) * max(|y_j|, scale_j, 1e-6), and LU-factored with partial pivoting (Eigen). A full J
@@ -59,7 +82,8 @@ between iterations on states near their floor scale and faked divergence. The
 solve has converged when theta / (1 - theta) * ||dy|| <= accuracy, theta being the
 observed contraction rate ||dy_k|| / ||dy_{k-1}|| (for the first iteration of a
 step, the last rate of the previous step, at least 0.01; 1 at the start, which
-forces a second iteration). theta >= 1 (divergence) or newtonIterationLimit
+forces a second iteration: the predictor's correction is no Newton iterate, so
+the ratio to it is no contraction rate). theta >= 1 (divergence) or newtonIterationLimit
 iterations without convergence fail the attempt; a failure with a fresh full J
 throws std::runtime_error naming the time, the step, the iterations and the last
 correction and residual. The state is then given back as it was at t_n; the
@@ -73,8 +97,9 @@ tolerance). The projection moves y_{n+1}; v_{n+1} is kept (the index-1
 formulation with projection: the drift that projection removes is of the order of
 the step's truncation error).
 
-Cost per step: one realization per Newton iteration (2 for a linear system with a
-current J: the second confirms the first; 4-8 measured on the coupled scene, whose
+Cost per step: one realization per Newton iteration (1 for a linear system with a
+current J: the predictor solves it, the first evaluation confirms it; 4-8 measured
+on the coupled node scene before the predictor, whose
 J goes stale within a few steps as the shafts spin and the gear contact changes),
 plus, at a refresh, the J above and one LU of an nY x nY matrix (O(nY^3)). The
 statistics (IntegratorStatistics) count steps, realizations (all of them,
@@ -140,17 +165,18 @@ class GeneralizedAlphaStepper {
   const GeneralizedAlphaOptions& getOptions() const { return options_; }
 
  private:
+  using Vector = Eigen::VectorXd;  // the method's own arithmetic: no SimTK temporaries
   // f(t, y): the state is set to (t, y), prescribed, realized through Acceleration.
-  const SimTK::Vector& evaluate(SimTK::State& s, double t, const SimTK::Vector& y, IntegratorStatistics& stats) const;
+  Vector evaluate(SimTK::State& s, double t, const Vector& y, IntegratorStatistics& stats) const;
   // full: every column perturbed alone (and the pattern and colouring updated);
   // otherwise one evaluation per colour group of the pattern.
-  void formJacobian(SimTK::State& s, double t, const SimTK::Vector& y, IntegratorStatistics& stats, bool full);
+  void formJacobian(SimTK::State& s, double t, const Vector& y, IntegratorStatistics& stats, bool full);
   void factor(double h);
   // One Newton solve from (t0, y0, v_) with the current J; returns whether it
   // converged, with v1 the solution and the last norms for a message.
-  bool solve(SimTK::State& s, double t0, const SimTK::Vector& y0, double h, SimTK::Vector& v1, int& iterations,
-             double& correction, double& residual, IntegratorStatistics& stats);
-  double calcCorrectionNorm(const SimTK::Vector& dy, const SimTK::Vector& y1) const;
+  bool solve(SimTK::State& s, double t0, const Vector& y0, double h, Vector& v1, int& iterations, double& correction,
+             double& residual, IntegratorStatistics& stats);
+  double calcCorrectionNorm(const Vector& dy, const Vector& y1) const;
   // projectQ then projectU to constraintTolerance in the infinity norm.
   void project(SimTK::State& s) const;
 
@@ -158,8 +184,11 @@ class GeneralizedAlphaStepper {
   GeneralizedAlphaOptions options_;
   double alphaM_, alphaF_, gamma_;
   // The method's history for the State it steps (not a cache of any State).
-  SimTK::Vector v_;      // v_n [units of y per s]
-  SimTK::Vector scale_;  // largest |y_i| so far, >= kScaleFloor
+  Vector v_;  // v_n [units of y per s]
+  // The last point where f was evaluated (in the last solve, or at t_0) and f there:
+  // the predictor's linearization point.
+  Vector yLast_, fLast_;
+  Vector scale_;  // largest |y_i| so far, >= kScaleFloor
   Eigen::MatrixXd jacobian_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   double factoredStep_ = 0;  // h of lu_ (0: none)

@@ -4,7 +4,8 @@
 // computed independently with BeamModel); a node or dof that does not exist is
 // refused naming the rod; a modal rod's out-of-plane static corrections over the
 // pin's range are exact in statics at each station, and what they cannot build is
-// refused naming the option.
+// refused naming the option; its out-of-plane carriers on pooled Ground bodies are the
+// same model as Sliders on the rocker.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -21,6 +23,7 @@
 #include "flexmech/element/ModalSolver.h"
 #include "flexmech/bodies/FlexibleRod.h"
 #include "flexmech/machines/QuickReturnMechanism.h"
+#include "flexmech/run/SimulationRunner.h"
 #include "paper/PaperQuickReturn.h"
 
 namespace fm = flexmech;
@@ -282,4 +285,94 @@ TEST(FlexibleRod, ModalOutOfPlaneCorrectionsRefuseWhatTheyCannotBuild) {
   const auto negative = refusal([] { ModalRod(1, 0.6, -0.01); });
   EXPECT_EQ(negative.first, "(not a ModalOptionError)");
   EXPECT_NE(negative.second.find("pin range must be finite and >= 0"), std::string::npos) << negative.second;
+}
+
+// A rocker pinned to Ground keeps its out-of-plane carriers on pooled Ground bodies
+// (FlexibleRod.cpp: their shapes have no part along the rigid rotation and they
+// slide along the pin's axis); on any other parent they stay Sliders on the rocker.
+// The two layouts are one model: the same rod on a body welded to Ground (so on the
+// Slider layout), started from the same modal state with the rocker turning, gives
+// the same modal coordinates and rocker angle over 20 ms of fixed-step RK4 (1e-5 s), to
+// rounding, with fewer bodies.
+TEST(FlexibleRod, ModalOutOfPlaneCarriersOnGroundAreTheCarriersOnTheRocker) {
+  struct Scene {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter{system};
+    SimTK::GeneralForceSubsystem forces{system};
+    std::unique_ptr<fm::FlexibleRod> rod;
+    SimTK::State state;
+    explicit Scene(bool onGround) {
+      fm::RodDescription d = fm::paper::rodDescription(6);
+      d.representation = fm::BeamRepresentation::Modal;
+      d.modal.modes = 8;
+      d.modalSupportStation = 0.6;
+      SimTK::MobilizedBody parent = matter.Ground();
+      if (!onGround)
+        parent = SimTK::MobilizedBody::Weld(
+            matter.Ground(), SimTK::Transform(),
+            SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1))), SimTK::Transform());
+      rod = std::make_unique<fm::FlexibleRod>(matter, forces, d, parent, SimTK::Transform());
+      state = system.realizeTopology();
+      const std::vector<fm::ModalCarriers>& blocks = rod->getModalBlocks();
+      for (const fm::ModalCarriers& b : blocks) {
+        const int n = b.getNumCoordinates();
+        b.setQ(state, Eigen::VectorXd::LinSpaced(n, 1e-4, -2e-4));
+        b.setU(state, Eigen::VectorXd::LinSpaced(n, -0.05, 0.08));
+      }
+      rod->getRootBody().setOneU(state, 0, 20.0);  // rad/s
+    }
+  };
+  Scene pooled(true), sliders(false);
+  const std::vector<fm::ModalCarriers>& outOfPlane = pooled.rod->getModalBlocks();
+  ASSERT_EQ(outOfPlane.size(), 2u);
+  const int n = outOfPlane[1].getNumCoordinates();
+  for (int k = 0; k < n; ++k) EXPECT_TRUE(outOfPlane[1].getCoordinate(k).alongGroundAxis) << k;
+  EXPECT_FALSE(sliders.rod->getModalBlocks()[1].getCoordinate(0).alongGroundAxis);
+  EXPECT_EQ(sliders.rod->getBodies().size() - pooled.rod->getBodies().size(), static_cast<size_t>(n - (n / 3 + n % 3)));
+
+  auto run = [](Scene& scene) {
+    std::vector<fm::Probe> probes;
+    const fm::FlexibleRod* rod = scene.rod.get();
+    probes.push_back({"rocker", [rod](const SimTK::State& s) { return rod->getRootBody().getOneQ(s, 0); }});
+    for (int b = 0; b < 2; ++b)
+      for (int k = 0; k < rod->getModalBlocks()[b].getNumCoordinates(); ++k)
+        probes.push_back({"eta" + std::to_string(b) + "_" + std::to_string(k),
+                          [rod, b, k](const SimTK::State& s) { return rod->getModalBlocks()[b].getQ(s)(k); }});
+    fm::RunSettings settings;
+    settings.duration = 0.02;
+    settings.outputInterval = 1e-3;
+    settings.integrator.type = "rk4-fixed";
+    settings.integrator.fixedStep = 1e-5;
+    settings.showProgress = false;
+    std::ostringstream csv;
+    const fm::RunResult r = fm::runSimulation(scene.system, scene.state, probes, settings, csv);
+    EXPECT_TRUE(r.completed) << r.failure;
+    return csv.str();
+  };
+  std::istringstream a(run(pooled)), b(run(sliders));
+  std::string rowA, rowB;
+  double largest = 0, difference = 0;
+  int rows = 0;
+  std::getline(a, rowA);
+  std::getline(b, rowB);
+  ASSERT_EQ(rowA, rowB);  // the same columns
+  while (std::getline(a, rowA) && std::getline(b, rowB)) {
+    ++rows;
+    std::istringstream ca(rowA), cb(rowB);
+    std::string x, y;
+    for (int c = 0; std::getline(ca, x, ',') && std::getline(cb, y, ','); ++c) {
+      if (c < 2) continue;  // time and the rocker angle (compared below)
+      largest = std::max(largest, std::abs(std::stod(x)));
+      difference = std::max(difference, std::abs(std::stod(x) - std::stod(y)));
+    }
+    std::istringstream ra(rowA), rb(rowB);
+    std::getline(ra, x, ',');
+    std::getline(rb, y, ',');
+    std::getline(ra, x, ',');
+    std::getline(rb, y, ',');
+    EXPECT_NEAR(std::stod(x), std::stod(y), 1e-12 * (1 + std::abs(std::stod(x))));
+  }
+  EXPECT_EQ(rows, 21);
+  EXPECT_GT(largest, 1e-5);
+  EXPECT_LT(difference, 1e-10 * largest) << difference << " of " << largest;
 }

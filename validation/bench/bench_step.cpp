@@ -159,9 +159,9 @@ void BM_ModalShaftEval(benchmark::State& bs) { eval(bs, *makeShaft(40, static_ca
 void BM_ModalShaftStep(benchmark::State& bs) { step(bs, *makeShaft(40, static_cast<int>(bs.range(0)))); }
 void BM_SceneNodesEval(benchmark::State& bs) { sceneEval(bs, "paper_coupled.toml"); }
 void BM_SceneModalEval(benchmark::State& bs) { sceneEval(bs, "paper_coupled_modal.toml"); }
-// The speed goal's cheapest modal candidate (goal_harness.py): rod 4 modes, shafts 0.
+// The speed goal's cheapest modal candidate (goal_harness.py): rod 8 modes, shafts 0.
 void BM_SceneModalLeanEval(benchmark::State& bs) {
-  sceneEval(bs, "paper_coupled_modal.toml", {"mechanism.rod.modes=4", "shafts[0].modes=0", "shafts[1].modes=0"});
+  sceneEval(bs, "paper_coupled_modal.toml", {"mechanism.rod.modes=8", "shafts[0].modes=0", "shafts[1].modes=0"});
 }
 void BM_SceneNodesStep(benchmark::State& bs) { sceneStep(bs, "paper_coupled.toml"); }
 void BM_SceneModalStep(benchmark::State& bs) { sceneStep(bs, "paper_coupled_modal.toml"); }

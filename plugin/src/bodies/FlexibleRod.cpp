@@ -268,8 +268,21 @@ void FlexibleRod::buildModal(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gener
   int outOfPlaneBlock = -1;
   if (op.numModes > 0 || !op.staticCorrections.empty()) {
     outOfPlaneBlock = static_cast<int>(blocks_.size());
-    blocks_.emplace_back(
-        matter, ModalBasis(outOfPlane, op), rocker, [&](int) { return SimTK::Transform(alongZ); }, residualLimit);
+    ModalBasis basis(outOfPlane, op);
+    if (parent.getMobilizedBodyIndex() == SimTK::GroundIndex) {
+      // Out of plane the shapes have no part along the rigid rotation (L_k = 0) and
+      // their carriers slide along the pin's axis F_z through A, which a rocker pinned
+      // (or welded) to Ground keeps fixed in Ground: they do not see its motion, so,
+      // as a shaft's, they are abstract coordinates on pooled Ground bodies
+      // (ModalCarriers.h): the paper's rod, 8 modes (4 + 4) and K = 1 (2 shapes):
+      // 6 bodies of Sliders on the rocker become 2 Translations.
+      GroundCarrierPool pool(matter, basis.getNumCoordinates());
+      blocks_.emplace_back(std::move(basis), pool, residualLimit);
+      if (!pool.isFull()) throw std::logic_error(where + ": out-of-plane carrier slots left unused");
+    } else {
+      blocks_.emplace_back(
+          matter, std::move(basis), rocker, [&](int) { return SimTK::Transform(alongZ); }, residualLimit);
+    }
   }
   for (const ModalCarriers& b : blocks_) forceBlocks.push_back(&b);
 

@@ -71,7 +71,18 @@ modal rod are that model's nodes, so every station of the description is one):
                          K stations spread evenly over the joint's range
                          [l_g - l_c, l_g + l_c] (outOfPlaneCorrectionStations,
                          modalPinRange; each a basis-mesh node). Carriers slide
-                         along F_z at A: no coupling with the rocking.
+                         along F_z at A: no coupling with the rocking (L_k = 0,
+                         and F_z is the pin's axis). So a rocker pinned or
+                         welded to Ground puts them on pooled Ground bodies
+                         (abstract coordinates, as a shaft's, ModalCarriers.h),
+                         on any other parent on Sliders along the rocker's z:
+                         one model (test_FlexibleRod), fewer bodies. Measured on
+                         the coupled modal scene (rod 8 modes = 4 + 4 and 2
+                         corrections, shafts 0): the rod's 6 out-of-plane
+                         Sliders become 2 Translations, 24 bodies to 20
+                         (Ground included); 0.2 s at generalized-alpha 2e-4 s in
+                         2.05e9 -> 1.84e9 instructions (callgrind), rk4-fixed
+                         rows equal to 4e-16 m in tip v.
   measured (test_CoupledModes, crank held, paper's crank): in-plane modes
              within 0.03 % wherever the pin sits; out of plane the joint is
              a clamp at a moving station, which shapes at l_g represent

@@ -12,7 +12,8 @@ sits decides how the mode couples with its parent's motion (ModalBasis is
 linear about the parent's frame):
 
   carriers on Ground (a shaft's lateral and torsion modes, in the non-rotating
-  frame S): no coupling. They are abstract coordinates, so they share
+  frame S; a rod's out-of-plane block when its rocker is pinned to Ground,
+  FlexibleRod.h): no coupling. They are abstract coordinates, so they share
   unit-mass bodies at Ground's origin (q = the body's position in Ground along
   one of its axes): Simbody's cost grows with bodies and constrained
   mobilizers, not with coordinates, and a constraint reads such a q from the

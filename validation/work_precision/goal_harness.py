@@ -34,6 +34,7 @@ TARGET = 1e-3
 REF_ACCURACY = 1e-9
 RK4_REF_STEP = 2.5e-6
 RK4_STEPS = [7e-6, 6e-6, 5e-6]
+REPEATS = 3
 CANDIDATES = [
     ("rk-merson 1e-6 (scene default)", ['integrator.type="rk-merson"', "integrator.accuracy=1e-6"]),
     ("rk-merson 1e-4", ['integrator.type="rk-merson"', "integrator.accuracy=1e-4"]),
@@ -93,20 +94,33 @@ def main(argv):
     ref = wp.run_flexmech(flexmech, scene, os.path.join(work, "goal_simbody_ref" + ("_modal" if modal else "")),
                           (MODAL_REFERENCE if modal else []) + [f"integrator.accuracy={REF_ACCURACY}"], DURATION)
     rows = []
-    for label, ov in (MODAL_CANDIDATES if modal else CANDIDATES):
-        r = wp.run_flexmech(flexmech, scene, os.path.join(work, "goal_" + label.replace(" ", "_").replace("(", "")
-                                                          .replace(")", "")), ov, DURATION)
+    # Every run REPEATS times on both sides, its CPU the least (the runs are
+    # deterministic, so the rows are the same; load on a shared machine only adds
+    # time), the candidates swept REPEATS times rather than each repeated at once.
+    candidates = MODAL_CANDIDATES if modal else CANDIDATES
+    runs = {label: [] for label, _ in candidates}
+    for k in range(REPEATS):
+        for label, ov in candidates:
+            safe = "goal_" + label.replace(" ", "_").replace("(", "").replace(")", "") + (f"_r{k}" if k else "")
+            runs[label].append(wp.run_flexmech(flexmech, scene, os.path.join(work, safe), ov, DURATION))
+    for label, ov in candidates:
+        r = runs[label][0]
+        cpu = min(x["cpu"] for x in runs[label])
         e = wp.rel_error(r, ref, DURATION)
-        rows.append({"side": "Simbody", "label": label, "cpu": r["cpu"], "steps": r["steps"], "e": e,
-                     "status": r["status"]})
-        print(f"Simbody   {label:32s} cpu {r['cpu']:7.2f} s  steps {r['steps']:7d}  e {e:.3g}", flush=True)
+        rows.append({"side": "Simbody", "label": label, "cpu": cpu, "cpu_runs": [x["cpu"] for x in runs[label]],
+                     "steps": r["steps"], "e": e, "status": r["status"]})
+        print(f"Simbody   {label:32s} cpu {cpu:7.2f} s  steps {r['steps']:7d}  e {e:.3g}", flush=True)
     rk4ref = wp.run_reference(reference_run, "coupled", os.path.join(work, "goal_rk4_ref"), RK4_REF_STEP, DURATION)
     for h in RK4_STEPS:
-        r = wp.run_reference(reference_run, "coupled", os.path.join(work, f"goal_rk4_{h:g}"), h, DURATION)
+        rs = [wp.run_reference(reference_run, "coupled", os.path.join(work, f"goal_rk4_{h:g}" + (f"_r{k}" if k else "")),
+                               h, DURATION) for k in range(REPEATS)]
+        r = rs[0]
+        cpu = min(x["cpu"] for x in rs)
         e = wp.rel_error(r, rk4ref, DURATION)
-        rows.append({"side": "hand-rolled RK4", "label": f"RK4 h = {h:g} s", "cpu": r["cpu"], "steps": r["steps"],
+        rows.append({"side": "hand-rolled RK4", "label": f"RK4 h = {h:g} s", "cpu": cpu,
+                     "cpu_runs": [x["cpu"] for x in rs], "steps": r["steps"],
                      "e": e, "status": "completed" if math.isfinite(e) else "unstable"})
-        print(f"RK4       h = {h:<28g} cpu {r['cpu']:7.2f} s  steps {r['steps']:7d}  e {e:.3g}", flush=True)
+        print(f"RK4       h = {h:<28g} cpu {cpu:7.2f} s  steps {r['steps']:7d}  e {e:.3g}", flush=True)
 
     def best(side):
         ok = [r for r in rows if r["side"] == side and math.isfinite(r["e"]) and r["e"] <= TARGET]
@@ -122,6 +136,9 @@ def main(argv):
              f"Simbody reference: rk-merson accuracy {REF_ACCURACY:g}, {ref['cpu']:.1f} s CPU, peak tip v {peak:.6g} m. "
              f"Hand-rolled RK4 reference: h = {RK4_REF_STEP:g} s, {rk4ref['cpu']:.1f} s CPU, peak "
              f"{result['rk4_reference']['peak_tip_v_m']:.6g} m.", "",
+             f"CPU: thread CPU of the time integration (the runner's; the scene's set-up, e.g. the modal bases, is not "
+             f"in it), the least of {REPEATS} runs of each, the candidates swept {REPEATS} times (every run in "
+             f"{'goal_modal' if modal else 'goal'}.json).", "",
              "| side | run | CPU [s] | steps | e = max abs(v - v_ref) / max abs(v_ref) |", "|---|---|---|---|---|"]
     lines += [f"| {r['side']} | {r['label']} | {r['cpu']:.2f} | {r['steps']} | {wp.fmt(r['e'])} |" for r in rows]
     if s and k:

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <memory>
 #include <cmath>
@@ -37,16 +38,21 @@ std::string at(double t) {
 std::string writeRow(const SimTK::MultibodySystem& system, const SimTK::State& s, const std::vector<Probe>& probes,
                      std::ostream& csv) {
   system.realize(s, SimTK::Stage::Acceleration);
-  std::ostringstream row;
-  row.precision(17);
-  row << s.getTime();
+  // The shortest text that reads back as the same double (std::to_chars): exact,
+  // and a fifth of the cost of a stream at 17 digits, which was 3 % of a modal run.
+  std::string row;
+  char buffer[32];
+  auto append = [&](double v) { row.append(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr); };
+  append(s.getTime());
   std::string failure;
   for (const Probe& p : probes) {
     const double v = p.evaluate(s);
     if (!std::isfinite(v) && failure.empty()) failure = "probe '" + p.name + "' is not finite " + at(s.getTime());
-    row << ',' << v;
+    row += ',';
+    append(v);
   }
-  csv << row.str() << '\n';
+  row += '\n';
+  csv << row;
   csv.flush();  // a run that dies later keeps this row
   if (!csv) return "the CSV output failed " + at(s.getTime());
   return failure;

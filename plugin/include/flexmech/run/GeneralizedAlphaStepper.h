@@ -52,7 +52,10 @@ coupled modal scene (rod 8 modes, shafts 0, h = 2e-4 s, 0.2 s, Jacobian kept 100
 steps): accuracy 3e-3, 1,492 -> 1,098 realizations (1.0 Newton evaluation per
 step), tip v 8.65e-4 -> 8.60e-4 of the peak from the converged modal model; at
 accuracy 1e-2, 1,091 realizations and 8.6e-4 (5.7e-3 without it, where one
-evaluation from v_n was accepted). The linearization is only as good as J: with
+evaluation from v_n was accepted). On the coupled node scene (h = 2e-4 s,
+accuracy 1e-4, Jacobian refresh 50): 6.2 -> 4.3 Newton iterations per step, 80 ->
+46 Jacobians, 12,262 -> 7,917 realizations, tip v 9.56e-4 -> 9.73e-4 of the peak
+from the same mesh's rk-merson 1e-9 run. The linearization is only as good as J: with
 J refreshed every step the first evaluation's correction was 1e-3 of the
 predictor's, with J kept 1000 steps 0.2 of it, which the Newton test then judges.
 

@@ -19,6 +19,7 @@ equal ones (the goal's "4x refined mesh" is --refine 4: rod 24 elements, shafts 
 the reference is then the refined mesh's own converged solution.
 
 usage: alpha_study.py FLEXMECH SCENE_DIR WORKDIR REPORTDIR [--scenes a,b] [--steps h1,h2] [--rho r] [--refine N]
+       [--repeats K] (default 3: each run's CPU the least of K)
 """
 import json
 import math
@@ -75,6 +76,7 @@ def main(argv):
     steps = [float(x) for x in opts["steps"].split(",")] if "steps" in opts else STEPS
     rho = float(opts.get("rho", 0.9))
     refine = int(opts.get("refine", 1))
+    repeats = int(opts.get("repeats", 3))
     mesh = refined(refine) if refine > 1 else []
     wp.CPU_LIMIT = 600.0
     os.makedirs(report, exist_ok=True)
@@ -105,12 +107,25 @@ def main(argv):
             runs.append((f"generalized-alpha rho {rho:g} h {h:g} accuracy 1e-4",
                          base + [f"integrator.rho_inf={rho}", "integrator.accuracy=1e-4"], h))
             runs.append((f"generalized-alpha rho 1 h {h:g}", base + ["integrator.rho_inf=1.0"], h))
+            if scene.endswith("modal"):  # the modal Jacobian stays good: kept, one evaluation a step
+                runs.append((f"generalized-alpha rho {rho:g} h {h:g} accuracy 3e-3 Jacobian kept",
+                             base + [f"integrator.rho_inf={rho}", "integrator.accuracy=3e-3",
+                                     "integrator.jacobian_refresh_steps=1000"], h))
+        # Each run `repeats` times, its CPU the least (deterministic runs: the same
+        # rows; a shared machine's load only adds time), the runs swept in turn.
+        results = {label: [] for label, _, _ in runs}
+        for k in range(repeats):
+            for label, ov, h in runs:
+                out = os.path.join(work, f"{tag}_" + label.replace(" ", "_") + (f"_r{k}" if k else ""))
+                results[label].append(wp.run_flexmech(flexmech, path, out, mesh + ov, DURATION))
         for label, ov, h in runs:
             out = os.path.join(work, f"{tag}_" + label.replace(" ", "_"))
-            r = wp.run_flexmech(flexmech, path, out, mesh + ov, DURATION)
+            r = dict(results[label][0])
+            r["cpu"] = min(x["cpu"] for x in results[label])
             e = wp.rel_error(r, ref, DURATION)
             integ = record(out)
             row = {"scene": tag, "label": label, "fixed_step": h, "status": r["status"], "cpu": r["cpu"],
+                   "cpu_runs": [x["cpu"] for x in results[label]],
                    "cpu_over_simulated": r["cpu"] / DURATION if math.isfinite(r["cpu"]) else math.nan,
                    "steps": r["steps"], "realizations": r["realizations"],
                    "newton_iterations": integ.get("newton_iterations", 0),
@@ -129,7 +144,7 @@ def main(argv):
     md = ["# Generalized-alpha over the full 0.2 s (alpha_study.py)", "",
           f"rho_inf = {rho:g}. e = max |v - v_ref| / max |v_ref|, v_ref the same scene at rk-merson accuracy "
           f"{REF_ACCURACY:g} (integrator error only). CPU: thread CPU of the run on a 2-core machine shared with "
-          "other builds (indicative to ~20 %).", "",
+          f"other work, the least of {repeats} runs (every run in generalized_alpha.json).", "",
           "| scene | run | status | CPU [s] | CPU / simulated | steps | realizations | Newton it. | Jacobians | e |",
           "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:

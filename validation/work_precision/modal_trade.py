@@ -69,12 +69,18 @@ def grid():
     # 1e-3 s (five steps per period of the rod's 200 Hz content) it is the quick
     # look: percent-level error for a fifth of the explicit cost. The modal scene's
     # Jacobian stays good for hundreds of steps, so it is kept 400 (GeneralizedAlphaStepper.h).
-    for rod, h in [(3, 1e-3), (3, 5e-4), (3, 3e-4), (4, 1e-3), (4, 5e-4), (4, 3e-4), (8, 2e-4)]:
-        yield (f"rod {rod} modes, shafts 0 modes, generalized-alpha h {h:g}",
+    # Then two with the Newton tolerance at 3e-3 and the start's Jacobian kept over the
+    # run: the stepper's predictor makes one evaluation a step enough there.
+    plain = [(rod, h, "1e-4", 400, "") for rod, h in [(3, 1e-3), (3, 5e-4), (3, 3e-4), (4, 1e-3), (4, 5e-4),
+                                                      (4, 3e-4), (8, 2e-4)]]
+    kept = [(rod, h, "3e-3", 1000, ", accuracy 3e-3, Jacobian kept") for rod, h in [(4, 5e-4), (8, 2e-4)]]
+    for rod, h, accuracy, refresh, tag in plain + kept:
+        yield (f"rod {rod} modes, shafts 0 modes, generalized-alpha h {h:g}{tag}",
                [f"mechanism.rod.modes={rod}", "shafts[0].modes=0", "shafts[1].modes=0",
-                'integrator.type="generalized-alpha"', f"integrator.fixed_step={h}", "integrator.accuracy=1e-4",
-                "integrator.jacobian_refresh_steps=400", f"run.output_interval={h}"],
-               {"rod_modes": rod, "shaft_modes": 0, "integrator": f"generalized-alpha h {h:g}",
+                'integrator.type="generalized-alpha"', f"integrator.fixed_step={h}", f"integrator.accuracy={accuracy}",
+                f"integrator.jacobian_refresh_steps={refresh}", f"run.output_interval={h}"],
+               {"rod_modes": rod, "shaft_modes": 0,
+                "integrator": f"generalized-alpha h {h:g}" + (f" accuracy {accuracy}" if tag else ""),
                 "static_corrections": True})
     # The accurate end of the trade: the reference's own coordinates at looser
     # tolerances, down to 1e-9 (a user who wants tip v to 1e-7 of its peak).
